@@ -1,0 +1,3 @@
+from echofusion.cli.main import main
+
+raise SystemExit(main())

@@ -1,0 +1,26 @@
+"""The package's exceptions. Every error a user can cause derives from :class:`EchoFusionError`;
+the command line turns it into one line on stderr and exit status 2."""
+
+
+class EchoFusionError(Exception):
+    """Base class of every EchoFusion error."""
+
+
+class InputError(EchoFusionError):
+    """A file, folder or array given by the user cannot be used (missing, unreadable, wrong shape, NaNs)."""
+
+
+class SectorNotFoundError(InputError):
+    """No ultrasound sector (two straight edges meeting at an apex) could be found in a volume."""
+
+
+class ConfigError(EchoFusionError):
+    """A configuration file or option is invalid."""
+
+
+class WeightsError(EchoFusionError):
+    """Model weights are missing, unsafe or do not match the network."""
+
+
+class MissingDependencyError(EchoFusionError):
+    """An optional dependency is not installed; the message says how to install it."""

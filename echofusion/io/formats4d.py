@@ -1,0 +1,134 @@
+"""Sequences stored in one file: 4D NIfTI / NRRD / MHA (SimpleITK) and 3D Slicer ``.seq.nrrd``
+(NRRD with a ``list`` axis and per-item index values, read and written with pynrrd).
+
+Every frame must share one grid. Times: the index values of a ``.seq.nrrd``; the 4th spacing of a
+4D NIfTI (``pixdim[4]``, seconds per frame) otherwise.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import SimpleITK as sitk
+
+from echofusion.errors import InputError
+from echofusion.io.atomic import atomic_path
+from echofusion.io.volume import Volume, read_sitk_image
+
+_RAS_TO_LPS = np.diag([-1.0, -1.0, 1.0])
+
+
+def is_nrrd(path: Path) -> bool:
+    return path.name.lower().endswith((".nrrd", ".nhdr"))
+
+
+def read_4d(path: str | Path) -> tuple[list[Volume], np.ndarray]:
+    """Read a one-file sequence: ``(volumes, times_s)``. A 3D file is a sequence of one frame."""
+    path = Path(path)
+    if is_nrrd(path):
+        return _read_nrrd(path)
+    image = read_sitk_image(path)
+    if image.GetDimension() == 3:
+        return [Volume.from_sitk(image, where=str(path))], np.zeros(1)
+    if image.GetDimension() != 4:
+        raise InputError(f"{path}: expected a 3D or 4D image, got {image.GetDimension()}D")
+    array = sitk.GetArrayFromImage(image)  # (T, Z, Y, X)
+    spacing, origin = image.GetSpacing(), image.GetOrigin()
+    direction = np.array(image.GetDirection()).reshape(4, 4)[:3, :3]
+    volumes = [_checked(Volume(array[t], tuple(reversed(spacing[:3])), origin[:3], direction), path, t)
+               for t in range(array.shape[0])]
+    dt = spacing[3] if spacing[3] > 0 else 1.0
+    return volumes, np.arange(array.shape[0]) * dt
+
+
+def _checked(volume: Volume, path: Path, t: int) -> Volume:
+    if np.issubdtype(volume.array.dtype, np.floating) and not np.all(np.isfinite(volume.array)):
+        raise InputError(f"{path}: frame {t} contains NaN or infinite values")
+    return volume
+
+
+def _read_nrrd(path: Path) -> tuple[list[Volume], np.ndarray]:
+    import nrrd
+
+    try:
+        data, header = nrrd.read(str(path), index_order="F")
+    except Exception as exc:  # pynrrd raises several types for broken files
+        raise InputError(f"cannot read NRRD {path}: {str(exc).splitlines()[0][:200]}") from None
+    if data.ndim == 3:
+        return [Volume.from_sitk(read_sitk_image(path), where=str(path))], np.zeros(1)
+    if data.ndim != 4:
+        raise InputError(f"{path}: expected a 3D or 4D NRRD, got {data.ndim}D")
+    kinds = [str(k).lower() for k in header.get("kinds", ["domain"] * 4)]
+    list_axes = [a for a, k in enumerate(kinds) if k in ("list", "vector", "time", "sequence")]
+    list_axis = list_axes[0] if list_axes else 3
+    spatial = [a for a in range(4) if a != list_axis]
+    n = data.shape[list_axis]
+    directions = np.asarray(header.get("space directions"), dtype=float)
+    if directions.shape[0] == 4:
+        directions = directions[spatial]
+    spacing_xyz = np.linalg.norm(directions, axis=1)
+    if not np.all(spacing_xyz > 0):
+        raise InputError(f"{path}: NRRD space directions are missing or zero")
+    direction = (directions / spacing_xyz[:, None]).T  # columns = index axes
+    origin = np.asarray(header.get("space origin", np.zeros(3)), float)
+    if "right" in str(header.get("space", "left-posterior-superior")).lower():
+        direction, origin = _RAS_TO_LPS @ direction, _RAS_TO_LPS @ origin
+    values = header.get(f"axis {list_axis} index values")
+    try:
+        times = np.array([float(v) for v in str(values).split()]) if values is not None else np.arange(n, dtype=float)
+    except ValueError:
+        times = np.arange(n, dtype=float)
+    if len(times) != n:
+        raise InputError(f"{path}: {len(times)} index values for {n} frames")
+    frames = np.moveaxis(data, list_axis, 0)  # (T, I, J, K)
+    volumes = [_checked(Volume(np.ascontiguousarray(frames[t].transpose(2, 1, 0)), tuple(spacing_xyz[::-1]),
+                               tuple(origin), direction), path, t) for t in range(n)]
+    return volumes, times
+
+
+def write_4d(volumes: list[Volume], times_s, path: str | Path) -> None:
+    """Write frames that share one grid as a 4D file: ``.seq.nrrd`` (3D Slicer), other ``.nrrd``
+    the same way, or a 4D NIfTI/MHA through SimpleITK (time step = mean frame interval)."""
+    path = Path(path)
+    if not volumes:
+        raise InputError("refusing to write an empty sequence")
+    first = volumes[0]
+    for v in volumes[1:]:
+        if not first.same_grid(v):
+            raise InputError("frames of a 4D file must share one grid; write a sequence folder instead")
+    times_s = np.asarray(times_s, dtype=float)
+    if is_nrrd(path):
+        _write_seq_nrrd(volumes, times_s, path)
+        return
+    dt = float(np.mean(np.diff(times_s))) if len(times_s) > 1 else 1.0
+    image = sitk.JoinSeries([v.to_sitk() for v in volumes], 0.0, dt if dt > 0 else 1.0)
+    direction = np.eye(4)
+    direction[:3, :3] = first.direction
+    image.SetDirection(direction.flatten().tolist())
+    image.SetOrigin((*first.origin_xyz_mm, float(times_s[0])))
+    with atomic_path(path) as tmp:
+        sitk.WriteImage(image, str(tmp), True)
+
+
+def _write_seq_nrrd(volumes: list[Volume], times_s: np.ndarray, path: Path) -> None:
+    import nrrd
+
+    first = volumes[0]
+    data = np.stack([v.array.transpose(2, 1, 0) for v in volumes], axis=-1)  # (I, J, K, T)
+    directions = (first.direction * np.array(first.spacing_xyz_mm)[None, :]).T  # rows = index axes
+    header = {
+        "space": "left-posterior-superior",
+        "kinds": ["domain", "domain", "domain", "list"],
+        "labels": ["", "", "", "frame"],
+        "space directions": np.vstack([directions, np.full((1, 3), np.nan)]),
+        "space origin": np.asarray(first.origin_xyz_mm, float),
+        "encoding": "gzip",
+        "axis 3 index type": "numeric",
+        "axis 3 index values": " ".join(f"{t:g}" for t in times_s),
+        "axis 3 quantity": "time",
+        "axis 3 unit": "s",
+        "DataNodeClassName": "vtkMRMLScalarVolumeNode",
+    }
+    with atomic_path(path) as tmp:
+        nrrd.write(str(tmp), np.asfortranarray(data), header, index_order="F")

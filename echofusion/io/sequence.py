@@ -1,0 +1,246 @@
+"""Sequences of volumes: the ``echofusion-sequence`` folder format (DESIGN.md), plain folders of
+volumes, 4D NIfTI/NRRD files and 3D Slicer ``.seq.nrrd`` files.
+
+A :class:`Sequence` loads volumes lazily, one frame at a time, so a long recording streams.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import shutil
+import uuid
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from echofusion.conventions import SEQUENCE_FORMAT, SEQUENCE_VERSION
+from echofusion.errors import InputError
+from echofusion.geometry.sector import SectorGeometry
+from echofusion.io import formats4d
+from echofusion.io.trajectory import format_tum, read_tum
+from echofusion.io.volume import Volume, read_volume, write_volume
+
+VOLUME_SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".dcm", ".vtk", ".tif", ".tiff")
+
+
+@dataclasses.dataclass
+class Frame:
+    """One entry of ``sequence.json``'s ``frames``; paths are relative to the sequence folder."""
+
+    index: int
+    time_s: float
+    volume: str | None = None
+    label: str | None = None
+    extra: dict[str, Any] = dataclasses.field(default_factory=dict)
+
+    def to_json(self) -> dict:
+        d = {"index": self.index, "time_s": self.time_s, "volume": self.volume}
+        if self.label is not None:
+            d["label"] = self.label
+        d.update(self.extra)
+        return d
+
+
+@dataclasses.dataclass
+class Sequence:
+    """A sequence of 3D volumes with optional labels, ground-truth poses and probe geometry.
+
+    ``groundtruth`` maps a frame index to ``T_target_from_volume`` (4x4, mm); frames whose target
+    is not visible have no entry. ``meta`` keeps every other key of ``sequence.json``.
+    """
+
+    frames: list[Frame]
+    root: Path | None = None
+    target: str = "target"
+    probe: SectorGeometry | None = None
+    groundtruth: dict[int, np.ndarray] = dataclasses.field(default_factory=dict)
+    meta: dict[str, Any] = dataclasses.field(default_factory=dict)
+    _in_memory: list[Volume] | None = None
+
+    def __len__(self) -> int:
+        return len(self.frames)
+
+    @property
+    def times_s(self) -> np.ndarray:
+        return np.array([f.time_s for f in self.frames], dtype=np.float64)
+
+    def volume(self, i: int) -> Volume:
+        """The i-th volume (read from disk on each call)."""
+        if self._in_memory is not None:
+            return self._in_memory[i]
+        return read_volume(self._path(self.frames[i].volume))
+
+    def label(self, i: int) -> Volume | None:
+        """The i-th target label (uint8, 1 = target), or None when the sequence has none."""
+        return self._optional(self.frames[i].label)
+
+    def extra_volume(self, i: int, key: str) -> Volume | None:
+        """A per-frame volume named by an extra key of ``sequence.json`` (e.g. ``weak_label``)."""
+        return self._optional(self.frames[i].extra.get(key))
+
+    def has_labels(self) -> bool:
+        return all(f.label is not None for f in self.frames)
+
+    def groundtruth_pose(self, i: int) -> np.ndarray | None:
+        return self.groundtruth.get(self.frames[i].index)
+
+    def file(self, relative: str) -> Path:
+        """Path of a file named in ``sequence.json`` (e.g. the true target surface)."""
+        return self._path(relative)
+
+    def _optional(self, relative: str | None) -> Volume | None:
+        return None if relative is None else read_volume(self._path(relative))
+
+    def _path(self, relative: str) -> Path:
+        if self.root is None:
+            raise InputError("this sequence has no folder on disk")
+        return self.root / relative
+
+
+def read_sequence(path: str | Path) -> Sequence:
+    """Read a sequence: an ``echofusion-sequence`` folder, a plain folder of volumes (sorted by
+    name), a 4D NIfTI/NRRD file or a 3D Slicer ``.seq.nrrd``."""
+    path = Path(path)
+    if not path.exists():
+        raise InputError(f"no such sequence: {path}")
+    if path.is_file():
+        volumes, times = formats4d.read_4d(path)
+        frames = [Frame(index=i, time_s=float(t)) for i, t in enumerate(times)]
+        return Sequence(frames=frames, root=path.parent, target="target", _in_memory=volumes)
+    if (path / "sequence.json").is_file():
+        return _read_sequence_json(path)
+    files = sorted(p for p in path.iterdir() if p.is_file() and p.name.lower().endswith(VOLUME_SUFFIXES))
+    if not files:
+        raise InputError(f"{path} holds no sequence.json and no volume files")
+    frames = [Frame(index=i, time_s=float(i), volume=p.name) for i, p in enumerate(files)]
+    return Sequence(frames=frames, root=path)
+
+
+def _read_sequence_json(root: Path) -> Sequence:
+    try:
+        doc = json.loads((root / "sequence.json").read_text())
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise InputError(f"{root / 'sequence.json'} is not valid JSON: {exc}") from None
+    if not isinstance(doc, dict) or doc.get("format") != SEQUENCE_FORMAT:
+        raise InputError(f"{root / 'sequence.json'} is not an {SEQUENCE_FORMAT} file")
+    if int(doc.get("version", 0)) > SEQUENCE_VERSION:
+        raise InputError(f"{root / 'sequence.json'}: version {doc['version']} is newer than this EchoFusion reads")
+    raw_frames = doc.get("frames") or []
+    if not raw_frames:
+        raise InputError(f"{root / 'sequence.json'} lists no frames")
+    frames = []
+    for n, f in enumerate(raw_frames):
+        if "volume" not in f:
+            raise InputError(f"{root / 'sequence.json'}: frame {n} has no 'volume'")
+        extra = {k: v for k, v in f.items() if k not in ("index", "time_s", "volume", "label")}
+        frames.append(Frame(index=int(f.get("index", n)), time_s=float(f.get("time_s", n)),
+                            volume=f["volume"], label=f.get("label"), extra=extra))
+        if not (root / f["volume"]).is_file():
+            raise InputError(f"{root}: frame {n}'s volume {f['volume']} is missing")
+    probe = SectorGeometry.from_json(doc["probe"]) if doc.get("probe") else None
+    groundtruth: dict[int, np.ndarray] = {}
+    if doc.get("groundtruth"):
+        times, poses = read_tum(root / doc["groundtruth"])
+        by_time = {round(f.time_s, 6): f.index for f in frames}
+        for t, T in zip(times, poses):
+            key = round(float(t), 6)
+            if key not in by_time:
+                raise InputError(f"{root / doc['groundtruth']}: time {t} matches no frame")
+            groundtruth[by_time[key]] = T
+    meta = {k: v for k, v in doc.items() if k not in ("format", "version", "frames", "probe", "target")}
+    return Sequence(frames=frames, root=root, target=doc.get("target", "target"), probe=probe,
+                    groundtruth=groundtruth, meta=meta)
+
+
+class SequenceWriter:
+    """Write an ``echofusion-sequence`` folder frame by frame; the folder appears only when complete.
+
+    Use as a context manager::
+
+        with SequenceWriter(out, target="fetal-head", probe=sector) as w:
+            w.add_frame(volume, time_s=0.0, label=label, T_target_from_volume=T,
+                        extra_volumes={"weak_label": weak})
+            w.add_file("target_surface.ply", lambda p: write_mesh(p, ...), key="target_surface")
+
+    Files go to a hidden temporary folder beside ``out``, which is renamed to ``out`` on success and
+    removed on error. An existing ``out`` is replaced only with ``overwrite=True``.
+    """
+
+    def __init__(self, out: str | Path, target: str = "target", probe: SectorGeometry | None = None,
+                 meta: dict[str, Any] | None = None, overwrite: bool = False, suffix: str = ".nii.gz"):
+        self.out = Path(out)
+        if self.out.exists() and not overwrite:
+            raise InputError(f"{self.out} exists already (pass overwrite to replace it)")
+        self.target, self.probe, self.meta, self.suffix = target, probe, dict(meta or {}), suffix
+        self.overwrite = overwrite
+        self.tmp = self.out.parent / f".{self.out.name}.partial-{uuid.uuid4().hex[:8]}"
+        self.frames: list[Frame] = []
+        self.gt_times: list[float] = []
+        self.gt_poses: list[np.ndarray] = []
+
+    def __enter__(self) -> "SequenceWriter":
+        self.tmp.mkdir(parents=True)
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        if exc_type is None:
+            self.close()
+        else:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def add_frame(self, volume: Volume, time_s: float, label: Volume | None = None,
+                  T_target_from_volume: np.ndarray | None = None,
+                  extra_volumes: dict[str, Volume] | None = None, extra: dict[str, Any] | None = None) -> Frame:
+        i = len(self.frames)
+        name = f"{i:04d}{self.suffix}"
+        write_volume(volume, self.tmp / "volumes" / name)
+        frame = Frame(index=i, time_s=float(time_s), volume=f"volumes/{name}", extra=dict(extra or {}))
+        if label is not None:
+            write_volume(label, self.tmp / "labels" / name)
+            frame.label = f"labels/{name}"
+        for key, vol in (extra_volumes or {}).items():
+            folder = key + "s" if not key.endswith("s") else key
+            write_volume(vol, self.tmp / folder / name)
+            frame.extra[key] = f"{folder}/{name}"
+        if T_target_from_volume is not None:
+            self.gt_times.append(float(time_s))
+            self.gt_poses.append(np.asarray(T_target_from_volume, float))
+        self.frames.append(frame)
+        return frame
+
+    def add_file(self, relative: str, write: Callable[[Path], None], key: str | None = None) -> None:
+        """Write a sequence-level file with ``write(path)``; ``key`` names it in ``sequence.json``."""
+        path = self.tmp / relative
+        path.parent.mkdir(parents=True, exist_ok=True)
+        write(path)
+        if key:
+            self.meta[key] = relative
+
+    def close(self) -> None:
+        if not self.frames:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            raise InputError("refusing to write an empty sequence")
+        doc: dict[str, Any] = {"format": SEQUENCE_FORMAT, "version": SEQUENCE_VERSION, "target": self.target,
+                               "frames": [f.to_json() for f in self.frames]}
+        if self.gt_times:
+            (self.tmp / "groundtruth.tum").write_text(format_tum(self.gt_times, self.gt_poses))
+            doc["groundtruth"] = "groundtruth.tum"
+        if self.probe is not None:
+            doc["probe"] = self.probe.to_json()
+        doc.update(self.meta)
+        (self.tmp / "sequence.json").write_text(json.dumps(doc, indent=1))
+        if self.out.exists() and self.overwrite:
+            shutil.rmtree(self.out)
+        os.replace(self.tmp, self.out)
+
+
+def write_sequence(sequence: Sequence, out: str | Path, overwrite: bool = False) -> None:
+    """Write any :class:`Sequence` (e.g. one read from a 4D file) as an ``echofusion-sequence`` folder."""
+    with SequenceWriter(out, target=sequence.target, probe=sequence.probe, meta=sequence.meta,
+                        overwrite=overwrite) as writer:
+        for i, frame in enumerate(sequence.frames):
+            writer.add_frame(sequence.volume(i), frame.time_s, label=sequence.label(i),
+                             T_target_from_volume=sequence.groundtruth_pose(i))

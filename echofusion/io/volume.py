@@ -1,0 +1,120 @@
+"""One 3D volume with its physical frame, read and written through SimpleITK.
+
+The volume frame is the physical frame SimpleITK reports (origin, spacing, direction; ITK's LPS).
+Arrays are (Z, Y, X) as ``sitk.GetArrayFromImage`` gives them; ``spacing_zyx_mm`` is in the same
+order as the array axes; ``origin_xyz_mm`` and ``direction`` are physical (x, y, z) quantities.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import SimpleITK as sitk
+
+from echofusion.errors import InputError
+from echofusion.io.atomic import atomic_path
+
+
+@dataclasses.dataclass
+class Volume:
+    """A 3D image: ``array`` (Z, Y, X), spacing (z, y, x) in mm, origin (x, y, z) in mm, 3x3 direction."""
+
+    array: np.ndarray
+    spacing_zyx_mm: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    origin_xyz_mm: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    direction: np.ndarray = dataclasses.field(default_factory=lambda: np.eye(3))
+
+    def __post_init__(self):
+        self.array = np.asarray(self.array)
+        if self.array.ndim != 3:
+            raise InputError(f"a volume must be 3D, got an array of shape {self.array.shape}")
+        self.spacing_zyx_mm = tuple(float(s) for s in self.spacing_zyx_mm)
+        self.origin_xyz_mm = tuple(float(s) for s in self.origin_xyz_mm)
+        self.direction = np.asarray(self.direction, dtype=np.float64).reshape(3, 3)
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        return self.array.shape
+
+    @property
+    def spacing_xyz_mm(self) -> tuple[float, float, float]:
+        return tuple(reversed(self.spacing_zyx_mm))
+
+    def T_volume_from_index(self) -> np.ndarray:
+        """4x4 map from a continuous index (i, j, k) = (x, y, z) voxel coordinates to the volume frame (mm)."""
+        T = np.eye(4)
+        T[:3, :3] = self.direction @ np.diag(self.spacing_xyz_mm)
+        T[:3, 3] = self.origin_xyz_mm
+        return T
+
+    def physical_points(self, index_xyz: np.ndarray) -> np.ndarray:
+        """(N, 3) continuous indices (x, y, z order) -> (N, 3) points in the volume frame, mm."""
+        T = self.T_volume_from_index()
+        return np.asarray(index_xyz, float) @ T[:3, :3].T + T[:3, 3]
+
+    def with_array(self, array: np.ndarray) -> "Volume":
+        """The same grid holding another array of the same shape."""
+        if np.shape(array) != self.array.shape:
+            raise InputError(f"array shape {np.shape(array)} does not match the grid {self.array.shape}")
+        return dataclasses.replace(self, array=np.asarray(array))
+
+    def same_grid(self, other: "Volume", atol: float = 1e-4) -> bool:
+        return (self.shape == other.shape and np.allclose(self.spacing_zyx_mm, other.spacing_zyx_mm, atol=atol)
+                and np.allclose(self.origin_xyz_mm, other.origin_xyz_mm, atol=atol)
+                and np.allclose(self.direction, other.direction, atol=atol))
+
+    def to_sitk(self) -> sitk.Image:
+        image = sitk.GetImageFromArray(np.ascontiguousarray(self.array))
+        image.SetSpacing(self.spacing_xyz_mm)
+        image.SetOrigin(self.origin_xyz_mm)
+        image.SetDirection(self.direction.flatten().tolist())
+        return image
+
+    @classmethod
+    def from_sitk(cls, image: sitk.Image, where: str = "image") -> "Volume":
+        if image.GetDimension() != 3:
+            raise InputError(f"{where}: expected a 3D volume, got a {image.GetDimension()}D image")
+        if min(image.GetSize()) < 2:
+            raise InputError(f"{where}: expected a 3D volume, got size {image.GetSize()} (a 2D image?)")
+        if image.GetNumberOfComponentsPerPixel() > 1:
+            # RGB(A) ultrasound exports: take the luminance (mean of colour channels).
+            array = sitk.GetArrayFromImage(image).astype(np.float32)[..., :3].mean(axis=-1)
+        else:
+            array = sitk.GetArrayFromImage(image)
+        if np.issubdtype(array.dtype, np.floating) and not np.all(np.isfinite(array)):
+            raise InputError(f"{where}: the volume contains NaN or infinite values")
+        return cls(array=array, spacing_zyx_mm=tuple(reversed(image.GetSpacing())),
+                   origin_xyz_mm=image.GetOrigin(), direction=np.array(image.GetDirection()).reshape(3, 3))
+
+
+def read_sitk_image(path: str | Path) -> sitk.Image:
+    """Read any SimpleITK-readable file (or a DICOM series folder) as a SimpleITK image."""
+    path = Path(path)
+    if not path.exists():
+        raise InputError(f"no such file or folder: {path}")
+    try:
+        if path.is_dir():
+            ids = sitk.ImageSeriesReader.GetGDCMSeriesIDs(str(path))
+            if not ids:
+                raise InputError(f"{path} is a folder with no DICOM series in it")
+            reader = sitk.ImageSeriesReader()
+            reader.SetFileNames(sitk.ImageSeriesReader.GetGDCMSeriesFileNames(str(path), ids[0]))
+            return reader.Execute()
+        return sitk.ReadImage(str(path))
+    except RuntimeError as exc:
+        reason = str(exc).strip().splitlines()
+        detail = next((line.strip() for line in reason if "rror" in line or "nable" in line), reason[-1] if reason else "")
+        raise InputError(f"cannot read image {path}: {detail[:200]}") from None
+
+
+def read_volume(path: str | Path) -> Volume:
+    """Read one 3D volume (NIfTI, NRRD, MHA, DICOM file or series folder, ...) into a :class:`Volume`."""
+    return Volume.from_sitk(read_sitk_image(path), where=str(path))
+
+
+def write_volume(volume: Volume, path: str | Path, compress: bool = True) -> None:
+    """Write ``volume`` to ``path`` (format from the extension) atomically."""
+    with atomic_path(path) as tmp:
+        sitk.WriteImage(volume.to_sitk(), str(tmp), compress)
