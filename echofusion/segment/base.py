@@ -1,0 +1,35 @@
+"""What every segmenter returns, so the pipeline does not care which one runs (network or oracle)."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Protocol
+
+import numpy as np
+
+from echofusion.io.volume import Volume
+
+
+@dataclasses.dataclass
+class SegmentationResult:
+    """Foreground probability (Z, Y, X) float32 in [0, 1] and the binary mask (Z, Y, X) uint8 (1 = target),
+    on the grid of the input volume."""
+
+    probability: np.ndarray
+    mask: np.ndarray
+
+    @classmethod
+    def from_mask(cls, mask: np.ndarray) -> "SegmentationResult":
+        mask = (np.asarray(mask) > 0).astype(np.uint8)
+        return cls(probability=mask.astype(np.float32), mask=mask)
+
+    @property
+    def foreground_fraction(self) -> float:
+        return float(self.mask.mean())
+
+
+class Segmenter(Protocol):
+    """Anything that segments one volume of a sequence. ``frame_index`` lets an oracle look up the
+    sequence's own label; a network ignores it."""
+
+    def segment(self, volume: Volume, frame_index: int | None = None) -> SegmentationResult: ...
