@@ -102,11 +102,56 @@ def read_sitk_image(path: str | Path) -> sitk.Image:
             reader = sitk.ImageSeriesReader()
             reader.SetFileNames(sitk.ImageSeriesReader.GetGDCMSeriesFileNames(str(path), ids[0]))
             return reader.Execute()
+        _check_nifti_complete(path)
         return sitk.ReadImage(str(path))
     except RuntimeError as exc:
         reason = str(exc).strip().splitlines()
         detail = next((line.strip() for line in reason if "rror" in line or "nable" in line), reason[-1] if reason else "")
         raise InputError(f"cannot read image {path}: {detail[:200]}") from None
+
+
+def _check_nifti_complete(path: Path) -> None:
+    """ITK reads a truncated NIfTI (.nii or .nii.gz) without complaint, padding the missing voxels:
+    compare the data length with what the header promises."""
+    name = path.name.lower()
+    if not name.endswith((".nii", ".nii.gz")):
+        return
+    import gzip
+    import struct
+    import zlib
+
+    try:
+        if name.endswith(".gz"):
+            length, header = 0, b""
+            inflater = zlib.decompressobj(16 + zlib.MAX_WBITS)
+            with open(path, "rb") as f:
+                while chunk := f.read(1 << 20):
+                    out = inflater.decompress(chunk)
+                    if len(header) < 352:
+                        header += out[: 352 - len(header)]
+                    length += len(out)
+            if not inflater.eof:
+                raise InputError(f"cannot read image {path}: the compressed file is truncated")
+        else:
+            length = path.stat().st_size
+            with open(path, "rb") as f:
+                header = f.read(352)
+    except (OSError, zlib.error, gzip.BadGzipFile) as exc:
+        raise InputError(f"cannot read image {path}: {exc}") from None
+    if len(header) < 348:
+        raise InputError(f"cannot read image {path}: shorter than a NIfTI header")
+    for endian in "<>":
+        if struct.unpack(endian + "i", header[:4])[0] == 348:
+            break
+    else:
+        return  # NIfTI-2 or not NIfTI at all: let ITK decide
+    dims = struct.unpack(endian + "8h", header[40:56])
+    bitpix = struct.unpack(endian + "h", header[72:74])[0]
+    vox_offset = struct.unpack(endian + "f", header[108:112])[0]
+    n = int(np.prod([max(d, 1) for d in dims[1 : dims[0] + 1]])) if 0 < dims[0] <= 7 else 0
+    expected = int(vox_offset) + n * bitpix // 8
+    if n and length < expected:
+        raise InputError(f"cannot read image {path}: truncated ({length} of {expected} bytes)")
 
 
 def read_volume(path: str | Path) -> Volume:

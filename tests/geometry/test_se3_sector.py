@@ -1,0 +1,78 @@
+import numpy as np
+import pytest
+
+from echofusion.errors import InputError
+from echofusion.geometry import se3
+from echofusion.geometry.sector import SectorGeometry, sector_axes
+
+
+def test_invert_and_chain(rng):
+    for _ in range(10):
+        T = se3.from_rotvec_deg(rng.normal(0, 90, 3), rng.normal(0, 50, 3))
+        np.testing.assert_allclose(se3.invert(T) @ T, np.eye(4), atol=1e-12)
+        assert se3.is_pose(T)
+    T_a_from_b = se3.from_rotvec_deg([0, 0, 90], [1, 0, 0])
+    T_b_from_c = se3.make_pose(None, [0, 2, 0])
+    p_c = np.array([0.0, 0.0, 0.0])
+    # c's origin is at (0, 2, 0) in b, which the 90 degree z-rotation takes to (-2, 0, 0), plus (1, 0, 0)
+    np.testing.assert_allclose(se3.apply(T_a_from_b @ T_b_from_c, p_c), [-1.0, 0.0, 0.0], atol=1e-12)
+
+
+def test_rotation_angle_and_tum_quaternion_sign():
+    T = se3.from_rotvec_deg([0, 30, 0])
+    assert se3.rotation_angle_deg(T) == pytest.approx(30.0)
+    _, q = se3.to_tum(se3.from_rotvec_deg([0, 0, 350]))
+    assert q[3] >= 0
+
+
+def test_look_at_points_z_at_target():
+    T = se3.look_at([0, -30, 0], [0, 0, 0])
+    np.testing.assert_allclose(T[:3, 2], [0, 1, 0], atol=1e-12)
+    assert se3.is_rotation(T[:3, :3])
+
+
+@pytest.mark.parametrize("axis", ["+x", "-x", "+y", "-y", "+z", "-z"])
+def test_sector_axes_right_handed(axis):
+    b, u, v = sector_axes(axis)
+    assert abs(abs(np.dot(np.cross(u, v), b)) - 1.0) < 1e-12
+    assert np.dot(u, b) == 0 and np.dot(v, b) == 0
+
+
+@pytest.mark.parametrize("az_off,el_off,axis", [(0, 0, "+y"), (0, 18, "+y"), (12, 0, "-z"), (0, 25, "+x")])
+def test_beam_space_round_trip(rng, az_off, el_off, axis):
+    s = SectorGeometry(apex_mm=(3.0, -20.0, 1.0), beam_axis=axis, azimuth_fov_deg=80, elevation_fov_deg=60,
+                       azimuth_offset_mm=az_off, elevation_offset_mm=el_off)
+    az = rng.uniform(-0.6, 0.6, 200)
+    el = rng.uniform(-0.5, 0.5, 200)
+    r = rng.uniform(30, 120, 200)
+    p = s.points_from_beam(az, el, r)
+    az2, el2, r2 = s.beam_coordinates(p)
+    np.testing.assert_allclose(az2, az, atol=1e-9)
+    np.testing.assert_allclose(el2, el, atol=1e-9)
+    np.testing.assert_allclose(r2, r, atol=1e-9)
+
+
+def test_contains_edges_of_pyramid():
+    s = SectorGeometry(apex_mm=(0.0, -20.0, 0.0), azimuth_fov_deg=60, elevation_fov_deg=40,
+                       radius_min_mm=10, radius_max_mm=200)
+    # in the central xy-plane (z = 0) the azimuth edge is the line x = (y + 20) tan(30 deg)
+    y = 50.0
+    edge_x = (y + 20) * np.tan(np.radians(30))
+    inside = s.contains(np.array([[edge_x - 0.1, y, 0.0], [edge_x + 0.1, y, 0.0], [0, y, (y + 20) * np.tan(np.radians(20)) + 0.1]]))
+    assert inside.tolist() == [True, False, False]
+
+
+def test_sector_validation():
+    with pytest.raises(InputError):
+        SectorGeometry(azimuth_fov_deg=190)
+    with pytest.raises(InputError):
+        SectorGeometry(azimuth_offset_mm=5, elevation_offset_mm=5)
+    with pytest.raises(InputError):
+        SectorGeometry(beam_axis="up")
+
+
+def test_sector_json_round_trip():
+    s = SectorGeometry(apex_mm=(1.0, -22.0, 0.5), elevation_offset_mm=15.0)
+    d = s.to_json()
+    d["camera"] = {"focal_px": 300}  # extra keys are tolerated
+    assert SectorGeometry.from_json(d) == s
