@@ -1,0 +1,81 @@
+"""The tissue discriminator: MONAI's residual 3D U-Net configured as the paper describes.
+
+Feature maps [16, 32, 64, 128], down-sampling by strided convolution (strides 2, 2, 2), skip
+connections by concatenation, every convolution augmented by a residual unit of two convolutions,
+batch normalisation, ReLU (not MONAI's default PReLU), zero padding, two output classes
+(channel 0 = background, channel 1 = target). Input (B, 1, Z, Y, X) float32, intensities normalised
+as :class:`Normalisation` says; output (B, 2, Z, Y, X) logits. Spatial sizes must be multiples of 8.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+
+@dataclasses.dataclass
+class NetworkConfig:
+    """Architecture of the residual 3D U-Net (paper defaults)."""
+
+    channels: tuple[int, ...] = (16, 32, 64, 128)
+    strides: tuple[int, ...] = (2, 2, 2)
+    num_res_units: int = 2
+    kernel_size: int = 3
+    up_kernel_size: int = 3
+    act: str = "RELU"
+    norm: str = "BATCH"
+    in_channels: int = 1
+    out_channels: int = 2
+    dropout: float = 0.0
+
+    @property
+    def size_multiple(self) -> int:
+        """Spatial sizes the network takes without cropping: a multiple of the total stride."""
+        return int(np.prod(self.strides))
+
+    def to_json(self) -> dict:
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in dataclasses.asdict(self).items()}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "NetworkConfig":
+        known = {f.name for f in dataclasses.fields(cls)}
+        return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items() if k in known})
+
+
+@dataclasses.dataclass
+class Normalisation:
+    """Intensity normalisation of the network input: ``(grey - offset) / scale`` (uint8 grey -> [0, 1])."""
+
+    offset: float = 0.0
+    scale: float = 255.0
+
+    def apply(self, array: np.ndarray) -> np.ndarray:
+        """(Z, Y, X) any dtype -> (Z, Y, X) float32."""
+        return ((np.asarray(array, dtype=np.float32) - self.offset) / self.scale).astype(np.float32)
+
+    def to_json(self) -> dict:
+        return {"kind": "linear", "offset": self.offset, "scale": self.scale}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "Normalisation":
+        return cls(offset=float(d.get("offset", 0.0)), scale=float(d.get("scale", 255.0)))
+
+
+def build_network(config: NetworkConfig | None = None):
+    """A ``monai.networks.nets.UNet`` (torch module) built from ``config``.
+
+    MONAI's convolutions pad with zeros (``padding_mode='zeros'``), which is the paper's zero padding.
+    """
+    from monai.networks.nets import UNet
+
+    config = config or NetworkConfig()
+    return UNet(spatial_dims=3, in_channels=config.in_channels, out_channels=config.out_channels,
+                channels=tuple(config.channels), strides=tuple(config.strides),
+                kernel_size=config.kernel_size, up_kernel_size=config.up_kernel_size,
+                num_res_units=config.num_res_units, act=config.act, norm=config.norm,
+                dropout=config.dropout)
+
+
+def count_parameters(module) -> int:
+    return int(sum(p.numel() for p in module.parameters()))

@@ -1,0 +1,141 @@
+"""Network weights on disk: a ``.safetensors`` file and a JSON config beside it (same stem, ``.json``).
+
+The JSON records the architecture (:class:`NetworkConfig`), the voxel spacing the network was
+trained at (``spacing_mm``), the intensity normalisation, the training data (seeds, presets), the
+training recipe and the git commit of the training code. Loading reads only safetensors and JSON:
+nothing is ever unpickled, and a pickle (``torch.save``) file is refused with :class:`WeightsError`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import subprocess
+from pathlib import Path
+from typing import Any
+
+from echofusion.errors import WeightsError
+from echofusion.io.atomic import atomic_path, write_text
+from echofusion.segment.network import NetworkConfig, Normalisation
+
+SHIPPED_DIR = Path(__file__).resolve().parent.parent / "weights"
+FORMAT = "echofusion-unet-weights"
+
+# Magic numbers of files that would need unpickling: pickle protocol 2+ and torch.save's zip.
+_PICKLE_MAGIC = (b"\x80\x02", b"\x80\x03", b"\x80\x04", b"\x80\x05", b"PK\x03\x04")
+
+
+@dataclasses.dataclass
+class WeightsInfo:
+    """The JSON config stored beside a weights file."""
+
+    network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
+    spacing_mm: float = 1.0
+    normalisation: Normalisation = dataclasses.field(default_factory=Normalisation)
+    target: str = "fetal-head"
+    training: dict[str, Any] = dataclasses.field(default_factory=dict)
+
+    def to_json(self) -> dict:
+        return {"format": FORMAT, "version": 1, "target": self.target, "network": self.network.to_json(),
+                "spacing_mm": self.spacing_mm, "normalisation": self.normalisation.to_json(),
+                "training": self.training}
+
+    @classmethod
+    def from_json(cls, d: dict, where: str = "weights config") -> "WeightsInfo":
+        if not isinstance(d, dict) or d.get("format") != FORMAT:
+            raise WeightsError(f"{where} is not an {FORMAT} config")
+        return cls(network=NetworkConfig.from_json(d.get("network", {})), spacing_mm=float(d.get("spacing_mm", 1.0)),
+                   normalisation=Normalisation.from_json(d.get("normalisation", {})),
+                   target=str(d.get("target", "fetal-head")), training=dict(d.get("training", {})))
+
+
+def config_path(weights_path: str | Path) -> Path:
+    """The JSON config beside ``weights_path`` (``x.safetensors`` -> ``x.json``)."""
+    return Path(weights_path).with_suffix(".json")
+
+
+def shipped_weights(target: str = "fetal-head") -> Path:
+    """Path of the weights shipped in ``echofusion/weights/`` for ``target`` (fetal-head or phantom)."""
+    path = SHIPPED_DIR / f"{target}.safetensors"
+    if not path.is_file():
+        known = sorted(p.stem for p in SHIPPED_DIR.glob("*.safetensors"))
+        raise WeightsError(f"no shipped weights for target '{target}' (shipped: {', '.join(known) or 'none'})")
+    return path
+
+
+def git_commit(repo: Path | None = None) -> str | None:
+    """The current git commit of the code (``None`` outside a git checkout)."""
+    repo = repo or Path(__file__).resolve().parent
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=repo, capture_output=True, text=True, timeout=5)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    if out.returncode != 0:
+        return None
+    return out.stdout.strip() or None
+
+
+def save_tensors(path: str | Path, tensors: dict, metadata: dict[str, str] | None = None) -> None:
+    """Write a dict of torch tensors as safetensors, atomically."""
+    from safetensors.torch import save_file
+
+    tensors = {k: v.detach().contiguous().cpu() for k, v in tensors.items()}
+    with atomic_path(path) as tmp:
+        save_file(tensors, str(tmp), metadata=metadata)
+
+
+def load_tensors(path: str | Path) -> dict:
+    """Read a safetensors file into a dict of CPU torch tensors; refuse anything else."""
+    from safetensors import SafetensorError
+    from safetensors.torch import load_file
+
+    path = Path(path)
+    if not path.is_file():
+        raise WeightsError(f"no such weights file: {path}")
+    with open(path, "rb") as f:
+        head = f.read(8)
+    if head.startswith(_PICKLE_MAGIC):
+        raise WeightsError(f"{path} is a pickle/torch.save file; EchoFusion loads only .safetensors weights "
+                           "(pickles can run code when loaded)")
+    try:
+        return load_file(str(path), device="cpu")
+    except (SafetensorError, OSError, ValueError) as exc:
+        raise WeightsError(f"{path} is not a valid safetensors file: {exc}") from None
+
+
+def save_weights(path: str | Path, state_dict: dict, info: WeightsInfo) -> Path:
+    """Write ``state_dict`` (a network's) as ``path`` (.safetensors) and ``info`` as the JSON beside it."""
+    path = Path(path)
+    if path.suffix != ".safetensors":
+        raise WeightsError(f"weights must be written as .safetensors, got {path.name}")
+    save_tensors(path, state_dict, metadata={"format": FORMAT})
+    write_text(config_path(path), json.dumps(info.to_json(), indent=1) + "\n")
+    return path
+
+
+def read_info(path: str | Path) -> WeightsInfo:
+    cfg = config_path(path)
+    if not cfg.is_file():
+        raise WeightsError(f"the weights {path} have no config {cfg.name} beside them")
+    try:
+        doc = json.loads(cfg.read_text())
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise WeightsError(f"{cfg} is not valid JSON: {exc}") from None
+    return WeightsInfo.from_json(doc, where=str(cfg))
+
+
+def load_network(path: str | Path):
+    """Build the network that ``path`` describes and load its weights. Returns ``(module, info)``,
+    the module in eval mode on the CPU."""
+    from echofusion.segment.network import build_network
+
+    info = read_info(path)
+    tensors = load_tensors(path)
+    net = build_network(info.network)
+    try:
+        net.load_state_dict(tensors, strict=True)
+    except RuntimeError as exc:
+        first = str(exc).strip().splitlines()
+        raise WeightsError(f"{path} does not match the network in its config: {first[0][:200]}") from None
+    net.eval()
+    return net, info
