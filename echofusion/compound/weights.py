@@ -1,0 +1,101 @@
+"""Per-voxel masks and quality weights of one volume, computed on its own grid.
+
+Arrays are (Z, Y, X) float32 on the volume's grid. The weights follow what makes an ultrasound
+voxel less trustworthy: depth (attenuation), shadow behind bright reflectors, and the sector edge.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from echofusion.compound.config import CompoundConfig
+from echofusion.geometry.sector import SectorGeometry
+from echofusion.io.volume import Volume
+
+def _voxel_points_mm(volume: Volume) -> np.ndarray:
+    """(Z, Y, X, 3) physical points (x, y, z) of every voxel centre, mm."""
+    nz, ny, nx = volume.shape
+    k, j, i = np.meshgrid(np.arange(nz), np.arange(ny), np.arange(nx), indexing="ij")
+    idx = np.stack([i, j, k], axis=-1).reshape(-1, 3).astype(np.float64)
+    return volume.physical_points(idx).reshape(nz, ny, nx, 3)
+
+
+def sector_mask(volume: Volume, sector: SectorGeometry | None) -> np.ndarray:
+    """(Z, Y, X) float32: 1 for voxels inside ``sector`` (all voxels when it is None), else 0."""
+    if sector is None:
+        return np.ones(volume.shape, np.float32)
+    return sector.contains(_voxel_points_mm(volume)).astype(np.float32)
+
+
+def _ramp(x: np.ndarray, width: float) -> np.ndarray:
+    if width <= 0:
+        return (x >= 0).astype(np.float64)
+    return np.clip(x / width, 0.0, 1.0)
+
+
+def _face_distance_mm(volume: Volume) -> np.ndarray:
+    """(Z, Y, X) distance of each voxel centre to the nearest face of the grid box, mm."""
+    out = np.full(volume.shape, np.inf)
+    for axis, (n, s) in enumerate(zip(volume.shape, volume.spacing_zyx_mm)):
+        d = np.minimum(np.arange(n), np.arange(n)[::-1]) * s
+        shape = [1, 1, 1]
+        shape[axis] = n
+        out = np.minimum(out, d.reshape(shape))
+    return out
+
+
+def _beam_axis_of_array(volume: Volume, sector: SectorGeometry | None) -> tuple[int, int]:
+    """(array axis, +1/-1) along which the beams travel on this grid (nearest grid axis)."""
+    b = sector.axes()[0] if sector is not None else np.array([0.0, 1.0, 0.0])
+    index_dir = volume.direction.T @ b  # beam direction in index (x, y, z) coordinates
+    k = int(np.argmax(np.abs(index_dir)))
+    return (2 - k), (1 if index_dir[k] > 0 else -1)
+
+
+def shadow_weight(volume: Volume, sector: SectorGeometry | None, threshold: float, strength: float) -> np.ndarray:
+    """(Z, Y, X) weight ``exp(-strength * E)``, E the reflector excess in front of each voxel.
+
+    E sums ``max(I / max(I) - threshold, 0) * step_mm`` over the voxels between the probe and this
+    voxel along the grid axis nearest to the beam (parallel-beam approximation of the fan).
+    """
+    array = volume.array.astype(np.float32)
+    peak = float(array.max())
+    if peak <= 0 or strength <= 0:
+        return np.ones(volume.shape, np.float32)
+    axis, sign = _beam_axis_of_array(volume, sector)
+    excess = np.maximum(array / peak - threshold, 0.0) * volume.spacing_zyx_mm[axis]
+    if sign < 0:
+        excess = np.flip(excess, axis)
+    in_front = np.cumsum(excess, axis=axis) - excess
+    if sign < 0:
+        in_front = np.flip(in_front, axis)
+    return np.exp(-strength * in_front).astype(np.float32)
+
+
+def quality_weights(volume: Volume, sector: SectorGeometry | None, config: CompoundConfig) -> np.ndarray:
+    """(Z, Y, X) float32 weights of the ``weighted`` mode: 0 outside the sector, in
+    ``[min_weight, 1]`` inside (depth x shadow x edge), tapering to 0 over the falloff at the edges."""
+    face = _ramp(_face_distance_mm(volume), config.edge_falloff_mm)
+    if sector is not None:
+        az, el, r = sector.beam_coordinates(_voxel_points_mm(volume))
+        inside = sector.contains(_voxel_points_mm(volume))
+        margin_deg = np.minimum(sector.azimuth_fov_deg / 2 - np.degrees(np.abs(az)),
+                                sector.elevation_fov_deg / 2 - np.degrees(np.abs(el)))
+        edge = _ramp(margin_deg, config.edge_falloff_deg)
+        edge *= _ramp(np.minimum(r - sector.radius_min_mm, sector.radius_max_mm - r), config.edge_falloff_mm)
+        depth_mm = np.maximum(r - sector.radius_min_mm, 0.0)
+    else:
+        inside = np.ones(volume.shape, bool)
+        edge = np.ones(volume.shape)
+        axis, sign = _beam_axis_of_array(volume, None)
+        n, s = volume.shape[axis], volume.spacing_zyx_mm[axis]
+        d = (np.arange(n) if sign > 0 else np.arange(n)[::-1]) * s
+        shape = [1, 1, 1]
+        shape[axis] = n
+        depth_mm = np.broadcast_to(d.reshape(shape), volume.shape)
+    quality = np.exp(-config.depth_attenuation_per_mm * depth_mm)
+    quality = quality * shadow_weight(volume, sector, config.shadow_threshold, config.shadow_strength)
+    quality = np.maximum(quality, config.min_weight)
+    # the edge taper multiplies after the floor, so that the weight still falls to 0 at the edge
+    taper = edge * face
+    return np.where(inside, quality * taper, 0.0).astype(np.float32)
