@@ -82,13 +82,8 @@ def test_rgb_volume_becomes_luminance(tmp_path):
     np.testing.assert_allclose(vol.array, 60.0)
 
 
-def test_real_resect_volume_reads_with_oblique_direction():
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "real" / "resect" / "Case3_US.nii.gz"
-    if not path.exists():
-        pytest.skip("shared real data not present")
-    vol = read_volume(path)
+def test_real_resect_volume_reads_with_oblique_direction(real_data):
+    vol = read_volume(real_data / "resect" / "Case3_US.nii.gz")
     assert vol.shape == (288, 256, 256)
     assert not np.allclose(vol.direction, np.eye(3))
     assert np.allclose(vol.direction.T @ vol.direction, np.eye(3), atol=1e-5)
