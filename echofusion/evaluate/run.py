@@ -1,0 +1,130 @@
+"""Evaluate a run folder (written by ``echofusion run``) against its sequence's ground truth."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from echofusion.errors import InputError
+from echofusion.evaluate.robustness import robustness
+from echofusion.evaluate.segmentation import dice
+from echofusion.evaluate.surface import coverage, surface_error
+from echofusion.evaluate.trajectory import ate, rpe
+from echofusion.io.sequence import Sequence
+from echofusion.io.trajectory import read_tum
+from echofusion.io.volume import read_volume
+
+RUN_FILES = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz")
+SEGMENTATION_FOLDER = "segmentations"
+
+
+def require_run_files(run_dir: Path) -> None:
+    """Raise :class:`InputError` naming the first file of a run that is missing."""
+    if not run_dir.is_dir():
+        raise InputError(f"no such run folder: {run_dir}")
+    for name in RUN_FILES:
+        if not (run_dir / name).is_file():
+            raise InputError(f"run folder {run_dir} has no {name} (written by 'echofusion run')")
+
+
+def read_fragments(path: Path) -> dict:
+    try:
+        doc = json.loads(path.read_text())
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path} is not valid JSON: {exc}") from None
+    if not isinstance(doc, dict):
+        raise InputError(f"{path}: expected a JSON object")
+    return doc
+
+
+def visible_indices(sequence: Sequence) -> list[int]:
+    """Frames in which the target is visible: ``target_visible`` of sequence.json, else the frames
+    with a ground-truth pose, else every frame."""
+    if any("target_visible" in f.extra for f in sequence.frames):
+        return [f.index for f in sequence.frames if f.extra.get("target_visible", False)]
+    if sequence.groundtruth:
+        return sorted(sequence.groundtruth)
+    return [f.index for f in sequence.frames]
+
+
+def _finite(x):
+    """NaN/inf -> None, recursively, so that the result is valid JSON."""
+    if isinstance(x, float):
+        return x if math.isfinite(x) else None
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite(v) for v in x]
+    return x
+
+
+def _dice_of_run(sequence: Sequence, run_dir: Path) -> dict:
+    folder = run_dir / SEGMENTATION_FOLDER
+    if not folder.is_dir() or not sequence.has_labels():
+        return {"dice_mean": None, "dice_per_frame": None}
+    scores = {}
+    for i, frame in enumerate(sequence.frames):
+        hits = sorted(folder.glob(f"{frame.index:04d}.*"))
+        if hits:
+            scores[frame.index] = dice(read_volume(hits[0]).array, sequence.label(i).array)
+    if not scores:
+        return {"dice_mean": None, "dice_per_frame": None}
+    return {"dice_mean": float(np.mean(list(scores.values()))), "dice_per_frame": {str(k): v for k, v in scores.items()}}
+
+
+def _read_surface(path: Path):
+    from echofusion.io.mesh import read_mesh
+
+    return read_mesh(path)
+
+
+def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
+    """Every figure of a run against the sequence's ground truth (writes nothing).
+
+    Keys: the robustness quantities (:func:`echofusion.evaluate.robustness.robustness`),
+    ``ate_rmse_mm``, ``ate_rmse_deg`` and ``ate_per_frame``, ``rpe_trans_mm``, ``rpe_rot_deg``
+    and ``rpe_per_frame`` (main fragment's ``trajectory.tum`` vs ``groundtruth.tum``),
+    ``T_target_from_model`` (the Umeyama alignment), ``surface_error_mm`` (median),
+    ``surface_error_p95_mm``, ``compounding_coverage``, ``dice_mean``. Figures the sequence has no
+    ground truth for are None.
+    """
+    run_dir = Path(run_dir)
+    require_run_files(run_dir)
+    fragments = read_fragments(run_dir / "fragments.json")
+    out: dict = {"run": str(run_dir), "policy": fragments.get("policy")}
+    out.update(robustness(fragments, visible_indices(sequence)))
+
+    times_est, T_est = read_tum(run_dir / "trajectory.tum")
+    T_target_from_model = None
+    out.update({"ate_rmse_mm": None, "ate_rmse_deg": None, "ate_per_frame": None, "rpe_trans_mm": None,
+                "rpe_rot_deg": None, "rpe_per_frame": None, "T_target_from_model": None})
+    if sequence.groundtruth and len(times_est):
+        order = sorted(sequence.groundtruth)
+        by_index = {f.index: f.time_s for f in sequence.frames}
+        times_ref = np.array([by_index[i] for i in order])
+        T_ref = np.stack([sequence.groundtruth[i] for i in order])
+        a = ate(times_ref, T_ref, times_est, T_est)
+        r = rpe(times_ref, T_ref, times_est, T_est)
+        T_target_from_model = np.array(a["T_ref_from_est"])
+        out.update({"ate_rmse_mm": a["rmse_mm"], "ate_rmse_deg": a["rmse_deg"], "ate_matched_frames": a["matched"],
+                    "ate_per_frame": {"times_s": a["times_s"], "trans_mm": a["trans_mm"], "rot_deg": a["rot_deg"]},
+                    "rpe_trans_mm": r["rmse_mm"], "rpe_rot_deg": r["rmse_deg"],
+                    "rpe_per_frame": {"times_s": r["times_s"], "trans_mm": r["trans_mm"], "rot_deg": r["rot_deg"]},
+                    "T_target_from_model": T_target_from_model.tolist()})
+
+    out.update({"surface_error_mm": None, "surface_error_p95_mm": None, "surface_error_mean_mm": None,
+                "compounding_coverage": None})
+    surface_key = sequence.meta.get("target_surface")
+    if surface_key and T_target_from_model is not None:
+        ref_v, ref_t = _read_surface(sequence.file(surface_key))
+        mesh_v, _ = _read_surface(run_dir / "mesh.ply")
+        s = surface_error(mesh_v, ref_v, ref_t, T_target_from_model)
+        out.update({"surface_error_mm": s["median_mm"], "surface_error_p95_mm": s["p95_mm"],
+                    "surface_error_mean_mm": s["mean_mm"], "mesh_vertices": s["vertices"]})
+        out["compounding_coverage"] = coverage(read_volume(run_dir / "compounded.nii.gz"), ref_v, ref_t,
+                                               T_target_from_model)
+    out.update(_dice_of_run(sequence, run_dir))
+    return _finite(out)
