@@ -1,0 +1,211 @@
+"""Training data for the tissue discriminator: sequences -> frames in memory -> augmented patches.
+
+A data folder is either a dataset made by ``echofusion simulate-dataset`` (``dataset.json`` listing
+sequence folders), a folder of sequence folders, or one sequence folder. Frames are held in memory
+as (Z, Y, X) arrays on the training grid (isotropic ``spacing_mm``; volumes on another spacing are
+resampled with SimpleITK: linear for the image, nearest neighbour for labels).
+
+Patches follow the paper: 64^3, centred with equal probability on a target and a background voxel
+(MONAI ``RandCropByPosNegLabeld`` pos=1 neg=1), additive Gaussian noise sigma 0.02 on the
+normalised intensities and random flips on each axis.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from echofusion.errors import InputError
+from echofusion.io.volume import Volume
+from echofusion.segment.network import Normalisation
+
+
+@dataclasses.dataclass
+class SequenceEntry:
+    """One sequence of a data folder: ``name`` (unique), ``path`` and the ``split`` the dataset
+    assigns (``train``/``val``/``test`` or None)."""
+
+    name: str
+    path: Path
+    split: str | None = None
+    seed: int | None = None
+
+
+@dataclasses.dataclass
+class FrameData:
+    """One frame on the training grid: ``image`` (Z, Y, X) as read (uint8 grey), ``label`` the
+    training label and ``full_label`` the full label (uint8 0/1, None when the sequence has none)."""
+
+    sequence: str
+    index: int
+    image: np.ndarray
+    label: np.ndarray
+    full_label: np.ndarray | None
+    spacing_mm: float
+
+
+def find_sequences(data: str | Path) -> list[SequenceEntry]:
+    """The sequences of a data folder (see the module docstring), sorted by name."""
+    data = Path(data)
+    if not data.is_dir():
+        raise InputError(f"no such data folder: {data}")
+    if (data / "sequence.json").is_file():
+        return [SequenceEntry(data.name, data)]
+    if (data / "dataset.json").is_file():
+        try:
+            doc = json.loads((data / "dataset.json").read_text())
+        except (ValueError, UnicodeDecodeError) as exc:
+            raise InputError(f"{data / 'dataset.json'} is not valid JSON: {exc}") from None
+        entries = []
+        for item in doc.get("sequences", []) if isinstance(doc, dict) else []:
+            if isinstance(item, str):
+                item = {"path": item}
+            rel = item.get("path") or item.get("folder") or item.get("name")
+            if rel is None:
+                raise InputError(f"{data / 'dataset.json'}: a sequence entry has no 'path'")
+            seed = item.get("seed")
+            entries.append(SequenceEntry(str(item.get("name", rel)), data / rel, item.get("split"),
+                                         int(seed) if seed is not None else None))
+        if not entries:
+            raise InputError(f"{data / 'dataset.json'} lists no sequences")
+    else:
+        entries = [SequenceEntry(p.name, p) for p in sorted(data.iterdir()) if (p / "sequence.json").is_file()]
+        if not entries:
+            raise InputError(f"{data} holds no dataset.json and no sequence folders")
+    for e in entries:
+        if not (e.path / "sequence.json").is_file():
+            raise InputError(f"{e.path} is not a sequence folder (no sequence.json)")
+    return sorted(entries, key=lambda e: e.name)
+
+
+def split_by_sequence(entries: list[SequenceEntry], val_fraction: float = 0.2, seed: int = 0
+                      ) -> tuple[list[SequenceEntry], list[SequenceEntry]]:
+    """Split sequences (never frames of one sequence) into train and validation.
+
+    A dataset's own ``split`` (train/val) is kept; ``test`` sequences are left out of both. The
+    others are shuffled with ``seed`` and ``val_fraction`` of them (at least one when there are two
+    or more) go to validation.
+    """
+    if not 0.0 <= val_fraction < 1.0:
+        raise InputError(f"val_fraction must be in [0, 1), got {val_fraction}")
+    train = [e for e in entries if e.split == "train"]
+    val = [e for e in entries if e.split in ("val", "validation")]
+    free = [e for e in entries if e.split is None]
+    if free:
+        order = np.random.default_rng(seed).permutation(len(free))
+        n_val = int(round(val_fraction * len(free)))
+        if val_fraction > 0 and n_val == 0 and len(free) >= 2 and not val:
+            n_val = 1
+        val += [free[i] for i in order[:n_val]]
+        train += [free[i] for i in order[n_val:]]
+    if not train:
+        raise InputError("no training sequences left after the train/validation split")
+    return sorted(train, key=lambda e: e.name), sorted(val, key=lambda e: e.name)
+
+
+def resample_to_spacing(volume: Volume, spacing_mm: float, label: bool = False) -> Volume:
+    """``volume`` resampled to isotropic ``spacing_mm`` over the same extent (SimpleITK; linear for
+    images, nearest neighbour for labels). Returned unchanged when already on that spacing."""
+    if np.allclose(volume.spacing_zyx_mm, spacing_mm, rtol=1e-4):
+        return volume
+    import SimpleITK as sitk
+
+    image = volume.to_sitk()
+    size = [max(1, int(round(n * s / spacing_mm))) for n, s in zip(image.GetSize(), image.GetSpacing())]
+    out = sitk.Resample(image, size, sitk.Transform(), sitk.sitkNearestNeighbor if label else sitk.sitkLinear,
+                        image.GetOrigin(), (spacing_mm,) * 3, image.GetDirection(), 0.0, image.GetPixelID())
+    return Volume.from_sitk(out)
+
+
+def load_frames(entry: SequenceEntry, labels: str = "weak", spacing_mm: float | None = None,
+                max_frames: int | None = None, need_full: bool = True) -> list[FrameData]:
+    """Read the frames of one sequence. ``labels`` = ``weak`` (the sequence's ``weak_label``
+    volumes) or ``full`` (its labels). ``spacing_mm`` None keeps the data's own grid."""
+    from echofusion.io.sequence import read_sequence
+
+    if labels not in ("weak", "full"):
+        raise InputError(f"labels must be 'weak' or 'full', got {labels!r}")
+    seq = read_sequence(entry.path)
+    frames = []
+    count = len(seq) if max_frames is None else min(len(seq), max_frames)
+    for i in range(count):
+        volume = seq.volume(i)
+        full = seq.label(i)
+        train_label = full if labels == "full" else seq.extra_volume(i, "weak_label")
+        if train_label is None:
+            raise InputError(f"{entry.path}: frame {i} has no {'label' if labels == 'full' else 'weak_label'}")
+        if need_full and full is None:
+            raise InputError(f"{entry.path}: frame {i} has no full label (needed for validation)")
+        spacing = float(volume.spacing_zyx_mm[0]) if spacing_mm is None else float(spacing_mm)
+        if spacing_mm is None and not np.allclose(volume.spacing_zyx_mm, spacing):
+            spacing = float(min(volume.spacing_zyx_mm))
+        image = resample_to_spacing(volume, spacing).array
+        lab = (resample_to_spacing(train_label, spacing, label=True).array > 0).astype(np.uint8)
+        full_arr = None if full is None else (resample_to_spacing(full, spacing, label=True).array > 0).astype(np.uint8)
+        frames.append(FrameData(entry.name, i, image, lab, full_arr, spacing))
+    return frames
+
+
+def patch_transforms(patch_size: int = 64, normalisation: Normalisation | None = None, noise_std: float = 0.02,
+                     flip_prob: float = 0.5, pos: float = 1.0, neg: float = 1.0, augment: bool = True):
+    """The MONAI dict transform that turns ``{"image": (1, Z, Y, X), "label": (1, Z, Y, X)}`` into one
+    training patch ``{"image": (1, P, P, P) float32 normalised, "label": (1, P, P, P)}``."""
+    from monai.transforms import (Compose, RandCropByPosNegLabeld, RandFlipd, RandGaussianNoised,
+                                  ScaleIntensityRanged, SpatialPadd)
+
+    norm = normalisation or Normalisation()
+    steps = [
+        SpatialPadd(keys=["image", "label"], spatial_size=(patch_size,) * 3),
+        RandCropByPosNegLabeld(keys=["image", "label"], label_key="label", spatial_size=(patch_size,) * 3,
+                               pos=pos, neg=neg, num_samples=1),
+        ScaleIntensityRanged(keys="image", a_min=norm.offset, a_max=norm.offset + norm.scale, b_min=0.0, b_max=1.0),
+    ]
+    if augment:
+        steps.append(RandGaussianNoised(keys="image", prob=1.0, mean=0.0, std=noise_std, sample_std=False))
+        steps += [RandFlipd(keys=["image", "label"], prob=flip_prob, spatial_axis=a) for a in range(3)]
+    return Compose(steps)
+
+
+class PatchSampler:
+    """Draws batches of augmented patches from frames in memory.
+
+    Each patch: a frame drawn uniformly, then the paper's crop and augmentations. ``batch(n)``
+    returns ``(images (n, 1, P, P, P) float32, labels (n, P, P, P) int64)`` torch tensors.
+    """
+
+    def __init__(self, frames: list[FrameData], seed: int = 0, **transform_kwargs):
+        if not frames:
+            raise InputError("no training frames")
+        self.frames = frames
+        self.rng = np.random.default_rng(seed)
+        self.transform = patch_transforms(**transform_kwargs)
+        self.transform.set_random_state(seed=int(seed) % (2 ** 32))
+
+    def sample(self) -> dict:
+        f = self.frames[int(self.rng.integers(len(self.frames)))]
+        with warnings.catch_warnings():
+            # Frames without the target have no foreground voxel: MONAI warns and crops on background.
+            warnings.filterwarnings("ignore", message=".*unable to generate class balanced samples.*")
+            out = self.transform({"image": f.image[None], "label": f.label[None]})
+        return out[0] if isinstance(out, list) else out
+
+    def batch(self, n: int):
+        import torch
+
+        samples = [self.sample() for _ in range(n)]
+        images = torch.stack([_plain(s["image"]).float() for s in samples])
+        labels = torch.stack([_plain(s["label"])[0].long() for s in samples])
+        return images, labels
+
+
+def _plain(x):
+    """A plain torch tensor from a MONAI MetaTensor or an array."""
+    import torch
+
+    if hasattr(x, "as_tensor"):
+        return x.as_tensor()
+    return torch.as_tensor(np.asarray(x))

@@ -1,0 +1,175 @@
+"""Whole-volume inference of the tissue discriminator: torch, or OpenVINO as the fast CPU path.
+
+A volume is resampled to the spacing the network was trained at (when it differs), normalised,
+zero-padded to a multiple of 8 on each axis, run through the network in one piece, and the
+foreground probability (softmax of the target channel) is cropped and resampled back to the input
+grid. The mask is ``probability >= threshold``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from pathlib import Path
+
+import numpy as np
+
+from echofusion.errors import InputError, MissingDependencyError, WeightsError
+from echofusion.io.volume import Volume
+from echofusion.segment.base import SegmentationResult
+from echofusion.segment.weights import WeightsInfo, load_network, shipped_weights
+
+BACKENDS = ("auto", "torch", "openvino")
+
+
+def pad_to_multiple(array: np.ndarray, multiple: int = 8) -> tuple[np.ndarray, tuple[slice, ...]]:
+    """Zero-pad a (Z, Y, X) array at the high end of each axis to a multiple of ``multiple``.
+    Returns the padded array and the slices that crop it back."""
+    pads = [(0, (-n) % multiple) for n in array.shape]
+    crop = tuple(slice(0, n) for n in array.shape)
+    if not any(p for _, p in pads):
+        return array, crop
+    return np.pad(array, pads), crop
+
+
+def foreground_probability(logits: np.ndarray) -> np.ndarray:
+    """(2, Z, Y, X) logits (background, target) -> (Z, Y, X) float32 softmax probability of the target."""
+    diff = np.clip(logits[0].astype(np.float32) - logits[1].astype(np.float32), -80.0, 80.0)
+    return (1.0 / (1.0 + np.exp(diff))).astype(np.float32)
+
+
+class TorchRunner:
+    """Runs the torch module on (1, 1, Z, Y, X) float32 arrays; returns (2, Z, Y, X) logits."""
+
+    name = "torch"
+
+    def __init__(self, net, device: str = "cpu"):
+        import torch
+
+        self.torch = torch
+        self.device = torch.device(device)
+        self.net = net.to(self.device).eval()
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        with self.torch.inference_mode():
+            out = self.net(self.torch.from_numpy(x).to(self.device))
+        return out[0].float().cpu().numpy()
+
+
+class OpenVINORunner:
+    """The same network converted with ``openvino.convert_model`` and compiled for the CPU with an
+    explicit f32 inference precision (OpenVINO would otherwise pick bf16 on CPUs that have it).
+    One compiled model is cached per input shape."""
+
+    name = "openvino"
+
+    def __init__(self, net, threads: int | None = None):
+        try:
+            import openvino as ov
+        except ImportError:
+            raise MissingDependencyError("the OpenVINO backend needs openvino: pip install 'echofusion[fast]' "
+                                         "(or pip install openvino)") from None
+        import torch
+
+        self.ov = ov
+        self.core = ov.Core()
+        net = net.cpu().eval()
+        with torch.no_grad():
+            self.model = ov.convert_model(net, example_input=torch.zeros(1, 1, 32, 32, 32),
+                                          input=[(1, 1, -1, -1, -1)])
+        self.config = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
+        if threads:
+            self.config["INFERENCE_NUM_THREADS"] = int(threads)
+        self._compiled: dict[tuple, object] = {}
+
+    def _compiled_for(self, shape: tuple):
+        if shape not in self._compiled:
+            model = self.model.clone()
+            model.reshape({model.input(0): self.ov.PartialShape(list(shape))})
+            self._compiled[shape] = self.core.compile_model(model, "CPU", self.config)
+        return self._compiled[shape]
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        compiled = self._compiled_for(tuple(x.shape))
+        result = compiled(np.ascontiguousarray(x))
+        return np.asarray(result[compiled.output(0)])[0]
+
+
+def make_runner(net, backend: str = "auto", device: str = "cpu"):
+    """A runner for ``backend``: ``torch``, ``openvino``, or ``auto`` (OpenVINO on CPU when
+    installed, else torch; torch on CUDA)."""
+    if backend not in BACKENDS:
+        raise InputError(f"unknown backend {backend!r} (choose from {', '.join(BACKENDS)})")
+    if backend == "torch" or (backend == "auto" and device != "cpu"):
+        return TorchRunner(net, device)
+    if backend == "auto":
+        try:
+            return OpenVINORunner(net)
+        except MissingDependencyError:
+            return TorchRunner(net, device)
+    return OpenVINORunner(net)
+
+
+def _resample_like(array: np.ndarray, src: Volume, dst: Volume, linear: bool) -> np.ndarray:
+    import SimpleITK as sitk
+
+    image = src.with_array(array).to_sitk()
+    out = sitk.Resample(image, dst.to_sitk(), sitk.Transform(), sitk.sitkLinear if linear else sitk.sitkNearestNeighbor,
+                        0.0, image.GetPixelID())
+    return sitk.GetArrayFromImage(out)
+
+
+@dataclasses.dataclass
+class UNetSegmenter:
+    """The tissue discriminator as a :class:`~echofusion.segment.base.Segmenter`.
+
+    ``segment(volume)`` returns the foreground probability (Z, Y, X) float32 and mask (Z, Y, X) uint8
+    on the input volume's grid.
+    """
+
+    runner: object
+    info: WeightsInfo
+    threshold: float = 0.5
+
+    @property
+    def backend(self) -> str:
+        return self.runner.name
+
+    def probability(self, volume: Volume) -> np.ndarray:
+        """(Z, Y, X) float32 foreground probability on ``volume``'s grid."""
+        from echofusion.segment.data import resample_to_spacing
+
+        if volume.array.ndim != 3:
+            raise InputError(f"expected a 3D volume, got shape {volume.array.shape}")
+        spacing = self.info.spacing_mm
+        work = resample_to_spacing(volume, spacing)
+        x = self.info.normalisation.apply(work.array)
+        padded, crop = pad_to_multiple(x, self.info.network.size_multiple)
+        logits = self.runner(padded[None, None])
+        prob = foreground_probability(logits)[crop]
+        if work is not volume:
+            prob = _resample_like(prob, work, volume, linear=True).astype(np.float32)
+        return np.clip(prob, 0.0, 1.0)
+
+    def segment(self, volume: Volume, frame_index: int | None = None) -> SegmentationResult:
+        prob = self.probability(volume)
+        return SegmentationResult(probability=prob, mask=(prob >= self.threshold).astype(np.uint8))
+
+
+def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
+                   device: str = "cpu", threshold: float = 0.5) -> UNetSegmenter:
+    """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
+    or a training output folder holding ``model.safetensors``); None = the weights shipped in
+    ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``)."""
+    if weights is None:
+        path = shipped_weights(target)
+    else:
+        path = Path(weights)
+        if path.is_dir():
+            path = path / "model.safetensors"
+        if not path.is_file():
+            raise WeightsError(f"no such weights file: {path}")
+    net, info = load_network(path)
+    if os.environ.get("ECHOFUSION_BACKEND") and backend == "auto":
+        backend = os.environ["ECHOFUSION_BACKEND"]
+    return UNetSegmenter(runner=make_runner(net, backend, device), info=info, threshold=threshold)

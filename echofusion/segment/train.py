@@ -1,0 +1,310 @@
+"""Training of the tissue discriminator with the paper's recipe (``echofusion train DATA OUT``).
+
+Defaults (:class:`TrainConfig`): 64^3 patches centred with equal probability on target and
+background voxels, cross-entropy, Adam lr 1e-3 with L2 regularisation (weight decay), additive
+Gaussian noise sigma 0.02 and random flips on each axis; train/validation split by sequence; weak
+labels for training, full labels for validation (Dice of whole-volume predictions).
+
+OUT receives ``model.safetensors`` + ``model.json`` (the weights with the best validation Dice, in
+the shipped format), ``checkpoint.safetensors`` + ``checkpoint.json`` (last state: model, optimizer,
+step; ``resume=True`` continues from it) and ``train_log.jsonl`` (one JSON record per log/validation).
+Runs on the CPU by default, CUDA when present (``device="auto"``), and data-parallel under
+``torchrun`` when ``WORLD_SIZE`` > 1 (rank 0 validates and writes).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from echofusion.config import to_dict
+from echofusion.errors import InputError
+from echofusion.io.atomic import write_text
+from echofusion.segment.network import NetworkConfig, Normalisation
+
+
+@dataclasses.dataclass
+class TrainConfig:
+    """The training recipe (paper defaults) and the run's budget."""
+
+    patch_size: int = 64
+    batch_size: int = 2
+    learning_rate: float = 1e-3
+    weight_decay: float = 1e-5          # the paper's L2 regularisation (its value is not given)
+    noise_std: float = 0.02
+    flip_prob: float = 0.5
+    pos: float = 1.0                    # relative frequency of patch centres on target voxels
+    neg: float = 1.0                    # ... and on background voxels
+    labels: str = "weak"                # "weak" or "full" training labels; validation always on full
+    val_fraction: float = 0.2
+    max_steps: int = 20000
+    max_minutes: float | None = None
+    val_every: int = 250
+    log_every: int = 20
+    checkpoint_every: int = 100
+    seed: int = 0
+    spacing_mm: float | None = None     # None: the data's own (isotropic) spacing
+    device: str = "auto"                # "auto" (CUDA when present), "cpu", "cuda"
+    max_frames_per_sequence: int | None = None
+    target: str | None = None           # None: the sequences' own target name
+    network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
+
+
+# ---------------------------------------------------------------- checkpoints (no pickle)
+
+def optimizer_to_tensors(optimizer) -> tuple[dict, dict]:
+    """An optimizer's state as (tensors for safetensors, JSON-able rest)."""
+    state = optimizer.state_dict()
+    tensors, scalars = {}, {}
+    for idx, per_param in state["state"].items():
+        for key, value in per_param.items():
+            if hasattr(value, "shape"):
+                tensors[f"optim.{idx}.{key}"] = value
+            else:
+                scalars[f"{idx}.{key}"] = value
+    return tensors, {"param_groups": state["param_groups"], "scalars": scalars}
+
+
+def optimizer_from_tensors(optimizer, tensors: dict, rest: dict) -> None:
+    state: dict[int, dict[str, Any]] = {}
+    for name, value in tensors.items():
+        if name.startswith("optim."):
+            _, idx, key = name.split(".", 2)
+            state.setdefault(int(idx), {})[key] = value
+    for name, value in rest.get("scalars", {}).items():
+        idx, key = name.split(".", 1)
+        state.setdefault(int(idx), {})[key] = value
+    optimizer.load_state_dict({"state": state, "param_groups": rest["param_groups"]})
+
+
+def save_checkpoint(out: Path, net, optimizer, meta: dict) -> None:
+    from echofusion.segment.weights import save_tensors
+
+    tensors = {f"model.{k}": v for k, v in net.state_dict().items()}
+    opt_tensors, opt_rest = optimizer_to_tensors(optimizer)
+    tensors.update(opt_tensors)
+    save_tensors(out / "checkpoint.safetensors", tensors)
+    write_text(out / "checkpoint.json", json.dumps({**meta, "optimizer": opt_rest}, indent=1))
+
+
+def load_checkpoint(out: Path, net, optimizer) -> dict:
+    from echofusion.segment.weights import load_tensors
+
+    meta_path = out / "checkpoint.json"
+    if not meta_path.is_file():
+        raise InputError(f"nothing to resume: {meta_path} does not exist")
+    meta = json.loads(meta_path.read_text())
+    tensors = load_tensors(out / "checkpoint.safetensors")
+    net.load_state_dict({k[6:]: v for k, v in tensors.items() if k.startswith("model.")})
+    optimizer_from_tensors(optimizer, tensors, meta["optimizer"])
+    return meta
+
+
+# ---------------------------------------------------------------- validation
+
+def dice(pred: np.ndarray, truth: np.ndarray) -> float:
+    """Dice of two (Z, Y, X) masks; 1.0 when both are empty."""
+    pred, truth = np.asarray(pred) > 0, np.asarray(truth) > 0
+    total = pred.sum() + truth.sum()
+    return 1.0 if total == 0 else float(2.0 * (pred & truth).sum() / total)
+
+
+def evaluate_frames(net, frames, normalisation: Normalisation, device) -> dict:
+    """Whole-volume predictions of ``frames`` against their full labels: mean/std Dice over frames
+    showing the target, mean foreground fraction over frames without it."""
+    from echofusion.segment.inference import TorchRunner, foreground_probability, pad_to_multiple
+
+    was_training = net.training
+    runner = TorchRunner(net, str(device))
+    dices, empty_fg = [], []
+    for f in frames:
+        truth = f.full_label if f.full_label is not None else f.label
+        x, crop = pad_to_multiple(normalisation.apply(f.image), 8)
+        mask = foreground_probability(runner(x[None, None]))[crop] >= 0.5
+        if truth.any():
+            dices.append(dice(mask, truth))
+        else:
+            empty_fg.append(float(mask.mean()))
+    net.train(was_training)
+    return {"dice_mean": float(np.mean(dices)) if dices else float("nan"),
+            "dice_std": float(np.std(dices)) if dices else float("nan"),
+            "frames": len(dices), "empty_frames": len(empty_fg),
+            "empty_foreground_fraction": float(np.mean(empty_fg)) if empty_fg else 0.0}
+
+
+# ---------------------------------------------------------------- the loop
+
+def _select_device(name: str):
+    import torch
+
+    if name == "auto":
+        name = "cuda" if torch.cuda.is_available() else "cpu"
+    if name.startswith("cuda") and not torch.cuda.is_available():
+        raise InputError("--device cuda asked for, but torch sees no CUDA device")
+    if name not in ("cpu", "cuda") and not name.startswith("cuda:"):
+        raise InputError(f"unknown device {name!r} (auto, cpu or cuda)")
+    return torch.device(name)
+
+
+def _log(record: dict, out: Path | None, progress: bool) -> None:
+    if out is not None:
+        with open(out / "train_log.jsonl", "a") as f:
+            f.write(json.dumps(record) + "\n")
+    if progress:
+        parts = [f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}" for k, v in record.items() if k != "event"]
+        print(f"train[{record.get('event')}]: " + ", ".join(parts), file=sys.stderr, flush=True)
+
+
+def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, resume: bool = False,
+          progress: bool = True) -> dict:
+    """Train on the data folder ``data`` into ``out``; returns a summary dict (steps, best validation
+    Dice, seconds, ...). See the module docstring for what ``out`` receives."""
+    import torch
+
+    from echofusion.segment.data import PatchSampler, find_sequences, load_frames, split_by_sequence
+    from echofusion.segment.network import build_network
+    from echofusion.segment.weights import WeightsInfo, git_commit, save_weights
+
+    config = config or TrainConfig()
+    if config.labels not in ("weak", "full"):
+        raise InputError(f"labels must be 'weak' or 'full', got {config.labels!r}")
+    out = Path(out)
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    rank = int(os.environ.get("RANK", "0"))
+    device = _select_device(config.device)
+    if world > 1:
+        import torch.distributed as dist
+
+        local = int(os.environ.get("LOCAL_RANK", "0"))
+        if device.type == "cuda":
+            device = torch.device(f"cuda:{local}")
+            torch.cuda.set_device(device)
+        dist.init_process_group(backend="nccl" if device.type == "cuda" else "gloo")
+    main_rank = rank == 0
+    if main_rank:
+        out.mkdir(parents=True, exist_ok=True)
+        if not resume and (out / "checkpoint.json").exists():
+            raise InputError(f"{out} holds a checkpoint already: pass --resume to continue it, or choose another OUT")
+
+    entries = find_sequences(data)
+    train_entries, val_entries = split_by_sequence(entries, config.val_fraction, config.seed)
+    t_load = time.perf_counter()
+    train_frames = [f for e in train_entries
+                    for f in load_frames(e, config.labels, config.spacing_mm, config.max_frames_per_sequence)]
+    val_frames = [f for e in val_entries
+                  for f in load_frames(e, "full", config.spacing_mm, config.max_frames_per_sequence)]
+    spacing = train_frames[0].spacing_mm
+    if progress and main_rank:
+        print(f"train: {len(train_entries)} training sequences ({len(train_frames)} frames), {len(val_entries)} "
+              f"validation sequences ({len(val_frames)} frames), spacing {spacing:g} mm, device {device}, "
+              f"loaded in {time.perf_counter() - t_load:.1f} s", file=sys.stderr, flush=True)
+
+    torch.manual_seed(config.seed)
+    net = build_network(config.network).to(device)
+    optimizer = torch.optim.Adam(net.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
+    normalisation = Normalisation()
+    step, best, history_seconds = 0, -1.0, 0.0
+    if resume:
+        meta = load_checkpoint(out, net, optimizer)
+        step, best, history_seconds = int(meta["step"]), float(meta["best_val_dice"]), float(meta.get("seconds", 0.0))
+        if progress and main_rank:
+            print(f"train: resumed at step {step} (best validation Dice {best:.4f})", file=sys.stderr, flush=True)
+    model = net
+    if world > 1:
+        from torch.nn.parallel import DistributedDataParallel
+
+        if device.type == "cuda":
+            net = torch.nn.SyncBatchNorm.convert_sync_batchnorm(net)
+        model = DistributedDataParallel(net, device_ids=[device.index] if device.type == "cuda" else None)
+
+    # A fresh random stream per (seed, rank, resume step) so that a resumed run draws new patches.
+    sampler = PatchSampler(train_frames, seed=config.seed * 1000003 + rank * 7919 + step,
+                           patch_size=config.patch_size, normalisation=normalisation, noise_std=config.noise_std,
+                           flip_prob=config.flip_prob, pos=config.pos, neg=config.neg)
+    loss_fn = torch.nn.CrossEntropyLoss()
+    info_training = {
+        "data": str(Path(data).resolve()), "labels": config.labels,
+        "train_sequences": [e.name for e in train_entries], "val_sequences": [e.name for e in val_entries],
+        "seeds": sorted({e.seed for e in train_entries + val_entries if e.seed is not None}),
+        "recipe": to_dict(config), "git_commit": git_commit(),
+    }
+    target = config.target or _sequence_target(train_entries[0].path)
+
+    def save_best(val: dict) -> None:
+        info = WeightsInfo(network=config.network, spacing_mm=spacing, normalisation=normalisation, target=target,
+                           training={**info_training, "step": step, "validation": val})
+        save_weights(out / "model.safetensors", net.state_dict(), info)
+
+    def checkpoint() -> None:
+        save_checkpoint(out, net, optimizer, {"step": step, "best_val_dice": best,
+                                              "seconds": history_seconds + time.perf_counter() - t0,
+                                              "config": to_dict(config)})
+
+    t0 = time.perf_counter()
+    t_window, patches_window, losses = time.perf_counter(), 0, []
+    deadline = None if config.max_minutes is None else t0 + 60.0 * config.max_minutes
+    first_loss = last_loss = None
+    net.train()
+    while step < config.max_steps and (deadline is None or time.perf_counter() < deadline):
+        images, labels = sampler.batch(config.batch_size)
+        images, labels = images.to(device), labels.to(device)
+        optimizer.zero_grad(set_to_none=True)
+        loss = loss_fn(model(images), labels)
+        loss.backward()
+        optimizer.step()
+        step += 1
+        value = float(loss.detach())
+        losses.append(value)
+        patches_window += config.batch_size * world
+        if not math.isfinite(value):
+            raise InputError(f"the training loss became {value} at step {step}; lower the learning rate")
+        if step % config.log_every == 0 and main_rank:
+            now = time.perf_counter()
+            mean = float(np.mean(losses))
+            first_loss = mean if first_loss is None else first_loss
+            last_loss = mean
+            _log({"event": "step", "step": step, "loss": mean, "patches_per_s": patches_window / (now - t_window),
+                  "minutes": (history_seconds + now - t0) / 60.0}, out, progress)
+            t_window, patches_window, losses = now, 0, []
+        if main_rank and val_frames and step % config.val_every == 0:
+            val = evaluate_frames(net, val_frames, normalisation, device)
+            improved = val["dice_mean"] > best
+            if improved:
+                best = val["dice_mean"]
+                save_best(val)
+            _log({"event": "val", "step": step, "val_dice": val["dice_mean"], "val_dice_std": val["dice_std"],
+                  "empty_fg": val["empty_foreground_fraction"], "best": best}, out, progress)
+        if main_rank and step % config.checkpoint_every == 0:
+            checkpoint()
+    if main_rank:
+        if losses:
+            last_loss = float(np.mean(losses))
+            first_loss = last_loss if first_loss is None else first_loss
+        val = evaluate_frames(net, val_frames, normalisation, device) if val_frames else None
+        if val is None or val["dice_mean"] > best or not (out / "model.safetensors").exists():
+            best = val["dice_mean"] if val else best
+            save_best(val or {})
+        checkpoint()
+        _log({"event": "end", "step": step, "val_dice": val["dice_mean"] if val else float("nan"), "best": best},
+             out, progress)
+    if world > 1:
+        import torch.distributed as dist
+
+        dist.destroy_process_group()
+    return {"steps": step, "best_val_dice": best, "first_loss": first_loss, "last_loss": last_loss,
+            "seconds": time.perf_counter() - t0, "train_frames": len(train_frames), "val_frames": len(val_frames)}
+
+
+def _sequence_target(path: Path) -> str:
+    try:
+        return str(json.loads((path / "sequence.json").read_text()).get("target", "target"))
+    except (OSError, ValueError):
+        return "target"

@@ -1,0 +1,42 @@
+"""A tiny synthetic training set: sequences of noisy volumes with a bright ellipsoid (the 'head')."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from echofusion.io.sequence import SequenceWriter
+from echofusion.io.volume import Volume
+from echofusion.segment.interpolate import weak_label_from_full
+
+
+def ellipsoid_frame(rng, n=48, absent=False):
+    """(image uint8, label uint8) of an n^3 volume: speckle-like noise, a bright ellipsoid shell with
+    a darker inside, or only noise when ``absent``."""
+    z, y, x = np.mgrid[:n, :n, :n].astype(np.float32)
+    c = rng.uniform(0.4 * n, 0.6 * n, 3)
+    r = rng.uniform(0.18 * n, 0.28 * n, 3)
+    q = ((z - c[0]) / r[0]) ** 2 + ((y - c[1]) / r[1]) ** 2 + ((x - c[2]) / r[2]) ** 2
+    label = (q <= 1.0) & (not absent)
+    grey = 40 + 25 * rng.standard_normal((n, n, n))
+    if not absent:
+        grey = np.where(label, 150, grey)
+        grey = np.where((q > 0.8) & (q <= 1.0), 230, grey)
+        grey = grey + 20 * rng.standard_normal((n, n, n))
+    return np.clip(grey, 0, 255).astype(np.uint8), label.astype(np.uint8)
+
+
+def write_synthetic_dataset(root: Path, sequences=3, frames=3, n=48, seed=0, absent_every=3) -> Path:
+    """``root`` with ``sequences`` sequence folders (full and weak labels)."""
+    rng = np.random.default_rng(seed)
+    root.mkdir(parents=True, exist_ok=True)
+    for s in range(sequences):
+        with SequenceWriter(root / f"seq_{s:02d}", target="fetal-head") as w:
+            for i in range(frames):
+                absent = absent_every and (i % absent_every == absent_every - 1)
+                image, label = ellipsoid_frame(rng, n, absent)
+                weak = weak_label_from_full(label, 5).astype(np.uint8) if label.any() else label
+                w.add_frame(Volume(image), i * 0.1, label=Volume(label), extra_volumes={"weak_label": Volume(weak)},
+                            extra={"target_visible": bool(label.any())})
+    return root

@@ -1,0 +1,122 @@
+"""Training smoke test on a tiny synthetic set: the loss decreases, checkpoints resume, and the
+sampler/augmentations follow the paper's recipe."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from echofusion.errors import InputError
+from echofusion.segment.data import (PatchSampler, SequenceEntry, find_sequences, load_frames, patch_transforms,
+                                     split_by_sequence)
+from echofusion.segment.train import TrainConfig, optimizer_from_tensors, optimizer_to_tensors, train
+
+from segment_synthetic import write_synthetic_dataset
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory):
+    return write_synthetic_dataset(tmp_path_factory.mktemp("data"), sequences=3, frames=3, n=48)
+
+
+def test_split_is_by_sequence(dataset):
+    entries = find_sequences(dataset)
+    assert [e.name for e in entries] == ["seq_00", "seq_01", "seq_02"]
+    train_e, val_e = split_by_sequence(entries, 0.34, seed=0)
+    assert len(val_e) == 1 and len(train_e) == 2
+    assert not {e.name for e in train_e} & {e.name for e in val_e}
+    # a dataset's own split is kept, test sequences are left out
+    marked = [SequenceEntry("a", dataset, "train"), SequenceEntry("b", dataset, "val"), SequenceEntry("c", dataset, "test")]
+    t, v = split_by_sequence(marked)
+    assert [e.name for e in t] == ["a"] and [e.name for e in v] == ["b"]
+
+
+def test_balanced_sampler_ratio():
+    """pos=1 neg=1: half the patch centres lie on target voxels, although the target is ~3% of the volume."""
+    from monai.transforms import RandCropByPosNegLabeld
+
+    n = 64
+    label = np.zeros((1, n, n, n), np.uint8)
+    label[0, 20:30, 20:30, 20:30] = 1                      # 1000 of 262144 voxels
+    image = np.zeros((1, n, n, n), np.float32)
+    crop = RandCropByPosNegLabeld(keys=["image", "label"], label_key="label", spatial_size=(1, 1, 1), pos=1, neg=1)
+    crop.set_random_state(0)
+    hits = [float(crop({"image": image, "label": label})[0]["label"].sum()) for _ in range(600)]
+    assert np.mean(hits) == pytest.approx(0.5, abs=0.07)
+    # the project's transform is built with that crop, at 64^3
+    t = patch_transforms(64)
+    names = [type(x).__name__ for x in t.transforms]
+    assert "RandCropByPosNegLabeld" in names
+    c = t.transforms[names.index("RandCropByPosNegLabeld")]
+    assert c.cropper.spatial_size == (64, 64, 64) and c.cropper.pos_ratio == 0.5
+
+
+def test_augmentations_noise_sigma_and_flips():
+    n = 32
+    image = np.full((1, n, n, n), 100, np.float32)
+    image[0, :, :, : n // 2] = 200                         # asymmetric along x: a flip is visible
+    label = np.zeros((1, n, n, n), np.uint8)
+    label[0, 8:24, 8:24, 8:24] = 1
+    t = patch_transforms(n)
+    t.set_random_state(1)
+    flipped_x, sigmas = 0, []
+    for _ in range(40):
+        out = t({"image": image, "label": label})[0]
+        im = np.asarray(out["image"][0])
+        base = np.where(im.mean(axis=(0, 1)) > 150 / 255, 200, 100) / 255   # the noise-free patch
+        sigmas.append((im - base[None, None, :]).std())
+        flipped_x += im[:, :, 0].mean() < im[:, :, -1].mean()
+    assert np.mean(sigmas) == pytest.approx(0.02, rel=0.05)                # sigma 0.02 on [0, 1] intensities
+    assert 10 <= flipped_x <= 30                                           # flip probability 0.5 on x
+    flips = [x for x in t.transforms if type(x).__name__ == "RandFlipd"]
+    assert sorted(f.flipper.spatial_axis for f in flips) == [0, 1, 2] and all(f.prob == 0.5 for f in flips)
+
+
+def test_weak_labels_by_default_and_full_on_request(dataset):
+    e = find_sequences(dataset)[0]
+    weak = load_frames(e, "weak")
+    full = load_frames(e, "full")
+    assert not np.array_equal(weak[0].label, full[0].label)
+    assert np.array_equal(weak[0].full_label, full[0].label)
+    with pytest.raises(InputError):
+        load_frames(e, "sparse")
+
+
+def test_optimizer_state_round_trip_without_pickle():
+    net = torch.nn.Linear(3, 2)
+    opt = torch.optim.Adam(net.parameters(), lr=1e-3, weight_decay=1e-5)
+    net(torch.randn(4, 3)).sum().backward()
+    opt.step()
+    tensors, rest = optimizer_to_tensors(opt)
+    json.dumps(rest)
+    opt2 = torch.optim.Adam(torch.nn.Linear(3, 2).parameters(), lr=1.0)
+    optimizer_from_tensors(opt2, tensors, json.loads(json.dumps(rest)))
+    s1, s2 = opt.state_dict(), opt2.state_dict()
+    assert s2["param_groups"][0]["lr"] == 1e-3
+    for k in s1["state"]:
+        assert torch.equal(s1["state"][k]["exp_avg"], s2["state"][k]["exp_avg"])
+
+
+def test_smoke_training_loss_decreases_and_resumes(dataset, tmp_path):
+    out = tmp_path / "run"
+    cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=40, log_every=10, val_every=20, checkpoint_every=20,
+                      val_fraction=0.34, device="cpu")
+    s = train(dataset, out, cfg, progress=False)
+    assert s["steps"] == 40
+    assert s["last_loss"] < 0.8 * s["first_loss"]
+    assert (out / "model.safetensors").is_file() and (out / "model.json").is_file()
+    info = json.loads((out / "model.json").read_text())
+    assert info["training"]["labels"] == "weak" and info["spacing_mm"] == 1.0
+    assert info["training"]["val_sequences"] and not set(info["training"]["val_sequences"]) & set(info["training"]["train_sequences"])
+    with pytest.raises(InputError, match="resume"):
+        train(dataset, out, cfg, progress=False)
+    ck = json.loads((out / "checkpoint.json").read_text())
+    assert ck["step"] == 40
+    s2 = train(dataset, out, TrainConfig(**{**cfg.__dict__, "max_steps": 50}), resume=True, progress=False)
+    assert s2["steps"] == 50
+    assert json.loads((out / "checkpoint.json").read_text())["step"] == 50
+    log = [json.loads(line) for line in (out / "train_log.jsonl").read_text().splitlines()]
+    assert [r["step"] for r in log if r["event"] == "step"][-1] == 50
+    assert {"loss", "patches_per_s"} <= set(log[0])
+    assert any("val_dice" in r for r in log)
