@@ -1,0 +1,1 @@
+"""Baselines a user would otherwise pick, measured beside EchoFusion in the benchmarks."""
