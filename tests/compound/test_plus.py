@@ -6,6 +6,7 @@ import SimpleITK as sitk
 
 from echofusion.compound import CompoundConfig, Compounder
 from echofusion.errors import InputError
+from echofusion.evaluate.similarity import ncc
 from echofusion.geometry import se3
 from echofusion.io.plus import read_plus_config, read_plus_sequence
 from echofusion.io.volume import read_volume
@@ -84,9 +85,7 @@ def test_spine_phantom_matches_plus_reconstruction(real_data):
     theirs = reference.array.astype(float)
     both = covered & (theirs > 0)
     assert both.sum() > 100_000
-    a, b = ours[both] - ours[both].mean(), theirs[both] - theirs[both].mean()
-    ncc = float((a * b).sum() / np.sqrt((a * a).sum() * (b * b).sum()))
-    assert ncc > 0.95
+    assert ncc(ours, theirs, both) > 0.95
     # where PLUS holds 0 (the black border of the frames, or no frame) ours is 0 or dark too
     dark = covered & (theirs == 0)
     assert np.mean(ours[dark] == 0) > 0.9 and np.percentile(ours[dark], 99) < 5.0

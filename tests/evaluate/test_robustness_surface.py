@@ -99,3 +99,17 @@ def test_coverage_of_half_a_sphere():
     assert c == pytest.approx(0.5, abs=0.03)
     full = coverage(vol.with_array(np.ones_like(grid)), ref_v, ref_t, se3.invert(T_model_from_target), 1.0)
     assert full == pytest.approx(1.0)
+
+
+def test_ncc_known_values():
+    from echofusion.evaluate import ncc
+
+    rng = np.random.default_rng(0)
+    a = rng.normal(size=(8, 8, 8))
+    assert ncc(a, 3 * a + 7) == pytest.approx(1.0)
+    assert ncc(a, -a) == pytest.approx(-1.0)
+    mask = np.zeros(a.shape, bool)
+    mask[:4] = True
+    b = a.copy()
+    b[4:] = rng.normal(size=(4, 8, 8))  # differs only outside the mask
+    assert ncc(a, b, mask) == pytest.approx(1.0) and ncc(a, b) < 0.9

@@ -1,0 +1,79 @@
+"""Compounding a real tracked freehand sweep vs the PLUS toolkit's own reconstruction.
+
+    .venv/bin/python benchmarks/compound_plus.py
+
+Input: shared/data/real/plus/SpinePhantomFreehand.igs.mha (21 tracked 2D frames, 820x616 pixels,
+about 0.08 mm), its PLUS configuration (Image-to-Probe calibration, MEAN compounding, LINEAR
+interpolation, 0.5 mm output spacing) and PLUS's reconstruction SpinePhantomFreehandReconstructed.mha
+(147x106x104 voxels). EchoFusion compounds the frames with their own tracked poses (MEAN, linear)
+into PLUS's output grid (its spacing, origin and extent) and reports the normalised
+cross-correlation with PLUS's volume where both hold data, and the seconds it took. A control row
+places every frame 1 mm off to show how sensitive the figure is. Writes
+benchmarks/results/compound_plus.json.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from echofusion.compound import CompoundConfig, Compounder  # noqa: E402
+from echofusion.evaluate.similarity import ncc  # noqa: E402
+from echofusion.geometry import se3  # noqa: E402
+from echofusion.io.plus import read_plus_config, read_plus_sequence  # noqa: E402
+from echofusion.io.volume import read_volume  # noqa: E402
+
+HERE = Path(__file__).resolve().parent
+DATA = Path(os.environ.get("ECHOFUSION_SHARED_DATA", HERE.parents[1] / "shared" / "data")) / "real" / "plus"
+RESULTS = HERE / "results" / "compound_plus.json"
+
+
+def run_case(name: str, reference, config, shrink: int, thickness_mm: float, offset_mm: float = 0.0) -> dict:
+    t0 = time.perf_counter()
+    seq = read_plus_sequence(DATA / "SpinePhantomFreehand.igs.mha", config.T_probe_from_image,
+                             slab_thickness_mm=thickness_mm, shrink=shrink)
+    t1 = time.perf_counter()
+    comp = Compounder(reference, CompoundConfig(mode="mean", interpolation="linear"))
+    shift = se3.make_pose(translation_mm=(offset_mm, 0.0, 0.0))
+    for volume, T in zip(seq.volumes, seq.T_reference_from_volume):
+        comp.add(volume, shift @ T)
+    t2 = time.perf_counter()
+    ours, covered = comp.result().array, comp.covered()
+    theirs = reference.array
+    both = covered & (theirs > 0)
+    return {"case": name, "frames": len(seq.volumes), "shrink": shrink, "slab_mm": thickness_mm,
+            "offset_mm": offset_mm, "ncc_overlap": ncc(ours, theirs, both),
+            "overlap_voxels": int(both.sum()), "ours_covered_voxels": int(covered.sum()),
+            "plus_nonzero_voxels": int((theirs > 0).sum()), "read_s": t1 - t0, "compound_s": t2 - t1,
+            "compound_ms_per_frame": 1000.0 * (t2 - t1) / len(seq.volumes)}
+
+
+def main() -> int:
+    config = read_plus_config(DATA / "PlusDeviceSet_SpinePhantomFreehandReconstructionOnly.xml")
+    reference = read_volume(DATA / "SpinePhantomFreehandReconstructed.mha")
+    spacing = config.output_spacing_mm[0]
+    pixel_mm = float(np.linalg.norm(config.T_probe_from_image[:3, :2], axis=0).mean())
+    shrink = max(1, int(round(spacing / pixel_mm)))
+    rows = [run_case("full-resolution frames", reference, config, 1, spacing),
+            run_case(f"frames averaged {shrink}x{shrink} (~output spacing)", reference, config, shrink, spacing),
+            run_case("control: frames 1 mm off", reference, config, shrink, spacing, offset_mm=1.0)]
+    print(f"PLUS reference grid {reference.shape[::-1]} voxels (x, y, z), {spacing} mm; MEAN, linear")
+    print(f"{'case':<42} {'frames':>6} {'NCC':>7} {'overlap vox':>11} {'compound s':>10} {'ms/frame':>9}")
+    for r in rows:
+        print(f"{r['case']:<42} {r['frames']:>6} {r['ncc_overlap']:>7.4f} {r['overlap_voxels']:>11} "
+              f"{r['compound_s']:>10.2f} {r['compound_ms_per_frame']:>9.1f}")
+    RESULTS.parent.mkdir(exist_ok=True)
+    RESULTS.write_text(json.dumps({"benchmark": "compound_plus", "reference_grid_xyz": list(reference.shape[::-1]),
+                                   "spacing_mm": spacing, "rows": rows}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
