@@ -1,0 +1,93 @@
+"""``echofusion compound SEQ OUT --poses TRAJECTORY.tum``: compound a sequence with given poses."""
+
+from __future__ import annotations
+
+HELP = "compound the volumes of a sequence (or a PLUS .igs.mha) into one volume with given poses"
+DESCRIPTION = (
+    "Resample every volume into one grid in the model frame with its pose T_model_from_volume (a TUM "
+    "file: a tracked probe, the tracker's trajectory.tum, or the ground truth) and combine them. "
+    "Frames without a pose in the file are skipped. A PLUS tracked sequence (.igs.mha) brings its "
+    "own poses; give its configuration XML (Image-to-Probe calibration) with --plus-config.")
+
+VOLUME_SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".mha", ".mhd")
+
+
+def add_arguments(p) -> None:
+    p.add_argument("sequence", metavar="SEQ", help="a sequence folder/file, or a PLUS .igs.mha")
+    p.add_argument("out", metavar="OUT", help="output volume (.nii.gz, .nrrd, .mha) or a folder "
+                   "(then OUT/compounded.nii.gz)")
+    p.add_argument("--poses", metavar="TUM", help="T_model_from_volume per frame (TUM, mm); "
+                   "required for a sequence, not allowed for a PLUS file")
+    p.add_argument("--plus-config", metavar="XML", help="PLUS configuration with the Image-to-Probe calibration")
+    p.add_argument("--mode", choices=("weighted", "mean", "max", "latest"), default=None,
+                   help="compounding mode (default: weighted; mean for a PLUS file)")
+    p.add_argument("--spacing-mm", type=float, default=None, help="output spacing (default 0.75; "
+                   "a PLUS file: the configuration's OutputSpacing)")
+    p.add_argument("--margin-mm", type=float, default=None, help="margin around the target/footprints (default 10)")
+    p.add_argument("--interpolation", choices=("linear", "nearest"), default="linear")
+    p.add_argument("--grid", metavar="VOLUME", help="use this volume's grid (origin, spacing, size) as the output grid")
+    p.add_argument("--max-diff-s", type=float, default=0.01, help="timestamp tolerance matching poses to frames")
+
+
+def _out_path(out):
+    from pathlib import Path
+
+    out = Path(out)
+    if out.name.lower().endswith(VOLUME_SUFFIXES):
+        return out
+    return out / "compounded.nii.gz"
+
+
+def run(args) -> int:
+    import sys
+    import time
+
+    from echofusion.compound import CompoundConfig, Compounder
+    from echofusion.compound.grid import grid_around, grid_for_volumes
+    from echofusion.compound.sources import plus_frames, sequence_frames, target_points_model
+    from echofusion.errors import InputError
+    from echofusion.io.plus import is_plus_sequence
+    from echofusion.io.volume import read_volume, write_volume
+
+    is_plus = is_plus_sequence(args.sequence)
+    defaults = CompoundConfig()
+    if is_plus:
+        if args.poses:
+            raise InputError("a PLUS sequence carries its own poses: leave out --poses")
+        if not args.plus_config:
+            raise InputError("a PLUS sequence needs --plus-config XML (the Image-to-Probe calibration)")
+        frames, plus_spacing = plus_frames(args.sequence, args.plus_config, args.spacing_mm)
+        spacing = args.spacing_mm or plus_spacing or defaults.spacing_mm
+        mode = args.mode or "mean"
+        target_pts = None
+    else:
+        if not args.poses:
+            raise InputError("--poses TRAJECTORY.tum is required for a sequence")
+        frames, sequence = sequence_frames(args.sequence, args.poses, args.max_diff_s)
+        spacing = args.spacing_mm or defaults.spacing_mm
+        mode = args.mode or defaults.mode
+        target_pts = target_points_model(sequence, frames)
+    if not spacing > 0:
+        raise InputError("--spacing-mm must be > 0")
+    config = CompoundConfig(mode=mode, spacing_mm=spacing, interpolation=args.interpolation,
+                            margin_mm=defaults.margin_mm if args.margin_mm is None else args.margin_mm)
+    if args.grid:
+        grid = read_volume(args.grid)
+    elif target_pts is not None and len(target_pts):
+        grid = grid_around(target_pts, config.spacing_mm, config.margin_mm)
+    else:
+        grid = grid_for_volumes([f.volume() for f in frames], [f.T_model_from_volume for f in frames],
+                                config.spacing_mm, config.margin_mm, [f.sector for f in frames])
+    comp = Compounder(grid, config)
+    start = time.perf_counter()
+    for n, f in enumerate(frames, start=1):
+        comp.add(f.volume(), f.T_model_from_volume, f.sector)
+        rate = n / max(time.perf_counter() - start, 1e-9)
+        print(f"\rcompound: {n}/{len(frames)} frames, {rate:.1f} frames/s", end="", file=sys.stderr, flush=True)
+    print(file=sys.stderr)
+    out = _out_path(args.out)
+    write_volume(comp.result(), out)
+    covered = float(comp.covered().mean())
+    print(f"{out}: {grid.shape[::-1]} voxels (x, y, z) at {config.spacing_mm} mm, mode {config.mode}, "
+          f"{len(frames)} frames, {100 * covered:.1f}% of the grid covered")
+    return 0
