@@ -122,9 +122,11 @@ def resample_to_spacing(volume: Volume, spacing_mm: float, label: bool = False) 
 
 
 def load_frames(entry: SequenceEntry, labels: str = "weak", spacing_mm: float | None = None,
-                max_frames: int | None = None, need_full: bool = True) -> list[FrameData]:
+                max_frames: int | None = None, need_full: bool = True, keep_full: bool = True) -> list[FrameData]:
     """Read the frames of one sequence. ``labels`` = ``weak`` (the sequence's ``weak_label``
-    volumes) or ``full`` (its labels). ``spacing_mm`` None keeps the data's own grid."""
+    volumes) or ``full`` (its labels). ``spacing_mm`` None keeps the data's own grid.
+    ``need_full``: a frame without a full label is an error; ``keep_full=False`` drops the full
+    labels (training frames do not need them)."""
     from echofusion.io.sequence import read_sequence
 
     if labels not in ("weak", "full"):
@@ -134,7 +136,7 @@ def load_frames(entry: SequenceEntry, labels: str = "weak", spacing_mm: float | 
     count = len(seq) if max_frames is None else min(len(seq), max_frames)
     for i in range(count):
         volume = seq.volume(i)
-        full = seq.label(i)
+        full = seq.label(i) if (need_full or keep_full or labels == "full") else None
         train_label = full if labels == "full" else seq.extra_volume(i, "weak_label")
         if train_label is None:
             raise InputError(f"{entry.path}: frame {i} has no {'label' if labels == 'full' else 'weak_label'}")
@@ -145,7 +147,9 @@ def load_frames(entry: SequenceEntry, labels: str = "weak", spacing_mm: float | 
             spacing = float(min(volume.spacing_zyx_mm))
         image = resample_to_spacing(volume, spacing).array
         lab = (resample_to_spacing(train_label, spacing, label=True).array > 0).astype(np.uint8)
-        full_arr = None if full is None else (resample_to_spacing(full, spacing, label=True).array > 0).astype(np.uint8)
+        full_arr = None
+        if full is not None and keep_full:
+            full_arr = (resample_to_spacing(full, spacing, label=True).array > 0).astype(np.uint8)
         frames.append(FrameData(entry.name, i, image, lab, full_arr, spacing))
     return frames
 

@@ -28,6 +28,7 @@ import numpy as np
 from echofusion.config import to_dict
 from echofusion.errors import InputError
 from echofusion.io.atomic import write_text
+from echofusion.segment.accuracy import dice
 from echofusion.segment.network import NetworkConfig, Normalisation
 
 
@@ -110,13 +111,6 @@ def load_checkpoint(out: Path, net, optimizer) -> dict:
 
 # ---------------------------------------------------------------- validation
 
-def dice(pred: np.ndarray, truth: np.ndarray) -> float:
-    """Dice of two (Z, Y, X) masks; 1.0 when both are empty."""
-    pred, truth = np.asarray(pred) > 0, np.asarray(truth) > 0
-    total = pred.sum() + truth.sum()
-    return 1.0 if total == 0 else float(2.0 * (pred & truth).sum() / total)
-
-
 def evaluate_frames(net, frames, normalisation: Normalisation, device) -> dict:
     """Whole-volume predictions of ``frames`` against their full labels: mean/std Dice over frames
     showing the target, mean foreground fraction over frames without it."""
@@ -198,7 +192,8 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     train_entries, val_entries = split_by_sequence(entries, config.val_fraction, config.seed)
     t_load = time.perf_counter()
     train_frames = [f for e in train_entries
-                    for f in load_frames(e, config.labels, config.spacing_mm, config.max_frames_per_sequence)]
+                    for f in load_frames(e, config.labels, config.spacing_mm, config.max_frames_per_sequence,
+                                         need_full=False, keep_full=False)]
     val_frames = [f for e in val_entries
                   for f in load_frames(e, "full", config.spacing_mm, config.max_frames_per_sequence)]
     spacing = train_frames[0].spacing_mm

@@ -1,0 +1,119 @@
+"""Accuracy of a segmenter on labelled sequences: what the tracker needs from the discriminator.
+
+Per frame: Dice against the full label (frames showing the target); the mean distance (mm) of the
+probe-facing surface of the prediction (the surface the virtual camera at the probe apex sees,
+from :mod:`echofusion.depth`) to the true target surface (the sequence's ``target_surface`` mesh
+moved into the volume frame with the ground-truth pose, or else the boundary of the full label);
+and on frames without the target, the predicted foreground as a fraction of the volume.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from echofusion.geometry import se3
+
+
+@dataclasses.dataclass
+class FrameAccuracy:
+    sequence: str
+    index: int
+    visible: bool
+    dice: float | None
+    surface_mm: float | None          # mean distance of the predicted probe-facing surface to the truth
+    foreground_fraction: float
+
+
+def dice(pred: np.ndarray, truth: np.ndarray) -> float:
+    """Dice of two (Z, Y, X) masks; 1.0 when both are empty."""
+    pred, truth = np.asarray(pred) > 0, np.asarray(truth) > 0
+    total = int(pred.sum()) + int(truth.sum())
+    return 1.0 if total == 0 else float(2.0 * np.count_nonzero(pred & truth) / total)
+
+
+class SurfaceDistance:
+    """Distance (mm) from points in the volume frame to the true target surface of a sequence."""
+
+    def __init__(self, sequence):
+        self.sequence = sequence
+        self.scene = None
+        rel = sequence.meta.get("target_surface")
+        if rel and sequence.groundtruth:
+            import open3d as o3d
+
+            from echofusion.io.mesh import read_mesh
+
+            vertices, triangles = read_mesh(sequence.file(rel))
+            self.scene = o3d.t.geometry.RaycastingScene()
+            self.scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)),
+                                     o3d.core.Tensor(np.asarray(triangles, dtype=np.uint32)))
+
+    def __call__(self, points_volume_mm: np.ndarray, i: int, truth_mask: np.ndarray, volume) -> np.ndarray:
+        T = self.sequence.groundtruth_pose(i)
+        if self.scene is not None and T is not None:
+            import open3d as o3d
+
+            pts = se3.apply(T, points_volume_mm).astype(np.float32)
+            return self.scene.compute_distance(o3d.core.Tensor(pts)).numpy().astype(np.float64)
+        return _distance_to_label_boundary(points_volume_mm, truth_mask, volume)
+
+
+def _distance_to_label_boundary(points_volume_mm, truth_mask, volume) -> np.ndarray:
+    from scipy import ndimage
+
+    truth = np.asarray(truth_mask) > 0
+    boundary = truth & ~ndimage.binary_erosion(truth)
+    dist = ndimage.distance_transform_edt(~boundary, sampling=volume.spacing_zyx_mm)
+    T = np.linalg.inv(volume.T_volume_from_index())
+    index_xyz = se3.apply(T, points_volume_mm)
+    return ndimage.map_coordinates(dist, index_xyz[:, ::-1].T, order=1, mode="nearest")
+
+
+def probe_facing_points(mask: np.ndarray, volume, renderer) -> np.ndarray:
+    """(N, 3) points (volume frame, mm) of the surface of ``mask`` that the camera sees."""
+    image = renderer.render(mask, volume)
+    if image.empty:
+        return np.zeros((0, 3))
+    pts_camera = renderer.camera.unproject(image.depth_mm)[image.valid]
+    return se3.apply(renderer.camera.T_volume_from_camera, pts_camera)
+
+
+def evaluate_sequence(segmenter, sequence, name: str = "", max_frames: int | None = None,
+                      min_visible_voxels: int = 1) -> list[FrameAccuracy]:
+    """Segment every frame of ``sequence`` (which must have labels and a probe geometry for the
+    surface distance) and measure it against the full labels."""
+    from echofusion.depth import DepthRenderer
+    from echofusion.geometry.camera import camera_from_sector
+
+    renderer = DepthRenderer(camera_from_sector(sequence.probe)) if sequence.probe is not None else None
+    distance = SurfaceDistance(sequence) if renderer is not None else None
+    rows = []
+    count = len(sequence) if max_frames is None else min(max_frames, len(sequence))
+    for i in range(count):
+        volume = sequence.volume(i)
+        truth = np.asarray(sequence.label(i).array) > 0
+        pred = segmenter.segment(volume, frame_index=i).mask > 0
+        visible = int(truth.sum()) >= min_visible_voxels
+        surface = None
+        if visible and renderer is not None:
+            pts = probe_facing_points(pred, volume, renderer)
+            if len(pts):
+                surface = float(np.mean(distance(pts, i, truth, volume)))
+        rows.append(FrameAccuracy(name, i, visible, dice(pred, truth) if visible else None, surface,
+                                  float(pred.mean())))
+    return rows
+
+
+def summarise(rows: list[FrameAccuracy]) -> dict:
+    """Mean/std Dice (frames showing the target), mean surface distance, foreground on absent frames."""
+    d = [r.dice for r in rows if r.dice is not None]
+    s = [r.surface_mm for r in rows if r.surface_mm is not None]
+    empty = [r.foreground_fraction for r in rows if not r.visible]
+    return {"frames": len(rows), "visible_frames": len(d), "absent_frames": len(empty),
+            "dice_mean": float(np.mean(d)) if d else None, "dice_std": float(np.std(d)) if d else None,
+            "surface_mm_mean": float(np.mean(s)) if s else None,
+            "surface_mm_median": float(np.median(s)) if s else None,
+            "absent_foreground_mean": float(np.mean(empty)) if empty else None,
+            "absent_foreground_max": float(np.max(empty)) if empty else None}
