@@ -1,0 +1,107 @@
+"""``echofusion probe-geometry VOLUME [--json]``: the sector apex, fields of view and the virtual camera."""
+
+from __future__ import annotations
+
+HELP = "sector apex, angles and the virtual camera of one volume (or of a sequence's first frames)"
+DESCRIPTION = (
+    "Finds the ultrasound sector of a scan-converted 3D volume (the paper's threshold, closing, Canny and "
+    "Hough on the two central slices through the beam axis) and places the virtual camera at its apex. "
+    "Prints apex_mm, azimuth_fov_deg, elevation_fov_deg, beam_axis and the camera, in the volume frame "
+    "(mm, degrees). A sequence (folder, 4D file) is measured on its first frames, checked for consistency. "
+    "A volume without a sector is an error (exit status 2).")
+
+_BEAM_CHOICES = ("auto", "+x", "-x", "+y", "-y", "+z", "-z")
+
+
+def add_arguments(p) -> None:
+    p.add_argument("volume", help="a 3D volume file (NIfTI, NRRD, MHA, DICOM), or a sequence (folder, 4D file)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--beam-axis", default="auto", choices=_BEAM_CHOICES,
+                   help="the beam direction in the volume frame (default: auto, from the sector's shape)")
+    p.add_argument("--width-px", type=int, default=480, help="the virtual camera's image width = height (480)")
+    p.add_argument("--frames", type=int, default=3, help="for a sequence: how many first frames to measure (3)")
+
+
+def run(args) -> int:
+    import json
+    from pathlib import Path
+
+    from echofusion.errors import InputError
+
+    if args.width_px < 2:
+        raise InputError("--width-px must be at least 2")
+    if args.frames < 1:
+        raise InputError("--frames must be at least 1")
+    path = Path(args.volume)
+    sector = _measure(path, args.beam_axis, args.frames)
+    report = geometry_report(sector, args.width_px)
+    if args.json:
+        print(json.dumps(report, indent=1))
+    else:
+        cam = report["camera"]
+        print(f"        beam_axis: {report['beam_axis']}")
+        print(f"          apex_mm: {_fmt(report['apex_mm'])}")
+        print(f"  azimuth_fov_deg: {report['azimuth_fov_deg']:.2f}")
+        print(f"elevation_fov_deg: {report['elevation_fov_deg']:.2f}")
+        print(f"  apex offsets mm: azimuth {sector.azimuth_offset_mm:.2f}, elevation {sector.elevation_offset_mm:.2f}")
+        print(f"  camera position: {_fmt(cam['position_mm'])} mm, view angle {cam['view_angle_deg']:.2f} deg, "
+              f"focal {cam['focal_px']:.2f} px, {cam['width_px']}x{cam['height_px']}")
+    return 0
+
+
+def geometry_report(sector, width_px: int = 480) -> dict:
+    """The JSON of ``probe-geometry``: the issue's keys, plus ``sector`` (the whole geometry, as in
+    ``sequence.json``'s ``probe``)."""
+    from echofusion.geometry.camera import camera_from_sector
+
+    camera = camera_from_sector(sector, width_px)
+    return {"apex_mm": [float(c) for c in sector.apex_mm], "azimuth_fov_deg": float(sector.azimuth_fov_deg),
+            "elevation_fov_deg": float(sector.elevation_fov_deg), "beam_axis": sector.beam_axis,
+            "camera": camera.to_json(), "sector": sector.to_json()}
+
+
+def _measure(path, beam_axis: str, frames: int):
+    from echofusion.geometry.sector_detect import detect_sector, estimate_sequence_sector
+
+    if _is_sequence(path):
+        from echofusion.io.sequence import read_sequence
+
+        seq = read_sequence(path)
+        n = min(frames, len(seq))
+        return estimate_sequence_sector((seq.volume(i) for i in range(n)), beam_axis, max_frames=n)
+    from echofusion.io.volume import read_volume
+
+    return detect_sector(read_volume(path), beam_axis)
+
+
+def _is_sequence(path) -> bool:
+    """A folder with sequence.json or volume files, or a 4D / Slicer sequence file."""
+    if path.is_dir():
+        return (path / "sequence.json").exists() or not _is_dicom_folder(path)
+    name = path.name.lower()
+    if name.endswith(".seq.nrrd"):
+        return True
+    if name.endswith((".nii", ".nii.gz", ".nrrd", ".mha", ".mhd")) and path.exists():
+        try:
+            import SimpleITK as sitk
+
+            reader = sitk.ImageFileReader()
+            reader.SetFileName(str(path))
+            reader.ReadImageInformation()
+            return reader.GetDimension() == 4
+        except RuntimeError:
+            return False
+    return False
+
+
+def _is_dicom_folder(path) -> bool:
+    import SimpleITK as sitk
+
+    try:
+        return bool(sitk.ImageSeriesReader.GetGDCMSeriesIDs(str(path)))
+    except RuntimeError:
+        return False
+
+
+def _fmt(values) -> str:
+    return "[" + ", ".join(f"{v:.2f}" for v in values) + "]"
