@@ -8,8 +8,9 @@ interpolation, 0.5 mm output spacing) and PLUS's reconstruction SpinePhantomFree
 (147x106x104 voxels). EchoFusion compounds the frames with their own tracked poses (MEAN, linear)
 into PLUS's output grid (its spacing, origin and extent) and reports the normalised
 cross-correlation with PLUS's volume where both hold data, and the seconds it took. A control row
-places every frame 1 mm off to show how sensitive the figure is. Writes
-benchmarks/results/compound_plus.json.
+places every frame 1 mm off to show how sensitive the figure is. A second table times each mode
+on a synthetic 128^3 pyramid-sector volume (1 mm) placed with a rotated pose into a 0.75 mm grid
+around its footprint. Writes benchmarks/results/compound_plus.json.
 """
 
 from __future__ import annotations
@@ -55,6 +56,32 @@ def run_case(name: str, reference, config, shrink: int, thickness_mm: float, off
             "compound_ms_per_frame": 1000.0 * (t2 - t1) / len(seq.volumes)}
 
 
+def time_modes(repeats: int = 3) -> list[dict]:
+    from echofusion.compound import grid_for_volumes
+    from echofusion.geometry.sector import SectorGeometry
+    from echofusion.io.volume import Volume
+
+    n = 128
+    rng = np.random.default_rng(0)
+    volume = Volume(rng.integers(0, 255, (n, n, n), dtype=np.uint8), (1.0, 1.0, 1.0),
+                    (-(n - 1) / 2, 0.0, -(n - 1) / 2))
+    sector = SectorGeometry(apex_mm=(0.0, -20.0, 0.0), radius_min_mm=20.0, radius_max_mm=150.0)
+    T = se3.from_rotvec_deg([10, 25, -5], [3.0, -4.0, 2.0])
+    rows = []
+    for mode in ("mean", "weighted", "max", "latest"):
+        config = CompoundConfig(mode=mode, spacing_mm=0.75, margin_mm=0.0)
+        grid = grid_for_volumes([volume], [T], config.spacing_mm, config.margin_mm, [sector])
+        comp = Compounder(grid, config)
+        times = []
+        for _ in range(repeats + 1):  # the first volume also computes the grid's sector weights (cached)
+            t0 = time.perf_counter()
+            comp.add(volume, T, sector)
+            times.append(time.perf_counter() - t0)
+        rows.append({"mode": mode, "volume": [n, n, n], "grid_xyz": list(grid.shape[::-1]), "spacing_mm": 0.75,
+                     "first_volume_ms": 1000.0 * times[0], "ms_per_volume": 1000.0 * float(np.median(times[1:]))})
+    return rows
+
+
 def main() -> int:
     config = read_plus_config(DATA / "PlusDeviceSet_SpinePhantomFreehandReconstructionOnly.xml")
     reference = read_volume(DATA / "SpinePhantomFreehandReconstructed.mha")
@@ -69,9 +96,14 @@ def main() -> int:
     for r in rows:
         print(f"{r['case']:<42} {r['frames']:>6} {r['ncc_overlap']:>7.4f} {r['overlap_voxels']:>11} "
               f"{r['compound_s']:>10.2f} {r['compound_ms_per_frame']:>9.1f}")
+    modes = time_modes()
+    print(f"\none 128^3 volume (pyramid sector, rotated pose) into a {modes[0]['grid_xyz']} grid at 0.75 mm")
+    print(f"{'mode':<10} {'first ms':>9} {'ms/volume':>9}")
+    for r in modes:
+        print(f"{r['mode']:<10} {r['first_volume_ms']:>9.0f} {r['ms_per_volume']:>9.0f}")
     RESULTS.parent.mkdir(exist_ok=True)
     RESULTS.write_text(json.dumps({"benchmark": "compound_plus", "reference_grid_xyz": list(reference.shape[::-1]),
-                                   "spacing_mm": spacing, "rows": rows}, indent=1))
+                                   "spacing_mm": spacing, "rows": rows, "modes": modes}, indent=1))
     return 0
 
 

@@ -13,7 +13,7 @@ import SimpleITK as sitk
 
 from echofusion.compound.config import INTERPOLATIONS, MODES, CompoundConfig
 from echofusion.compound.grid import footprint_points_mm, grid_for_volumes
-from echofusion.compound.weights import quality_weights, sector_mask
+from echofusion.compound.weights import geometric_weights, quality_weights, sector_mask
 from echofusion.errors import InputError
 from echofusion.geometry import se3
 from echofusion.geometry.sector import SectorGeometry
@@ -55,11 +55,21 @@ class Compounder:
         self._weight = np.zeros(shape, np.float32)
         self._T_index_from_model = np.linalg.inv(grid.T_volume_from_index())
         self.frames_added = 0
+        self._geometry_cache: dict = {}
 
     def _source_weights(self, volume: Volume, sector: SectorGeometry | None) -> np.ndarray:
+        # the geometric part of the weights is the same for every volume on one grid with one sector
+        key = (volume.shape, volume.spacing_zyx_mm, volume.origin_xyz_mm, volume.direction.tobytes(), sector)
+        cached = self._geometry_cache.get(key)
+        if cached is None:
+            if self.config.mode == "weighted":
+                cached = geometric_weights(volume, sector, self.config)
+            else:
+                cached = sector_mask(volume, sector)
+            self._geometry_cache = {key: cached}  # keep one: a sequence shares one grid
         if self.config.mode == "weighted":
-            return quality_weights(volume, sector, self.config)
-        return sector_mask(volume, sector)
+            return quality_weights(volume, sector, self.config, cached)
+        return cached
 
     def _subgrid(self, volume: Volume, T_model_from_volume: np.ndarray, sector) -> tuple[slice, ...] | None:
         """The (Z, Y, X) slices of the grid that the volume can reach (None when it misses the grid)."""
@@ -74,15 +84,19 @@ class Compounder:
         return tuple(slice(int(lo[a]), int(hi[a])) for a in (2, 1, 0))
 
     def resample(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None):
-        """Resample one volume into the grid: ``(slices, num, den)`` on the part of the grid it
-        reaches, with ``num = R(data * w)`` and ``den = R(w)`` (float32 (Z, Y, X)); the volume's
-        value at a voxel is ``num / den`` where ``den > 0``. None when the volume misses the grid."""
+        """Resample one volume into the grid: ``(slices, num, den, image)`` on the part of the grid
+        it reaches, with ``num = R(data * w)`` and ``den = R(w)`` (float32 (Z, Y, X) views of the
+        SimpleITK ``image``, valid while it is referenced); the volume's value at a voxel is
+        ``num / den`` where ``den > 0``. None when the volume misses the grid."""
         T = _check_pose(T_model_from_volume)
         region = self._subgrid(volume, T, sector)
         if region is None:
             return None
         w = self._source_weights(volume, sector)
-        src = sitk.GetImageFromArray(np.stack([volume.array.astype(np.float32) * w, w], axis=-1), isVector=True)
+        pair = np.empty(volume.shape + (2,), np.float32)
+        np.multiply(volume.array, w, out=pair[..., 0], casting="unsafe")
+        pair[..., 1] = w
+        src = sitk.GetImageFromArray(pair, isVector=True)
         src.SetSpacing(volume.spacing_xyz_mm)
         src.SetOrigin(volume.origin_xyz_mm)
         src.SetDirection(volume.direction.flatten().tolist())
@@ -96,8 +110,8 @@ class Compounder:
         out = sitk.Resample(src, size_xyz, transform, _INTERPOLATORS[self.config.interpolation],
                             origin.tolist(), self.grid.spacing_xyz_mm, self.grid.direction.flatten().tolist(),
                             0.0, sitk.sitkVectorFloat32)
-        arr = sitk.GetArrayFromImage(out)  # (Z, Y, X, 2); a copy: a view dies with `out`
-        return region, arr[..., 0], arr[..., 1]
+        arr = sitk.GetArrayViewFromImage(out)  # (Z, Y, X, 2), valid while `out` lives
+        return region, arr[..., 0], arr[..., 1], out
 
     def add(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None) -> bool:
         """Compound one volume (pose ``T_model_from_volume``, optional sector in its volume frame).
@@ -106,7 +120,7 @@ class Compounder:
         self.frames_added += 1
         if res is None:
             return False
-        region, num, den = res
+        region, num, den, _keep_alive = res
         mode = self.config.mode
         if mode in ("mean", "weighted"):
             self._value[region] += num

@@ -72,13 +72,17 @@ def shadow_weight(volume: Volume, sector: SectorGeometry | None, threshold: floa
     return np.exp(-strength * in_front).astype(np.float32)
 
 
-def quality_weights(volume: Volume, sector: SectorGeometry | None, config: CompoundConfig) -> np.ndarray:
-    """(Z, Y, X) float32 weights of the ``weighted`` mode: 0 outside the sector, in
-    ``[min_weight, 1]`` inside (depth x shadow x edge), tapering to 0 over the falloff at the edges."""
+def geometric_weights(volume: Volume, sector: SectorGeometry | None,
+                      config: CompoundConfig) -> tuple[np.ndarray, np.ndarray]:
+    """The parts of the ``weighted`` mode's weight that depend only on the grid and the sector:
+    ``(depth_weight, taper)``, (Z, Y, X) float32 each; ``taper`` is 0 outside the sector and ramps
+    to 1 over the falloffs inside it. The same for every frame of a sequence: cache it."""
     face = _ramp(_face_distance_mm(volume), config.edge_falloff_mm)
     if sector is not None:
-        az, el, r = sector.beam_coordinates(_voxel_points_mm(volume))
-        inside = sector.contains(_voxel_points_mm(volume))
+        pts = _voxel_points_mm(volume)
+        az, el, r = sector.beam_coordinates(pts)
+        inside = sector.contains(pts)
+        del pts
         margin_deg = np.minimum(sector.azimuth_fov_deg / 2 - np.degrees(np.abs(az)),
                                 sector.elevation_fov_deg / 2 - np.degrees(np.abs(el)))
         edge = _ramp(margin_deg, config.edge_falloff_deg)
@@ -93,9 +97,20 @@ def quality_weights(volume: Volume, sector: SectorGeometry | None, config: Compo
         shape = [1, 1, 1]
         shape[axis] = n
         depth_mm = np.broadcast_to(d.reshape(shape), volume.shape)
-    quality = np.exp(-config.depth_attenuation_per_mm * depth_mm)
-    quality = quality * shadow_weight(volume, sector, config.shadow_threshold, config.shadow_strength)
-    quality = np.maximum(quality, config.min_weight)
+    depth_weight = np.exp(-config.depth_attenuation_per_mm * depth_mm).astype(np.float32)
+    taper = np.where(inside, edge * face, 0.0).astype(np.float32)
+    return depth_weight, taper
+
+
+def quality_weights(volume: Volume, sector: SectorGeometry | None, config: CompoundConfig,
+                    geometry: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+    """(Z, Y, X) float32 weights of the ``weighted`` mode: 0 outside the sector, in
+    ``[min_weight, 1]`` inside (depth x shadow x edge), tapering to 0 over the falloff at the edges.
+
+    geometry: :func:`geometric_weights` of this grid and sector, when cached by the caller.
+    """
+    depth_weight, taper = geometry if geometry is not None else geometric_weights(volume, sector, config)
+    quality = depth_weight * shadow_weight(volume, sector, config.shadow_threshold, config.shadow_strength)
+    quality = np.maximum(quality, np.float32(config.min_weight))
     # the edge taper multiplies after the floor, so that the weight still falls to 0 at the edge
-    taper = edge * face
-    return np.where(inside, quality * taper, 0.0).astype(np.float32)
+    return (quality * taper).astype(np.float32)
