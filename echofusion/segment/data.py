@@ -79,7 +79,19 @@ def find_sequences(data: str | Path) -> list[SequenceEntry]:
     for e in entries:
         if not (e.path / "sequence.json").is_file():
             raise InputError(f"{e.path} is not a sequence folder (no sequence.json)")
+        if e.seed is None:
+            e.seed = _simulation_seed(e.path)
     return sorted(entries, key=lambda e: e.name)
+
+
+def _simulation_seed(path: Path) -> int | None:
+    """The simulator's seed recorded in a sequence's ``sequence.json`` (``simulation.seed``), if any."""
+    try:
+        sim = json.loads((path / "sequence.json").read_text()).get("simulation")
+    except (OSError, ValueError, AttributeError):
+        return None
+    seed = sim.get("seed", sim.get("config", {}).get("seed")) if isinstance(sim, dict) else None
+    return int(seed) if isinstance(seed, (int, float)) else None
 
 
 def split_by_sequence(entries: list[SequenceEntry], val_fraction: float = 0.2, seed: int = 0
