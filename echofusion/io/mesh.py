@@ -1,0 +1,46 @@
+"""Triangle meshes (PLY and the other formats Open3D writes), vertices in mm."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from echofusion.errors import InputError, MissingDependencyError
+from echofusion.io.atomic import atomic_path
+
+
+def _o3d():
+    try:
+        import open3d as o3d
+    except ImportError as exc:   # e.g. libusb-1.0 missing
+        raise MissingDependencyError(f"Open3D is needed for meshes ({exc}); install open3d-cpu "
+                                     "and the system library libusb-1.0-0") from None
+    return o3d
+
+
+def write_mesh(path: str | Path, vertices_mm: np.ndarray, triangles: np.ndarray) -> None:
+    """Write a mesh: ``vertices_mm`` (N, 3) float, ``triangles`` (M, 3) int indices; atomic."""
+    o3d = _o3d()
+    vertices_mm = np.asarray(vertices_mm, np.float64).reshape(-1, 3)
+    triangles = np.asarray(triangles, np.int64).reshape(-1, 3)
+    if triangles.size and (triangles.min() < 0 or triangles.max() >= len(vertices_mm)):
+        raise InputError("mesh triangles index vertices that do not exist")
+    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(vertices_mm),
+                                     o3d.utility.Vector3iVector(triangles.astype(np.int32)))
+    with atomic_path(path) as tmp:
+        if not o3d.io.write_triangle_mesh(str(tmp), mesh, write_ascii=False):
+            raise InputError(f"cannot write mesh {path}")
+
+
+def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
+    """Read a mesh: ``(vertices_mm (N, 3) float64, triangles (M, 3) int64)``."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"no such mesh file: {path}")
+    o3d = _o3d()
+    mesh = o3d.io.read_triangle_mesh(str(path))
+    vertices = np.asarray(mesh.vertices, np.float64)
+    if len(vertices) == 0:
+        raise InputError(f"{path} holds no mesh vertices (not a mesh, or unreadable)")
+    return vertices, np.asarray(mesh.triangles, np.int64)

@@ -1,0 +1,1 @@
+"""Figures and reports: orthogonal slices of volumes (``slices``), run figures and the HTML report."""

@@ -1,0 +1,311 @@
+"""The simulated anatomy: a fetus in its own frame and the mother, static in the world frame.
+
+Fetus frame (mm): origin at the centre of the head, x to the fetus's left, y anterior (the face), z
+cranial (the vertex). Sizes follow the gestational age (biparietal diameter of about 56 mm at 23
+weeks to 85 mm at 34 weeks); each seed varies head shape (cephalic index, asymmetries), size and
+posture. The fetus is a list of painted strokes (tissue, implicit shape); the limbs are articulated
+(hip/shoulder and knee/elbow flexion angles, degrees) so that they can move on their own.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from echofusion.simulate.shapes import (Band, Capsule, Ellipsoid, Grid, Halfspace, Intersect, Slab, Union,
+                                        paint)
+from echofusion.simulate.tissues import ID
+
+
+def _rx(deg: float) -> np.ndarray:
+    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]], float)
+
+
+@dataclasses.dataclass
+class Limb:
+    """An articulated limb: root joint (mm, fetus frame), segment lengths and radii (mm), side (+1
+    left / -1 right), kind ('arm' | 'leg') and rest angles (deg) of the two joints."""
+
+    kind: str
+    side: float
+    root: np.ndarray
+    lengths: tuple[float, float]
+    radii: tuple[float, float, float]      # proximal, joint, distal soft-tissue radius
+    bone_radius: float
+    rest_deg: tuple[float, float]
+    abduction_deg: float
+
+    def strokes(self, angles_deg: tuple[float, float]) -> list:
+        """Painted strokes of the limb with joint angles (flexion of root joint, of middle joint)."""
+        a1, a2 = angles_deg
+        down = np.array([math.sin(math.radians(self.abduction_deg)) * self.side, 0.0,
+                         -math.cos(math.radians(self.abduction_deg))])
+        d1 = _rx(a1) @ down
+        d2 = _rx(a1 + a2) @ down if self.kind == "arm" else _rx(a1 - a2) @ down
+        j = self.root + self.lengths[0] * d1
+        end = j + self.lengths[1] * d2
+        r0, r1, r2 = self.radii
+        soft = ID["fetal_soft"]
+        bone = ID["bone"]
+        br = self.bone_radius
+        upper, lower = Capsule(tuple(self.root), tuple(j), r0, r1), Capsule(tuple(j), tuple(end), r1, r2)
+        # hand or foot: an ellipsoid at the distal end (a foot points forward/up, a hand is a fist)
+        tip_dir = d2 if self.kind == "arm" else _rx(a1 - a2 + 90.0) @ down
+        tip_len = 0.9 * r1 if self.kind == "arm" else 1.9 * r1
+        tip = Capsule(tuple(end), tuple(end + tip_len * tip_dir), 1.05 * r2, 0.9 * r2)
+        strokes = [(soft, upper), (soft, lower), (soft, tip),
+                   (bone, Capsule(tuple(self.root + 0.08 * self.lengths[0] * d1),
+                                  tuple(j - 0.08 * self.lengths[0] * d1), br, br)),
+                   (bone, Capsule(tuple(j + 0.08 * self.lengths[1] * d2 + 0.4 * br * np.cross(d2, [1, 0, 0])),
+                                  tuple(end - 0.05 * self.lengths[1] * d2), 0.8 * br, 0.8 * br)),
+                   (bone, Capsule(tuple(j + 0.08 * self.lengths[1] * d2 - 0.4 * br * np.cross(d2, [1, 0, 0])),
+                                  tuple(end - 0.05 * self.lengths[1] * d2), 0.6 * br, 0.6 * br))]
+        return strokes
+
+    def reach_mm(self) -> float:
+        return self.lengths[0] + self.lengths[1] + 2.5 * max(self.radii)
+
+
+@dataclasses.dataclass
+class Fetus:
+    """A fetus in its own frame: static strokes (everything but the limbs), limbs, the target shape,
+    the ellipsoids a sonographer would guess for the target's far side, and the orbit centre."""
+
+    gestational_age_weeks: float
+    bpd_mm: float
+    ofd_mm: float
+    strokes: list
+    limbs: list[Limb]
+    target: object                    # shape with .signed (mm, < 0 inside), fetus frame
+    target_hull: list[Ellipsoid]      # rough convex guess of the target (weak labels)
+    target_centre_mm: np.ndarray      # orbit centre of the probe sweep, fetus frame
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        lows, highs = [], []
+        for _, shape in self.strokes:
+            b = shape.bounds(0.0)
+            if b is not None:
+                lows.append(b[0])
+                highs.append(b[1])
+        for limb in self.limbs:
+            lows.append(limb.root - limb.reach_mm())
+            highs.append(limb.root + limb.reach_mm())
+        return np.min(lows, axis=0), np.max(highs, axis=0)
+
+    def rasterise(self, spacing_mm: float, limb_angles_deg=None) -> tuple[np.ndarray, Grid]:
+        """Tissue ids (Z, Y, X) uint8 on a grid of ``spacing_mm`` in the fetus frame (0 = not fetus).
+        ``limb_angles_deg`` (n_limbs, 2) or None (rest posture); limbs are painted under the body."""
+        lo, hi = self.bounds()
+        lo, hi = lo - 2 * spacing_mm, hi + 2 * spacing_mm
+        shape = tuple(int(math.ceil((hi[k] - lo[k]) / spacing_mm)) + 1 for k in (2, 1, 0))
+        grid = Grid(shape=shape, origin=tuple(lo), spacing=float(spacing_mm))
+        body = np.zeros(shape, np.uint8)
+        paint(body, grid, self.strokes)
+        return self.with_limbs(body, grid, limb_angles_deg), grid
+
+    def with_limbs(self, body: np.ndarray, grid: Grid, limb_angles_deg=None) -> np.ndarray:
+        """A copy of the limbless ``body`` grid with the limbs painted where the body is not."""
+        out = body.copy()
+        limbs = np.zeros_like(body)
+        for k, limb in enumerate(self.limbs):
+            angles = limb.rest_deg if limb_angles_deg is None else tuple(limb_angles_deg[k])
+            paint(limbs, grid, limb.strokes(angles))
+        free = (out == 0) | (limbs == ID["bone"])
+        out[free & (limbs > 0)] = limbs[free & (limbs > 0)]
+        return out
+
+
+def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_body_target: bool,
+                limb_variation: bool = True) -> Fetus:
+    """A fetus of the given age with seed variation. ``whole_body_target``: target = head + neck +
+    body without limbs (the phantom); otherwise the head with the face."""
+    ga = float(gestational_age_weeks)
+    bpd = (56.0 + 2.65 * (ga - 23.0)) * rng.uniform(0.95, 1.05)
+    ci = rng.uniform(0.74, 0.85)                      # cephalic index BPD / OFD
+    ofd = bpd / ci
+    scalp = 2.2
+    ax, ay, az = bpd / 2 + scalp, ofd / 2 + scalp, 0.5 * ofd * rng.uniform(0.84, 0.94) + scalp
+    deform = (rng.uniform(-0.015, 0.015), rng.uniform(-0.05, 0.02), rng.uniform(-0.03, 0.03),
+              rng.uniform(-0.03, 0.03))
+    head = Ellipsoid((0.0, 0.0, 0.0), (ax, ay, az), None, deform)
+    skull_t = 1.4 + 0.09 * (ga - 20.0)
+    inner = -scalp - skull_t
+    soft, bone, csf, fluid = ID["fetal_soft"], ID["bone"], ID["csf"], ID["fluid"]
+
+    s: list = [(soft, head), (bone, Band(head, inner, -scalp)), (csf, Band(head, inner - 1.4, inner)),
+               (ID["brain"], Band(head, -1e9, inner - 1.4))]
+    # sutures and the anterior fontanelle: gaps in the skull where sound passes
+    s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1), Slab((1, 0, 0), 0.0, 0.9),
+                               Halfspace((0, 0, -1), -0.25 * az)))))
+    s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1),
+                               Ellipsoid((0.0, 0.3 * ay, 0.9 * az), (0.22 * ax, 0.2 * ay, 0.3 * az))))))
+    s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1), Slab((0, 0.45, 0.89), 0.55 * az, 0.8),
+                               Halfspace((0, 0, -1), -0.2 * az)))))
+    brain_in = Band(head, -1e9, inner - 2.0)
+    s.append((ID["falx"], Intersect((brain_in, Slab((1, 0, 0), 0.0, 0.6), Halfspace((0, 0, -1), 0.15 * az)))))
+    for side in (-1.0, 1.0):
+        vent = Ellipsoid((side * 0.13 * bpd, -0.08 * ofd, 0.12 * az), (0.05 * bpd, 0.3 * ofd, 0.1 * az),
+                         _rx(-12.0))
+        s.append((csf, vent))
+        s.append((ID["choroid"], Ellipsoid((side * 0.13 * bpd, -0.2 * ofd, 0.1 * az),
+                                           (0.035 * bpd, 0.1 * ofd, 0.06 * az))))
+        s.append((ID["organ"], Ellipsoid((side * 0.08 * bpd, -0.02 * ofd, -0.12 * az),
+                                         (0.09 * bpd, 0.1 * ofd, 0.1 * az))))   # thalamus
+    s.append((csf, Ellipsoid((0.0, 0.17 * ofd, 0.02 * az), (0.035 * bpd, 0.07 * ofd, 0.06 * az))))  # cavum septi
+    # face: soft-tissue mass anterior-inferior, eyes in bony orbits, nose, lips, mandible
+    face = Ellipsoid((0.0, 0.55 * ay, -0.55 * az), (0.56 * ax, 0.43 * ay, 0.43 * az))
+    s.append((soft, Intersect((face, Band(head, -scalp, 1e9)))))
+    r_eye = 0.17 * ax
+    for side in (-1.0, 1.0):
+        ex, ez = side * 0.31 * ax, -0.3 * az
+        ey = ay * math.sqrt(max(1 - (ex / ax) ** 2 - (ez / az) ** 2, 0.1)) - r_eye - 1.5
+        orbit = Ellipsoid((ex, ey, ez), (r_eye + 1.8,) * 3)
+        s.append((bone, Intersect((Band(orbit, -1.3, 0.0), Halfspace((0, 1, 0), ey + 0.35 * r_eye)))))
+        s.append((fluid, Ellipsoid((ex, ey, ez), (r_eye,) * 3)))
+        s.append((ID["lens"], Ellipsoid((ex, ey + 0.75 * r_eye, ez), (0.35 * r_eye, 0.14 * r_eye, 0.35 * r_eye))))
+    nose = Ellipsoid((0.0, 0.96 * ay, -0.47 * az), (0.12 * ax, 0.1 * ay, 0.16 * az))
+    lips = Union((Ellipsoid((0.0, 0.93 * ay, -0.67 * az), (0.19 * ax, 0.075 * ay, 0.055 * az)),
+                  Ellipsoid((0.0, 0.9 * ay, -0.77 * az), (0.17 * ax, 0.07 * ay, 0.05 * az))))
+    s += [(soft, nose), (soft, lips),
+          (bone, Capsule((0.0, 0.88 * ay, -0.33 * az), (0.0, 0.97 * ay, -0.43 * az), 0.9, 0.7))]
+    jaw = Ellipsoid((0.0, 0.42 * ay, -0.62 * az), (0.42 * ax, 0.5 * ay, 0.32 * az))
+    s.append((bone, Intersect((Band(jaw, -1.8, -0.2), Halfspace((0, 0, 1), -0.64 * az),
+                               Halfspace((0, -1, 0), -0.05 * ay)))))
+    head_target = Union((head, face, nose, lips))
+
+    # neck, torso, spine, ribs, organs
+    neck_len = 0.22 * ofd
+    ad = bpd * rng.uniform(0.95, 1.08)                 # abdominal diameter
+    torso_len = 1.75 * bpd
+    neck_top = np.array([0.0, -0.18 * ay, -0.55 * az])
+    neck_bot = neck_top + np.array([0.0, -0.05 * ay, -neck_len])
+    neck = Capsule(tuple(neck_top), tuple(neck_bot), 0.36 * ax, 0.42 * ax)
+    ty, tz = neck_bot[1] + 0.05 * ad, neck_bot[2] - 0.42 * torso_len
+    torso = Ellipsoid((0.0, ty, tz), (0.52 * ad, 0.5 * ad, 0.5 * torso_len), _rx(rng.uniform(-8, 8)))
+    s += [(soft, Intersect((neck, Band(head, -scalp, 1e9)))), (soft, torso)]
+    s.append((ID["organ"], Ellipsoid((-0.1 * ad, ty + 0.05 * ad, tz - 0.02 * torso_len),
+                                     (0.3 * ad, 0.3 * ad, 0.16 * torso_len))))           # liver
+    s.append((ID["organ"], Ellipsoid((0.06 * ad, ty + 0.1 * ad, tz + 0.22 * torso_len), (0.2 * ad,) * 3)))  # heart
+    s.append((fluid, Ellipsoid((0.06 * ad, ty + 0.1 * ad, tz + 0.22 * torso_len), (0.07 * ad, 0.06 * ad, 0.08 * ad))))
+    s.append((fluid, Ellipsoid((0.2 * ad, ty + 0.05 * ad, tz + 0.02 * torso_len),
+                               (0.11 * ad, 0.08 * ad, 0.13 * ad))))                      # stomach
+    s.append((fluid, Ellipsoid((0.0, ty + 0.15 * ad, tz - 0.38 * torso_len), (0.08 * ad,) * 3)))  # bladder
+    spine_top = np.array([0.0, -0.42 * ay, -0.5 * az])
+    spine_bot = np.array([0.0, ty - 0.36 * ad, tz - 0.46 * torso_len])
+    n_vert = 26
+    for k in range(n_vert):
+        p = spine_top + (spine_bot - spine_top) * k / (n_vert - 1)
+        step = np.linalg.norm(spine_bot - spine_top) / (n_vert - 1)
+        s.append((bone, Ellipsoid(tuple(p), (0.05 * ad, 0.04 * ad, 0.3 * step))))
+        for side in (-1.0, 1.0):
+            s.append((bone, Ellipsoid(tuple(p + [side * 0.055 * ad, -0.05 * ad, 0.0]),
+                                      (0.018 * ad, 0.018 * ad, 0.3 * step))))
+    for k in range(11):
+        z = tz + 0.4 * torso_len - k * 0.045 * torso_len
+        s.append((bone, Intersect((Band(torso, -3.4, -2.2), Slab((0, 0, 1), z, 0.75),
+                                   Halfspace((0, 1, 0), ty + 0.3 * ad)))))
+
+    # limbs (flexed fetal posture), angles vary per seed
+    jitter = (lambda: rng.uniform(-12, 12)) if limb_variation else (lambda: 0.0)
+    limbs = []
+    for side in (-1.0, 1.0):
+        limbs.append(Limb("arm", side, np.array([side * 0.5 * ad, ty, tz + 0.36 * torso_len]),
+                          (0.68 * bpd, 0.62 * bpd), (0.085 * bpd, 0.07 * bpd, 0.06 * bpd), 0.028 * bpd,
+                          (45.0 + jitter(), 95.0 + jitter()), 20.0 + jitter() / 2))
+        limbs.append(Limb("leg", side, np.array([side * 0.28 * ad, ty, tz - 0.4 * torso_len]),
+                          (0.75 * bpd, 0.68 * bpd), (0.12 * bpd, 0.085 * bpd, 0.065 * bpd), 0.035 * bpd,
+                          (85.0 + jitter(), 115.0 + jitter()), 12.0 + jitter() / 2))
+
+    if whole_body_target:
+        target = Union((head_target, Intersect((neck, Band(head, -scalp, 1e9))), torso))
+        hull = [Ellipsoid((0.0, 0.1 * ay, -0.1 * az), (ax, ay * 1.05, az * 1.05)),
+                Ellipsoid((0.0, ty, tz), (0.52 * ad, 0.5 * ad, 0.5 * torso_len))]
+        centre = np.array([0.0, 0.5 * ty, 0.5 * (tz - 0.15 * az)])
+    else:
+        target = head_target
+        hull = [Ellipsoid((0.0, 0.06 * ay, -0.08 * az), (ax, ay * 1.04, az * 1.06))]
+        centre = np.zeros(3)
+    return Fetus(gestational_age_weeks=ga, bpd_mm=bpd, ofd_mm=ofd, strokes=s, limbs=limbs, target=target,
+                 target_hull=hull, target_centre_mm=centre)
+
+
+@dataclasses.dataclass
+class Mother:
+    """The mother (or the phantom's gel block), static in the world frame, as radial layers.
+
+    Depth below the skin d = skin_radius - r_eff, with r_eff the distance from the uterus centre
+    (world origin), stretched behind it (y > 0, towards the mother's back) so that the fetal body fits.
+    ``layers`` [(depth_from_mm, tissue)] in increasing depth; the cavity (fluid) starts at
+    ``cavity_depth_mm``. The placenta is a lens on the cavity wall around ``placenta_dir``.
+    """
+
+    skin_radius_mm: float
+    layers: list[tuple[float, int]]
+    cavity_depth_mm: float
+    cavity_tissue: int
+    placenta_dir: np.ndarray | None = None
+    placenta_half_angle_deg: float = 40.0
+    placenta_thickness_mm: float = 25.0
+    stretch: bool = True
+
+    def tissue(self, points_world: np.ndarray) -> np.ndarray:
+        """(N,) uint8 tissue ids of (N, 3) points (mother frame, mm)."""
+        p = np.asarray(points_world, np.float32)
+        x, y, z = p[:, 0], p[:, 1], p[:, 2]
+        if self.stretch:
+            w = np.clip(y / 60.0, 0.0, 1.0)
+            r = np.sqrt((x * x + z * z) / (1.0 + 0.5 * w) ** 2 + (y / (1.0 + 2.5 * w)) ** 2)
+        else:
+            r = np.sqrt(x * x + y * y + z * z)
+        depth = self.skin_radius_mm - r
+        starts = np.array([d for d, _ in self.layers], np.float32)
+        ids = np.array([ID["fluid"]] + [t for _, t in self.layers], np.uint8)   # above the skin: coupling gel
+        out = ids[np.searchsorted(starts, depth, side="right")]
+        cavity = depth >= self.cavity_depth_mm
+        out[cavity] = self.cavity_tissue
+        if self.placenta_dir is not None:
+            cos = (p @ self.placenta_dir.astype(np.float32)) / np.maximum(np.sqrt(x * x + y * y + z * z), 1e-3)
+            ang = np.degrees(np.arccos(np.clip(cos, -1, 1)))
+            frac = np.clip(1.0 - (ang / self.placenta_half_angle_deg) ** 2, 0.0, 1.0)
+            thick = self.placenta_thickness_mm * np.sqrt(frac)
+            inner = depth - self.cavity_depth_mm
+            plac = cavity & (inner < thick) & (frac > 0)
+            out[plac] = ID["placenta"]
+            out[cavity & (frac > 0) & (inner >= thick) & (inner < thick + 0.9)] = ID["septum"]   # chorionic plate
+        return out
+
+
+def build_mother(rng: np.random.Generator, skin_radius_mm: float, phantom: bool) -> Mother:
+    """Layered abdominal wall (skin, fat with septa, fascia, rectus muscle, myometrium), amniotic
+    fluid and a placenta; or, for the phantom, a thin plastic skin over gel."""
+    if phantom:
+        return Mother(skin_radius_mm, [(0.0, ID["phantom_skin"]), (1.5, ID["gel"])], 1.5, ID["gel"],
+                      stretch=False)
+    d = 0.0
+    layers = [(d, ID["skin"])]
+    d += rng.uniform(1.5, 2.2)
+    fat = rng.uniform(6.0, 16.0)
+    septa = np.sort(rng.uniform(0.25, 0.85, size=2)) * fat
+    layers.append((d, ID["fat"]))
+    for sp in septa:
+        layers += [(d + sp, ID["septum"]), (d + sp + 0.6, ID["fat"])]
+    d += fat
+    layers.append((d, ID["septum"]))
+    d += 1.0
+    layers.append((d, ID["muscle"]))
+    d += rng.uniform(5.0, 9.0)
+    layers.append((d, ID["septum"]))
+    d += 1.0
+    layers.append((d, ID["fat"]))
+    d += rng.uniform(1.0, 3.0)
+    layers.append((d, ID["myometrium"]))
+    d += rng.uniform(5.0, 8.0)
+    # placenta: on the lateral/posterior wall, 50-120 degrees from the probe's side (-y)
+    polar = math.radians(rng.uniform(55.0, 120.0))
+    az = rng.uniform(0, 2 * math.pi)
+    pdir = np.array([math.sin(polar) * math.cos(az), -math.cos(polar), math.sin(polar) * math.sin(az)])
+    return Mother(skin_radius_mm, layers, d, ID["fluid"], placenta_dir=pdir,
+                  placenta_half_angle_deg=rng.uniform(35, 50), placenta_thickness_mm=rng.uniform(18, 30))

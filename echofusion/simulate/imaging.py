@@ -1,0 +1,162 @@
+"""Ultrasound image formation along the beams of a 3D sector, then scan conversion.
+
+Beam space is (range, azimuth, elevation): ``n_r`` samples along each beam from the sector's
+minimum radius to the deepest point of the volume, ``n_az`` x ``n_el`` beams across the fields of
+view. Per sample the scene gives a tissue id; the echo model is
+
+    rf = PSF * (echo * w + specular * R * w')     (w, w': complex Gaussian scatterers, Rayleigh envelope)
+    envelope = |rf * T(r) + noise| * tgc(r)
+
+with the round-trip transmission T(r) falling with the integrated attenuation and the
+transmission losses at interfaces (bone: strong reflection, shadow behind), the depth gain
+tgc(r) compensating most of the soft-tissue attenuation, and an electronic noise floor. The
+log-compressed image is scan-converted to the Cartesian volume grid (zero outside the sector).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+from scipy import ndimage
+
+from echofusion.geometry.sector import SectorGeometry
+from echofusion.simulate.config import ImagingConfig
+from echofusion.simulate.tissues import ATTENUATION_DB_MM, ECHO, IMPEDANCE_MRAYL
+
+
+@dataclasses.dataclass
+class BeamGrid:
+    """Beam-space sample grid of a sector over a volume grid, with its scan-conversion map.
+
+    ``points_volume_mm`` (n_r, n_az, n_el, 3) float32 sample positions in the volume frame;
+    ``radius_mm`` (n_r,); ``inside`` (Z, Y, X) bool sector mask of the volume grid; ``coords``
+    (3, n_inside) float32 fractional beam-space indices (r, az, el) of the inside voxels.
+    """
+
+    sector: SectorGeometry
+    shape_zyx: tuple[int, int, int]
+    radius_mm: np.ndarray
+    azimuth_rad: np.ndarray
+    elevation_rad: np.ndarray
+    points_volume_mm: np.ndarray
+    inside: np.ndarray
+    coords: np.ndarray
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        return self.points_volume_mm.shape[:3]
+
+    @property
+    def range_step_mm(self) -> float:
+        return float(self.radius_mm[1] - self.radius_mm[0]) if len(self.radius_mm) > 1 else 1.0
+
+
+def volume_points(shape_zyx, spacing_mm: float, origin_xyz_mm) -> np.ndarray:
+    """(Z, Y, X, 3) float64 voxel-centre positions (x, y, z mm) of an identity-direction grid."""
+    nz, ny, nx = shape_zyx
+    o = np.asarray(origin_xyz_mm, float)
+    zz, yy, xx = np.meshgrid(o[2] + spacing_mm * np.arange(nz), o[1] + spacing_mm * np.arange(ny),
+                             o[0] + spacing_mm * np.arange(nx), indexing="ij")
+    return np.stack([xx, yy, zz], axis=-1)
+
+
+def make_beam_grid(sector: SectorGeometry, shape_zyx, spacing_mm: float, origin_xyz_mm,
+                   config: ImagingConfig) -> BeamGrid:
+    """The beam-space grid of ``sector`` that covers the volume grid, and its scan-conversion map."""
+    pts = volume_points(shape_zyx, spacing_mm, origin_xyz_mm)
+    az, el, r = sector.beam_coordinates(pts)
+    inside = sector.contains(pts)
+    r_in = r[inside]
+    r_lo = float(sector.radius_min_mm)
+    r_hi = float(min(sector.radius_max_mm, r_in.max() if r_in.size else sector.radius_max_mm)) + spacing_mm
+    dr = config.range_step_vox * spacing_mm
+    n_r = max(int(math.ceil((r_hi - r_lo) / dr)) + 1, 2)
+    half_az, half_el = math.radians(sector.azimuth_fov_deg) / 2, math.radians(sector.elevation_fov_deg) / 2
+    lateral = config.lateral_step_vox * spacing_mm
+    n_az = max(int(math.ceil(2 * half_az * r_hi / lateral)) + 1, 3)
+    n_el = max(int(math.ceil(2 * half_el * (r_hi - sector.elevation_offset_mm + sector.azimuth_offset_mm)
+                             / lateral)) + 1, 3)
+    radius = r_lo + dr * np.arange(n_r)
+    azimuth = np.linspace(-half_az, half_az, n_az)
+    elevation = np.linspace(-half_el, half_el, n_el)
+    A, E, R = np.meshgrid(azimuth, elevation, radius, indexing="ij")
+    points = sector.points_from_beam(A, E, R).transpose(2, 0, 1, 3).astype(np.float32)   # (r, az, el, 3)
+    coords = np.stack([(r[inside] - r_lo) / dr,
+                       (az[inside] + half_az) / (2 * half_az) * (n_az - 1),
+                       (el[inside] + half_el) / (2 * half_el) * (n_el - 1)]).astype(np.float32)
+    return BeamGrid(sector=sector, shape_zyx=tuple(shape_zyx), radius_mm=radius, azimuth_rad=azimuth,
+                    elevation_rad=elevation, points_volume_mm=points, inside=inside, coords=coords)
+
+
+def envelope_from_tissue(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
+                         rng: np.random.Generator) -> np.ndarray:
+    """(n_r, n_az, n_el) float32 envelope (after depth gain, before log compression) of a beam-space
+    tissue-id array of the same shape."""
+    re, im = iq_from_tissue(tissue, beams, config, rng)
+    return np.sqrt(re * re + im * im)
+
+
+def iq_from_tissue(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
+                   rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """In-phase and quadrature parts (n_r, n_az, n_el) float32 of the demodulated echo (after depth
+    gain) of a beam-space tissue-id array; the envelope is their magnitude. Scan-converting I and Q
+    linearly keeps the envelope Rayleigh-distributed (a linear mix of complex Gaussians)."""
+    echo = ECHO[tissue]
+    att = ATTENUATION_DB_MM[tissue]
+    z = IMPEDANCE_MRAYL[tissue]
+    # interface reflection coefficient between consecutive range samples
+    refl = np.zeros_like(echo)
+    refl[1:] = np.abs(z[1:] - z[:-1]) / (z[1:] + z[:-1])
+    dr = beams.range_step_mm
+    # round trip: attenuation (2 x one-way) and transmission losses (1 - R^2) in both directions
+    # (losses of the path in front of a sample, plus half of the sample's own attenuation)
+    one_way = att * dr - 10.0 * np.log10(1.0 - refl ** 2 + 1e-6)
+    loss_db = 2.0 * (np.cumsum(one_way, axis=0) - one_way) + att * dr
+    shape = echo.shape
+    amp = echo + config.specular_gain * refl
+    rf_re = amp * rng.standard_normal(shape, dtype=np.float32)
+    rf_im = amp * rng.standard_normal(shape, dtype=np.float32)
+    sigma = (config.axial_psf_samples, config.lateral_psf_samples, config.lateral_psf_samples)
+    rf_re = ndimage.gaussian_filter(rf_re, sigma, mode="nearest", truncate=3.0)
+    rf_im = ndimage.gaussian_filter(rf_im, sigma, mode="nearest", truncate=3.0)
+    # normalise the PSF so that a homogeneous unit-echo region has unit mean-square amplitude
+    norm = 1.0 / math.sqrt(_psf_power(sigma))
+    trans = (10.0 ** (-loss_db / 20.0)).astype(np.float32) * np.float32(norm)
+    noise = np.float32(10.0 ** (config.noise_floor_db / 20.0) / math.sqrt(2.0))
+    rf_re = rf_re * trans + noise * rng.standard_normal(shape, dtype=np.float32)
+    rf_im = rf_im * trans + noise * rng.standard_normal(shape, dtype=np.float32)
+    depth = beams.radius_mm - beams.radius_mm[0]
+    tgc_db = config.tgc_fraction * 2.0 * config.soft_tissue_attenuation_db_mm * depth + config.gain_db
+    tgc = (10.0 ** (tgc_db / 20.0)).astype(np.float32)
+    gain = tgc[:, None, None]
+    return rf_re * gain, rf_im * gain
+
+
+def _psf_power(sigma) -> float:
+    """Sum of squares of the normalised separable Gaussian kernel (the variance gain of the filter)."""
+    power = 1.0
+    for s in sigma:
+        if s <= 0:
+            continue
+        radius = int(3.0 * s + 0.5)
+        x = np.arange(-radius, radius + 1)
+        k = np.exp(-0.5 * (x / s) ** 2)
+        k /= k.sum()
+        power *= float((k ** 2).sum())
+    return power
+
+
+def log_compress(envelope: np.ndarray, config: ImagingConfig) -> np.ndarray:
+    """Envelope -> grey values in [1, 255] (float32): 20 log10, a ``dynamic_range_db`` window below 0 dB."""
+    db = 20.0 * np.log10(envelope + 1e-12)
+    return np.clip((db + config.dynamic_range_db) * (255.0 / config.dynamic_range_db), 1.0, 255.0)
+
+
+def scan_convert(beam_array: np.ndarray, beams: BeamGrid, order: int = 1) -> np.ndarray:
+    """Resample a beam-space array onto the Cartesian volume grid (Z, Y, X) float32; 0 outside the sector."""
+    out = np.zeros(beams.shape_zyx, np.float32)
+    out[beams.inside] = ndimage.map_coordinates(beam_array, beams.coords, order=order, mode="nearest",
+                                                prefilter=False)
+    return out

@@ -1,0 +1,240 @@
+"""The simulator's engine: a scene (fetus, mother, sector, motion) per seed, and its frames.
+
+Speed: the fetus is rasterised once per sequence into a tissue grid in its own frame (limbs are
+repainted only when they move); per frame the beam-space sample points are mapped through the
+poses and the grid sampled with ``scipy.ndimage.map_coordinates`` (nearest), the mother's layers
+are evaluated analytically, the image formed along the beams and scan-converted.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Iterator
+
+import numpy as np
+from scipy import ndimage
+from scipy.spatial.transform import Rotation
+
+from echofusion.geometry import se3
+from echofusion.geometry.sector import SectorGeometry
+from echofusion.io.volume import Volume
+from echofusion.simulate import labels as labels_mod
+from echofusion.simulate.anatomy import Fetus, Mother, build_fetus, build_mother
+from echofusion.simulate.config import GA_RANGE_WEEKS, PHANTOM_GA_WEEKS, SimulationConfig, draw_sector
+from echofusion.simulate.imaging import (BeamGrid, iq_from_tissue, log_compress, make_beam_grid, scan_convert,
+                                         volume_points)
+from echofusion.simulate.motion import Motion, breathing, fetal_motion, limb_motion, probe_sweep
+from echofusion.simulate.shapes import Ellipsoid, Union, paint, transform
+
+VISIBLE_FRACTION = 0.02   # a frame shows the target when its label holds >= 2 % of the target's volume
+
+
+@dataclasses.dataclass
+class SimulatedFrame:
+    """One simulated frame. ``volume``: uint8 grey (0 outside the sector); ``label``: uint8 target
+    (1 = target) inside the sector; ``weak_label``: uint8 weak annotation; ``T_target_from_volume``
+    4x4 (mm); ``envelope`` (Z, Y, X) float32 envelope before log compression (with
+    ``keep_envelope``); ``tissue`` (Z, Y, X) uint8 tissue ids (with ``keep_tissue``)."""
+
+    index: int
+    time_s: float
+    volume: Volume
+    label: Volume
+    weak_label: Volume
+    T_target_from_volume: np.ndarray
+    target_visible: bool
+    sector: SectorGeometry
+    envelope: np.ndarray | None = None
+    tissue: np.ndarray | None = None
+
+
+@dataclasses.dataclass
+class Scene:
+    """Everything drawn from a seed: anatomy, mother, sector, beam grid, motion."""
+
+    config: SimulationConfig
+    gestational_age_weeks: float
+    fetus: Fetus
+    mother: Mother
+    sector: SectorGeometry
+    motion: Motion
+    guess: object               # the annotator's convex guess of the target (fetus frame)
+    target_radius_mm: float
+
+
+def _streams(seed: int) -> dict[str, np.random.Generator]:
+    names = ("anatomy", "sector", "placement", "probe", "fetus", "limbs", "breath", "speckle", "annot", "mother")
+    seqs = np.random.SeedSequence(int(seed)).spawn(len(names))
+    return {n: np.random.default_rng(s) for n, s in zip(names, seqs)}
+
+
+def _random_rotation_with_axis(rng, axis_world: np.ndarray, local_axis: np.ndarray) -> np.ndarray:
+    """A rotation taking ``local_axis`` to ``axis_world``, with a random turn about it."""
+    a = local_axis / np.linalg.norm(local_axis)
+    b = axis_world / np.linalg.norm(axis_world)
+    R_align, _ = Rotation.align_vectors([b], [a])
+    spin = Rotation.from_rotvec(rng.uniform(-np.pi, np.pi) * b)
+    return (spin * R_align).as_matrix()
+
+
+def build_scene(cfg: SimulationConfig) -> Scene:
+    """Draw the scene of ``cfg`` (deterministic in ``cfg.seed``)."""
+    cfg.validate()
+    rng = _streams(cfg.seed)
+    phantom = cfg.preset == "phantom"
+    if phantom:
+        ga = PHANTOM_GA_WEEKS if cfg.gestational_age_weeks is None else float(cfg.gestational_age_weeks)
+    else:
+        ga = (float(rng["anatomy"].uniform(*GA_RANGE_WEEKS)) if cfg.gestational_age_weeks is None
+              else float(cfg.gestational_age_weeks))
+    fetus = build_fetus(rng["anatomy"], ga, whole_body_target=phantom, limb_variation=not phantom)
+    sector = cfg.sector if cfg.sector is not None else draw_sector(cfg, rng["sector"])
+    L = cfg.extent_mm
+    b, _, _ = sector.axes()
+    vol_centre = np.asarray(cfg.origin_xyz_mm()) + (cfg.size - 1) / 2.0 * cfg.spacing_mm * np.array([1, 1, 1]) \
+        - np.array([0.0, 0.0, 0.0])
+    vol_centre[0], vol_centre[2] = 0.0, 0.0
+    depth_fraction = rng["placement"].uniform(0.5, 0.6)
+    orbit_radius = float((vol_centre - np.asarray(sector.apex_mm)) @ b + (depth_fraction - 0.5) * L)
+    # place the fetus in the world: target centre at the origin
+    pr = rng["placement"]
+    if phantom:
+        body_dir = np.array([math.cos(pr.uniform(0, 2 * np.pi)), 0.0, 0.0])
+        body_dir = np.array([body_dir[0], 0.0, math.sqrt(max(1 - body_dir[0] ** 2, 0.0))])
+        R = _random_rotation_with_axis(pr, -body_dir, np.array([0.0, 0.0, 1.0]))
+        # turn about the body axis so the face looks up (-y) give or take 60 degrees
+        face = R @ np.array([0.0, 1.0, 0.0])
+        want = Rotation.from_rotvec(np.radians(pr.uniform(-60, 60)) * body_dir).apply([0.0, -1.0, 0.0])
+        ang = math.atan2(np.cross(face, want) @ body_dir, face @ want)
+        R = Rotation.from_rotvec(ang * body_dir).as_matrix() @ R
+    else:
+        alpha, beta = math.radians(pr.uniform(15, 40)), pr.uniform(0, 2 * np.pi)
+        body_dir = np.array([math.sin(alpha) * math.cos(beta), math.cos(alpha), math.sin(alpha) * math.sin(beta)])
+        R = _random_rotation_with_axis(pr, -body_dir, np.array([0.0, 0.0, 1.0]))
+    T0 = se3.make_pose(R, -R @ fetus.target_centre_mm)
+    mother = build_mother(rng["mother"], orbit_radius - 1.0, phantom)
+    times = np.arange(cfg.frames) / cfg.volume_rate_hz
+    absent = np.zeros(cfg.frames, bool)
+    if cfg.absent_frames:
+        start = int(rng["probe"].integers(1, max(cfg.frames - cfg.absent_frames, 1) + 1))
+        absent[start:start + cfg.absent_frames] = True
+        if absent.sum() < cfg.absent_frames:
+            absent[-cfg.absent_frames:] = True
+    sweep = float(cfg.sweep_deg) if cfg.sweep_deg is not None else float(rng["probe"].uniform(110, 150))
+    T_wv = probe_sweep(rng["probe"], cfg.frames, sector, np.zeros(3), orbit_radius, sweep, absent)
+    T_wf = fetal_motion(rng["fetus"], cfg.frames, T0, fetus.target_centre_mm, static=phantom)
+    rest = np.array([limb.rest_deg for limb in fetus.limbs])
+    limbs = limb_motion(rng["limbs"], cfg.frames, rest, static=phantom)
+    T_wm = breathing(rng["breath"], times, cfg.breathing and not phantom)
+    T_wf = np.einsum("fij,fjk->fik", T_wm, T_wf)
+    motion = Motion(T_world_from_volume=T_wv, T_world_from_fetus=T_wf, T_world_from_mother=T_wm,
+                    limb_angles_deg=limbs, turned_away=absent, times_s=times)
+    ar = rng["annot"]
+    guess = Union(tuple(Ellipsoid(tuple(np.asarray(e.centre) + ar.uniform(-3, 3, 3)),
+                                  tuple(np.asarray(e.axes) * ar.uniform(0.92, 1.08, 3)), e.rotation)
+                        for e in fetus.target_hull))
+    lo, hi = fetus.target.bounds(0.0)
+    radius = float(np.max(np.linalg.norm(np.stack([lo, hi]) - fetus.target_centre_mm, axis=1))) + 10.0
+    return Scene(config=cfg, gestational_age_weeks=ga, fetus=fetus, mother=mother, sector=sector,
+                 motion=motion, guess=guess, target_radius_mm=radius)
+
+
+def _grid_spacing(cfg: SimulationConfig) -> float:
+    return float(np.clip(cfg.spacing_mm * 0.8, 0.6, 1.5))
+
+
+def iter_frames(cfg: SimulationConfig) -> Iterator[SimulatedFrame]:
+    """Simulate ``cfg``'s frames one at a time, in memory (the same content ``simulate_sequence`` writes)."""
+    yield from frames_of_scene(build_scene(cfg))
+
+
+def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
+    """The frames of a scene from :func:`build_scene`."""
+    cfg = scene.config
+    rng = _streams(cfg.seed)["speckle"]
+    fetus, motion, sector = scene.fetus, scene.motion, scene.sector
+    beams: BeamGrid = make_beam_grid(sector, (cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm(), cfg.imaging)
+    pts_beam = beams.points_volume_mm.reshape(-1, 3)
+    pts_vox = volume_points((cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm()).astype(np.float32)
+    body, grid = fetus.rasterise(_grid_spacing(cfg), limb_angles_deg=None)
+    body_no_limbs = np.zeros_like(body)
+    paint(body_no_limbs, grid, fetus.strokes)
+    last_angles, fetal_grid = None, None
+    target_volume_vox = _target_volume_mm3(fetus) / cfg.spacing_mm ** 3
+    b, _, v = sector.axes()
+    depth_axis = 2 - int(np.flatnonzero(b)[0])           # array axis (Z, Y, X) of the beam
+    slice_axis = 2 - int(np.flatnonzero(v)[0])
+    reverse = bool(b.sum() < 0)
+    annot_rng = _streams(cfg.seed)["annot"]
+    vol_kw = dict(spacing_zyx_mm=(cfg.spacing_mm,) * 3, origin_xyz_mm=cfg.origin_xyz_mm())
+    for i in range(cfg.frames):
+        angles = motion.limb_angles_deg[i]
+        if last_angles is None or not np.allclose(angles, last_angles):
+            fetal_grid = fetus.with_limbs(body_no_limbs, grid, angles)
+            last_angles = angles.copy()
+        T_wv = motion.T_world_from_volume[i]
+        T_fv = se3.invert(motion.T_world_from_fetus[i]) @ T_wv
+        T_mv = se3.invert(motion.T_world_from_mother[i]) @ T_wv
+        tissue = _scene_tissue(pts_beam, T_fv, T_mv, fetal_grid, grid, scene.mother).reshape(beams.shape)
+        re, im = iq_from_tissue(tissue, beams, cfg.imaging, rng)
+        env = np.hypot(scan_convert(re, beams, order=1), scan_convert(im, beams, order=1))
+        grey = np.zeros(env.shape, np.uint8)
+        grey[beams.inside] = np.rint(log_compress(env[beams.inside], cfg.imaging)).astype(np.uint8)
+        truth = labels_mod.shape_mask(fetus.target, T_fv, pts_vox, cfg.spacing_mm, scene.target_radius_mm,
+                                      fetus.target_centre_mm) & beams.inside
+        visible = bool(truth.sum() >= VISIBLE_FRACTION * target_volume_vox) and not motion.turned_away[i]
+        if truth.any():
+            guess = labels_mod.shape_mask(scene.guess, T_fv, pts_vox, cfg.spacing_mm, scene.target_radius_mm,
+                                          fetus.target_centre_mm)
+            n_slices = int(annot_rng.integers(6, 8))
+            weak = labels_mod.weak_label(truth, guess, beams.inside, depth_axis, reverse, slice_axis, n_slices,
+                                         cfg.spacing_mm)
+        else:
+            weak = np.zeros_like(truth)
+        envelope = env if cfg.keep_envelope else None
+        tissue_vol = (scan_convert(tissue.astype(np.float32), beams, order=0).astype(np.uint8)
+                      if cfg.keep_tissue else None)
+        yield SimulatedFrame(index=i, time_s=float(motion.times_s[i]), volume=Volume(grey, **vol_kw),
+                             label=Volume(truth.astype(np.uint8), **vol_kw),
+                             weak_label=Volume(weak.astype(np.uint8), **vol_kw),
+                             T_target_from_volume=T_fv, target_visible=visible, sector=sector,
+                             envelope=envelope, tissue=tissue_vol)
+
+
+def _scene_tissue(points_volume: np.ndarray, T_fetus_from_volume, T_mother_from_volume, fetal_grid, grid,
+                  mother: Mother) -> np.ndarray:
+    """(N,) uint8 tissue ids at (N, 3) volume-frame points: the fetus where it is, the mother elsewhere."""
+    p_f = transform(T_fetus_from_volume, points_volume)
+    coords = grid.index_from_points(p_f)
+    fet = ndimage.map_coordinates(fetal_grid, coords, order=0, mode="constant", cval=0, prefilter=False)
+    p_m = transform(T_mother_from_volume, points_volume)
+    mom = mother.tissue(p_m)
+    return np.where(fet > 0, fet, mom).astype(np.uint8)
+
+
+def _target_volume_mm3(fetus: Fetus, spacing: float = 2.0) -> float:
+    lo, hi = fetus.target.bounds(0.0)
+    axes = [np.arange(lo[k], hi[k] + spacing, spacing) for k in range(3)]
+    g = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3).astype(np.float32)
+    return float((fetus.target.signed(g) <= 0).sum() * spacing ** 3)
+
+
+def target_surface_mesh(cfg: SimulationConfig, spacing_mm: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+    """The true target surface: marching cubes of the analytic target at ``spacing_mm`` in the
+    target (fetus) frame. Returns (vertices_mm (N, 3) float64, triangles (M, 3) int64)."""
+    return target_surface_of_scene(build_scene(dataclasses.replace(cfg, frames=1, absent_frames=0)), spacing_mm)
+
+
+def target_surface_of_scene(scene: Scene, spacing_mm: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`target_surface_mesh` of a built scene."""
+    from skimage.measure import marching_cubes
+
+    fetus = scene.fetus
+    lo, hi = fetus.target.bounds(0.0)
+    lo, hi = lo - 2 * spacing_mm, hi + 2 * spacing_mm
+    axes = [np.arange(lo[k], hi[k] + spacing_mm, spacing_mm) for k in range(3)]
+    g = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)          # (X, Y, Z, 3)
+    sdf = fetus.target.signed(g.reshape(-1, 3).astype(np.float32)).reshape(g.shape[:3])
+    verts, faces, _, _ = marching_cubes(sdf, level=0.0, spacing=(spacing_mm,) * 3)
+    return verts.astype(np.float64) + lo, faces.astype(np.int64)
