@@ -89,3 +89,23 @@ def test_spine_phantom_matches_plus_reconstruction(real_data):
     # where PLUS holds 0 (the black border of the frames, or no frame) ours is 0 or dark too
     dark = covered & (theirs == 0)
     assert np.mean(ours[dark] == 0) > 0.9 and np.percentile(ours[dark], 99) < 5.0
+
+
+def test_compound_cli_on_plus_sweep(real_data, tmp_path, capsys):
+    """`echofusion compound SWEEP.igs.mha OUT --plus-config XML`: MEAN at the configuration's spacing,
+    on a grid spanning the frames (margin 0) as PLUS's own output grid does."""
+    from echofusion.cli.main import main
+
+    plus = real_data / "plus"
+    xml = plus / "PlusDeviceSet_SpinePhantomFreehandReconstructionOnly.xml"
+    out = tmp_path / "spine.nii.gz"
+    assert main(["compound", str(plus / "SpinePhantomFreehand.igs.mha"), str(out), "--plus-config", str(xml),
+                 "--margin-mm", "0"]) == 0
+    ours, theirs = read_volume(out), read_volume(plus / "SpinePhantomFreehandReconstructed.mha")
+    assert ours.spacing_zyx_mm == (0.5, 0.5, 0.5)
+    np.testing.assert_allclose(ours.origin_xyz_mm, theirs.origin_xyz_mm, atol=1.0)
+    assert np.all(np.abs(np.array(ours.shape) - np.array(theirs.shape)) <= 2)
+    assert "mode mean" in capsys.readouterr().out
+    # a PLUS file brings its own poses; without the calibration it cannot be placed
+    assert main(["compound", str(plus / "SpinePhantomFreehand.igs.mha"), str(out)]) == 2
+    assert "--plus-config" in capsys.readouterr().err
