@@ -39,12 +39,8 @@ def _out_path(out):
 
 
 def run(args) -> int:
-    import sys
-    import time
-
-    from echofusion.compound import CompoundConfig, Compounder
-    from echofusion.compound.grid import grid_around, grid_for_volumes
-    from echofusion.compound.sources import plus_frames, sequence_frames, target_points_model
+    from echofusion.compound import CompoundConfig
+    from echofusion.compound.sources import compound_frames, plus_frames, sequence_frames, target_points_model
     from echofusion.errors import InputError
     from echofusion.io.plus import is_plus_sequence
     from echofusion.io.volume import read_volume, write_volume
@@ -71,20 +67,9 @@ def run(args) -> int:
         raise InputError("--spacing-mm must be > 0")
     config = CompoundConfig(mode=mode, spacing_mm=spacing, interpolation=args.interpolation,
                             margin_mm=defaults.margin_mm if args.margin_mm is None else args.margin_mm)
-    if args.grid:
-        grid = read_volume(args.grid)
-    elif target_pts is not None and len(target_pts):
-        grid = grid_around(target_pts, config.spacing_mm, config.margin_mm)
-    else:
-        grid = grid_for_volumes([f.volume() for f in frames], [f.T_model_from_volume for f in frames],
-                                config.spacing_mm, config.margin_mm, [f.sector for f in frames])
-    comp = Compounder(grid, config)
-    start = time.perf_counter()
-    for n, f in enumerate(frames, start=1):
-        comp.add(f.volume(), f.T_model_from_volume, f.sector)
-        rate = n / max(time.perf_counter() - start, 1e-9)
-        print(f"\rcompound: {n}/{len(frames)} frames, {rate:.1f} frames/s", end="", file=sys.stderr, flush=True)
-    print(file=sys.stderr)
+    grid = read_volume(args.grid) if args.grid else None
+    comp = compound_frames(frames, config, grid, target_pts, progress=True)
+    grid = comp.grid
     out = _out_path(args.out)
     write_volume(comp.result(), out)
     covered = float(comp.covered().mean())

@@ -10,6 +10,7 @@ from echofusion.compound.config import CompoundConfig
 from echofusion.compound.grid import grid_around, grid_for_volumes
 from echofusion.compound.compounder import Compounder, compound_volumes
 from echofusion.compound.weights import quality_weights, sector_mask
+from echofusion.compound.sources import FrameSource, compound_frames, trajectory_frames
 
 __all__ = ["CompoundConfig", "Compounder", "compound_volumes", "grid_around", "grid_for_volumes",
-           "quality_weights", "sector_mask"]
+           "quality_weights", "sector_mask", "FrameSource", "compound_frames", "trajectory_frames"]

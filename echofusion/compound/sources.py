@@ -26,20 +26,60 @@ class FrameSource:
     sector: SectorGeometry | None = None
 
 
+def trajectory_frames(sequence: Sequence, times_s: np.ndarray, T_model_from_volume: np.ndarray,
+                      max_diff_s: float = 0.01) -> list[FrameSource]:
+    """The frames of ``sequence`` that have a pose in ``(times_s (N,), T_model_from_volume (N, 4, 4))``,
+    matched by timestamp within ``max_diff_s``, in frame order."""
+    from echofusion.evaluate.trajectory import associate
+
+    i_frame, i_pose = associate(sequence.times_s, np.asarray(times_s, float), max_diff_s)
+    if len(i_frame) == 0:
+        raise InputError("no pose of the trajectory matches a frame time of the sequence")
+    order = np.argsort(i_frame)
+    poses = np.asarray(T_model_from_volume, float)
+    return [FrameSource(int(i), (lambda i=int(i): sequence.volume(i)), poses[j], sequence.probe)
+            for i, j in zip(i_frame[order], i_pose[order])]
+
+
 def sequence_frames(sequence_path: str | Path, poses_path: str | Path,
                     max_diff_s: float = 0.01) -> tuple[list[FrameSource], Sequence]:
     """The frames of a sequence that have a pose in a TUM file (matched by timestamp)."""
-    from echofusion.evaluate.trajectory import associate
-
     sequence = read_sequence(sequence_path)
     times, poses = read_tum(poses_path)
-    i_frame, i_pose = associate(sequence.times_s, times, max_diff_s)
-    if len(i_frame) == 0:
-        raise InputError(f"no pose of {poses_path} matches a frame time of {sequence_path}")
-    order = np.argsort(i_frame)
-    frames = [FrameSource(int(i), (lambda i=int(i): sequence.volume(i)), poses[j], sequence.probe)
-              for i, j in zip(i_frame[order], i_pose[order])]
-    return frames, sequence
+    return trajectory_frames(sequence, times, poses, max_diff_s), sequence
+
+
+def compound_frames(frames: list[FrameSource], config, grid: Volume | None = None,
+                    grid_points_model_mm: np.ndarray | None = None, progress: bool = False):
+    """Compound ``frames`` into ``grid`` (None: around ``grid_points_model_mm`` when given, e.g. the
+    fused surface's vertices, else around the frames' footprints), with ``config.spacing_mm`` and
+    ``config.margin_mm``. Returns the :class:`~echofusion.compound.Compounder` (``.result()``,
+    ``.covered()``). ``progress`` prints frames done and the rate on stderr."""
+    import sys
+    import time
+
+    from echofusion.compound.compounder import Compounder
+    from echofusion.compound.grid import grid_around, grid_for_volumes
+
+    if not frames:
+        raise InputError("no frames to compound")
+    if grid is None:
+        if grid_points_model_mm is not None and len(grid_points_model_mm):
+            grid = grid_around(grid_points_model_mm, config.spacing_mm, config.margin_mm, config.max_voxels)
+        else:
+            grid = grid_for_volumes([f.volume() for f in frames], [f.T_model_from_volume for f in frames],
+                                    config.spacing_mm, config.margin_mm, [f.sector for f in frames],
+                                    config.max_voxels)
+    comp = Compounder(grid, config)
+    start = time.perf_counter()
+    for n, f in enumerate(frames, start=1):
+        comp.add(f.volume(), f.T_model_from_volume, f.sector)
+        if progress:
+            rate = n / max(time.perf_counter() - start, 1e-9)
+            print(f"\rcompound: {n}/{len(frames)} frames, {rate:.1f} frames/s", end="", file=sys.stderr, flush=True)
+    if progress:
+        print(file=sys.stderr)
+    return comp
 
 
 def target_points_model(sequence: Sequence, frames: list[FrameSource], step: int = 4) -> np.ndarray | None:

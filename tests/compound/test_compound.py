@@ -178,3 +178,22 @@ def test_grid_around_contains_points_with_margin():
     np.testing.assert_allclose(g.origin_xyz_mm, pts.min(0) - 2.0)
     far = g.physical_points(np.array([[g.shape[2] - 1, g.shape[1] - 1, g.shape[0] - 1]], float))[0]
     assert np.all(far >= pts.max(0) + 2.0 - 1e-9) and np.all(far < pts.max(0) + 2.0 + 0.5)
+
+
+def test_compound_a_sequence_with_a_trajectory():
+    """trajectory_frames + compound_frames (what `echofusion compound` and the pipeline use): frames
+    without a pose are skipped, the grid is made around the given points."""
+    from echofusion.compound import compound_frames, trajectory_frames
+    from echofusion.io.sequence import Frame, Sequence
+
+    volumes = [view_of(ramp_model, T) for T in POSES]
+    seq = Sequence(frames=[Frame(index=i, time_s=0.25 * i) for i in range(3)], probe=SECTOR, _in_memory=volumes)
+    frames = trajectory_frames(seq, [0.0, 0.5], np.stack([POSES[0], POSES[2]]))
+    assert [f.index for f in frames] == [0, 2]
+    comp = compound_frames(frames, CompoundConfig(mode="mean", spacing_mm=1.0, margin_mm=0.0),
+                           grid_points_model_mm=np.array([[-10.0, 10.0, -10.0], [10.0, 30.0, 10.0]]))
+    assert comp.grid.shape == (21, 21, 21) and comp.frames_added == 2
+    pts = comp.grid.physical_points(np.argwhere(comp.covered())[:, ::-1].astype(float))
+    np.testing.assert_allclose(comp.result().array[comp.covered()], ramp_model(pts), atol=2.0)
+    with pytest.raises(InputError, match="matches"):
+        trajectory_frames(seq, [9.0], POSES[:1])
