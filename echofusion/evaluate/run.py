@@ -75,6 +75,36 @@ def _dice_of_run(sequence: Sequence, run_dir: Path) -> dict:
     return {"dice_mean": float(np.mean(list(scores.values()))), "dice_per_frame": {str(k): v for k, v in scores.items()}}
 
 
+def _groundtruth_arrays(sequence: Sequence) -> tuple[np.ndarray, np.ndarray]:
+    order = sorted(sequence.groundtruth)
+    by_index = {f.index: f.time_s for f in sequence.frames}
+    return np.array([by_index[i] for i in order]), np.stack([sequence.groundtruth[i] for i in order])
+
+
+def _ate_per_fragment(sequence: Sequence, run_dir: Path, fragments: dict) -> list[dict]:
+    """ATE of every fragment's own trajectory, each with its own alignment (reset policy: one model
+    frame per fragment)."""
+    times_ref, T_ref = _groundtruth_arrays(sequence)
+    rows = []
+    for frag in fragments.get("fragments") or []:
+        rel = frag.get("trajectory")
+        if not rel:
+            continue
+        path = run_dir / rel
+        if not path.is_file():
+            raise InputError(f"fragments.json names {rel}, which the run folder {run_dir} lacks")
+        times, poses = read_tum(path)
+        row = {"id": frag.get("id"), "poses": int(len(times)), "matched": 0, "rmse_mm": None, "rmse_deg": None}
+        if len(times):
+            try:
+                a = ate(times_ref, T_ref, times, poses)
+                row.update({"matched": a["matched"], "rmse_mm": a["rmse_mm"], "rmse_deg": a["rmse_deg"]})
+            except InputError:  # a fragment made only of frames without ground truth
+                pass
+        rows.append(row)
+    return rows
+
+
 def _read_surface(path: Path):
     from echofusion.io.mesh import read_mesh
 
@@ -87,7 +117,8 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
     Keys: the robustness quantities (:func:`echofusion.evaluate.robustness.robustness`),
     ``ate_rmse_mm``, ``ate_rmse_deg`` and ``ate_per_frame``, ``rpe_trans_mm``, ``rpe_rot_deg``
     and ``rpe_per_frame`` (main fragment's ``trajectory.tum`` vs ``groundtruth.tum``),
-    ``T_target_from_model`` (the Umeyama alignment), ``surface_error_mm`` (median),
+    ``T_target_from_model`` (the Umeyama alignment), ``ate_per_fragment`` (each fragment's
+    trajectory against the ground truth with its own alignment), ``surface_error_mm`` (median),
     ``surface_error_p95_mm``, ``compounding_coverage``, ``dice_mean``. Figures the sequence has no
     ground truth for are None.
     """
@@ -102,10 +133,7 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
     out.update({"ate_rmse_mm": None, "ate_rmse_deg": None, "ate_per_frame": None, "rpe_trans_mm": None,
                 "rpe_rot_deg": None, "rpe_per_frame": None, "T_target_from_model": None})
     if sequence.groundtruth and len(times_est):
-        order = sorted(sequence.groundtruth)
-        by_index = {f.index: f.time_s for f in sequence.frames}
-        times_ref = np.array([by_index[i] for i in order])
-        T_ref = np.stack([sequence.groundtruth[i] for i in order])
+        times_ref, T_ref = _groundtruth_arrays(sequence)
         a = ate(times_ref, T_ref, times_est, T_est)
         r = rpe(times_ref, T_ref, times_est, T_est)
         T_target_from_model = np.array(a["T_ref_from_est"])
@@ -114,6 +142,8 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
                     "rpe_trans_mm": r["rmse_mm"], "rpe_rot_deg": r["rmse_deg"],
                     "rpe_per_frame": {"times_s": r["times_s"], "trans_mm": r["trans_mm"], "rot_deg": r["rot_deg"]},
                     "T_target_from_model": T_target_from_model.tolist()})
+
+    out["ate_per_fragment"] = _ate_per_fragment(sequence, run_dir, fragments) if sequence.groundtruth else None
 
     out.update({"surface_error_mm": None, "surface_error_p95_mm": None, "surface_error_mean_mm": None,
                 "compounding_coverage": None})

@@ -115,3 +115,30 @@ def error_figure(per_frame: dict, title: str):
     ax.legend(fontsize=8)
     return fig
 
+
+
+STATUS_COLOURS = {"initial": "#2b8a3e", "tracked": "#69db7c", "relocalised": "#4dabf7", "reset": "#f59f00",
+                  "lost": "#e03131"}
+
+
+def status_figure(fragments: dict):
+    """A strip of the frames' statuses (fragments.json) coloured by status, fragment ids above."""
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Patch
+
+    frames = sorted(fragments.get("frames") or [], key=lambda f: int(f["index"]))
+    fig = Figure(figsize=(10, 1.6))
+    ax = fig.add_subplot(1, 1, 1)
+    for f in frames:
+        ax.axvspan(int(f["index"]) - 0.5, int(f["index"]) + 0.5, color=STATUS_COLOURS.get(f["status"], "0.6"))
+    starts = [f for k, f in enumerate(frames) if f.get("fragment") is not None
+              and (k == 0 or frames[k - 1].get("fragment") != f.get("fragment"))]
+    for f in starts:
+        ax.text(int(f["index"]), 1.05, str(f["fragment"]), ha="center", va="bottom", fontsize=7,
+                transform=ax.get_xaxis_transform())
+    ax.set_yticks([])
+    ax.set_xlim(-0.5, max(len(frames), 1) - 0.5)
+    ax.set_xlabel("frame")
+    ax.legend(handles=[Patch(color=c, label=s) for s, c in STATUS_COLOURS.items()], ncol=5, fontsize=7,
+              loc="upper center", bbox_to_anchor=(0.5, -0.55), frameon=False)
+    return fig

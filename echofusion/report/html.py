@@ -147,9 +147,18 @@ def write_run_report(run_dir: str | Path, sequence: Sequence | None = None) -> P
         parts.append(f"<p>policy on tracking loss: <b>{html.escape(str(fragments.get('policy')))}</b>, "
                      f"{len(fragments.get('fragments') or [])} fragment(s)</p>")
     parts += ["<h2>Run</h2>", _section_metrics(metrics)]
+    if fragments and fragments.get("frames"):
+        from echofusion.report.figures import figure_png, status_figure
+
+        parts += ["<h3>Frame status</h3>", _img(figure_png(status_figure(fragments)), "frame status")]
     parts.append("<h2>Evaluation against the ground truth</h2>")
     if evaluation:
         parts.append(table([(label, evaluation.get(key)) for key, label in EVALUATION_ROWS]))
+        per_fragment = evaluation.get("ate_per_fragment") or []
+        if len(per_fragment) > 1:
+            parts.append("<h3>ATE per fragment (each with its own alignment)</h3>" + table(
+                [(f"fragment {f.get('id')} ({f.get('matched')} frames)", f.get("rmse_mm")) for f in per_fragment],
+                ("fragment", "ATE RMSE (mm)")))
     else:
         parts.append("<p class='note'>no ground truth (run 'echofusion evaluate SEQ OUT')</p>")
     parts += ["<h2>Trajectory</h2>", _figure_trajectory(run_dir, sequence, evaluation),

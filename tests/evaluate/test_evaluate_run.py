@@ -99,7 +99,29 @@ def test_evaluate_run_known_answers(seq_and_run):
     assert r["fraction_localised_in_main_model"] == pytest.approx(4 / 5)  # 5 target-visible frames
     assert r["dice_mean"] == pytest.approx(0.75)
     assert len(r["ate_per_frame"]["trans_mm"]) == 4 and len(r["rpe_per_frame"]["trans_mm"]) == 3
+    assert r["ate_per_fragment"][0]["matched"] == 4 and r["ate_per_fragment"][0]["rmse_mm"] < 1e-4
     json.dumps(r, allow_nan=False)  # valid JSON
+
+
+def test_reset_run_fragments_each_aligned_alone(seq_and_run):
+    """Two fragments with different model frames: each fragment's ATE is 0 under its own alignment."""
+    seq_dir, run_dir = seq_and_run
+    other = se3.from_rotvec_deg([0, 0, 90], [1.0, 2.0, 3.0])
+    (run_dir / "fragments").mkdir()
+    write_tum(run_dir / "fragments" / "fragment_1.tum", [0.4], [other @ gt_pose(4)])
+    doc = json.loads((run_dir / "fragments.json").read_text())
+    doc["policy"] = "reset"
+    doc["frames"][4].update(status="reset", fragment=1)
+    doc["fragments"].append({"id": 1, "first": 4, "last": 4, "frames": 1, "trajectory": "fragments/fragment_1.tum"})
+    (run_dir / "fragments.json").write_text(json.dumps(doc))
+    r = evaluate_run(read_sequence(seq_dir), run_dir)
+    assert [f["id"] for f in r["ate_per_fragment"]] == [0, 1]
+    assert all(f["rmse_mm"] < 1e-4 for f in r["ate_per_fragment"])
+    # tracked -> reset (a loss; frame 4 starts fragment 1), then frame 5 lost after it (another)
+    assert r["tracking_losses"] == 2 and r["fraction_localised_in_main_model"] == pytest.approx(4 / 5)
+    (run_dir / "fragments" / "fragment_1.tum").unlink()
+    with pytest.raises(InputError, match="fragment_1.tum"):
+        evaluate_run(read_sequence(seq_dir), run_dir)
 
 
 def test_evaluate_cli_writes_evaluation_json(seq_and_run, capsys):

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from echofusion.geometry import se3
-from echofusion.report.figures import decimate, figure_png, surface_figure, trajectory_figure
+from echofusion.report.figures import decimate, figure_png, status_figure, surface_figure, trajectory_figure
 from echofusion.report.html import table
 
 
@@ -48,3 +48,18 @@ def test_surface_figure_decimates_large_meshes():
 def test_table_formats_and_escapes():
     html = table([("a<b", 1.23456789), ("missing", None), ("nan", float("nan")), ("n", 3)])
     assert "a&lt;b" in html and "1.235" in html and html.count("n/a") == 2 and ">3<" in html
+
+
+def test_status_figure_colours_each_frame():
+    from matplotlib.colors import to_hex
+
+    from echofusion.report.figures import STATUS_COLOURS
+
+    statuses = ["initial", "tracked", "lost", "reset", "tracked"]
+    doc = {"frames": [{"index": k, "status": s, "fragment": None if s == "lost" else int(k >= 3)}
+                      for k, s in enumerate(statuses)]}
+    ax = status_figure(doc).axes[0]
+    spans = ax.patches
+    assert len(spans) == 5
+    assert [to_hex(p.get_facecolor()) for p in spans] == [STATUS_COLOURS[s] for s in statuses]
+    assert [t.get_text() for t in ax.texts] == ["0", "1"]  # fragment 0 starts at frame 0, fragment 1 at frame 3

@@ -25,8 +25,11 @@ def run_dir(tmp_path):
     gt = [se3.from_rotvec_deg([0, 0, 6.0 * k], [0, -60, 0]) for k in range(8)]
     T_model_from_target = se3.make_pose(translation_mm=(5.0, 0, 0))
     write_tum(d / "trajectory.tum", 0.1 * np.arange(8), [T_model_from_target @ T for T in gt])
-    (d / "fragments.json").write_text(json.dumps({"policy": "relocalise", "main_fragment": 0, "frames": [],
-                                                  "fragments": [{"id": 0}]}))
+    statuses = ["initial", "tracked", "tracked", "lost", "relocalised", "tracked", "tracked", "tracked"]
+    (d / "fragments.json").write_text(json.dumps({
+        "policy": "relocalise", "main_fragment": 0, "fragments": [{"id": 0}],
+        "frames": [{"index": k, "time_s": 0.1 * k, "status": s, "fragment": None if s == "lost" else 0}
+                   for k, s in enumerate(statuses)]}))
     (d / "metrics.json").write_text(json.dumps({"frames": 8, "tracked_frames": 8, "tracking_losses": 0,
                                                 "longest_tracked_run": 8, "relocalisations": 0,
                                                 "seconds_per_frame": {"track": 0.013, "total": 0.05}}))
@@ -47,7 +50,7 @@ def test_report_embeds_every_figure_and_table(run_dir):
     assert path == d / "report.html"
     page = path.read_text()
     images = re.findall(r"src='data:image/png;base64,([A-Za-z0-9+/=]+)'", page)
-    assert len(images) == 4  # trajectory, per-frame error, surface, slices
+    assert len(images) == 5  # status strip, trajectory, per-frame error, surface, slices
     for b64 in images:
         assert base64.b64decode(b64)[:8] == b"\x89PNG\r\n\x1a\n"
     assert "0.4321" in page and "ms per frame" in page and ">13<" in page  # 0.013 s -> 13 ms
@@ -61,7 +64,7 @@ def test_report_without_optional_files(run_dir):
         (d / name).unlink()
     page = write_run_report(d).read_text()
     assert "no mesh.ply" in page and "no compounded.nii.gz" in page and "no metrics.json" in page
-    assert page.count("data:image/png") == 1  # the trajectory alone
+    assert page.count("data:image/png") == 2  # the status strip and the trajectory
 
 
 def test_report_on_missing_folder(tmp_path):
