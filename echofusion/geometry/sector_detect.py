@@ -45,6 +45,7 @@ class SectorDetectConfig:
     hough_peaks: int = 30
     min_edge_angle_deg: float = 2.0     # an edge makes at least this angle with the beam axis ...
     max_edge_angle_deg: float = 85.0    # ... and at most this (box faces are 0 or 90 degrees)
+    refine: bool = True                 # least-squares refinement (False: the paper's plain Hough lines)
     refine_tolerance_px: float = 2.0    # contour points this close to a Hough line refine it
     min_edge_points: int = 8            # contour points (and pixels of length) needed on each edge
     pyramid_tolerance_mm: float = 1.0   # the two apexes closer than this along the beam: one apex
@@ -308,10 +309,35 @@ def _fit_edges(plane: _Plane, config: SectorDetectConfig, name: str) -> _Edges:
     if best is None:
         raise SectorNotFoundError(f"no ultrasound sector: the central {name} slice has no pair of straight edges "
                                   "converging along the beam")
-    (_, _, r1), (_, _, r2), (apex_rc, a_plus, a_minus) = best
-    fov = math.degrees(a_plus - a_minus)
+    line_plus, line_minus, (apex_rc, a_plus, a_minus) = best
+    symmetric = _symmetric_fan(line_plus[3], line_minus[3]) if config.refine else None
+    if symmetric is not None:
+        apex_rc, half = symmetric
+        fov = math.degrees(2.0 * half)
+    else:
+        fov = math.degrees(a_plus - a_minus)
     return _Edges(apex_w_mm=plane.w0_mm + apex_rc[0] * plane.step_mm,
-                  apex_l_mm=plane.l0_mm + apex_rc[1] * plane.step_mm, fov_deg=fov, residual_px=max(r1, r2))
+                  apex_l_mm=plane.l0_mm + apex_rc[1] * plane.step_mm, fov_deg=fov,
+                  residual_px=max(line_plus[2], line_minus[2]))
+
+
+def _symmetric_fan(points_plus: np.ndarray, points_minus: np.ndarray):
+    """Joint least-squares fit of a fan symmetric about the beam direction (the slice's row axis):
+    edges ``col = A + t row`` (+ side) and ``col = B - t row`` (- side) with ``t = tan(half angle)``.
+
+    Both edges share the angle and the axis, so the pixelisation errors of the two edges average
+    out. Returns (apex (row, col), half angle rad), or None when the fit is degenerate.
+    """
+    rows = np.concatenate([points_plus[:, 0], -points_minus[:, 0]])
+    design = np.zeros((len(rows), 3))
+    design[: len(points_plus), 0] = 1.0
+    design[len(points_plus):, 1] = 1.0
+    design[:, 2] = rows
+    cols = np.concatenate([points_plus[:, 1], points_minus[:, 1]])
+    (A, B, t), *_ = np.linalg.lstsq(design, cols, rcond=None)
+    if not t > 1e-6:
+        return None
+    return np.array([(B - A) / (2.0 * t), (A + B) / 2.0]), math.atan(t)
 
 
 def _distinct(lines: list, contour: np.ndarray, angle_deg: float = 3.0, offset_px: float = 3.0) -> list:
@@ -319,15 +345,15 @@ def _distinct(lines: list, contour: np.ndarray, angle_deg: float = 3.0, offset_p
     corner) reduced to one: of those with at least 80 % of the group's best support (contour points
     within 1 px) the one with the smallest rms residual."""
     def support(line):
-        centre, direction, _ = line
+        centre, direction = line[0], line[1]
         normal = np.array([-direction[1], direction[0]])
         return int(np.count_nonzero(np.abs((contour - centre) @ normal) <= 1.0))
 
     groups: list[list] = []
     for line in sorted(lines, key=support, reverse=True):
-        centre, direction, _ = line
+        centre, direction = line[0], line[1]
         for group in groups:
-            other_centre, other_direction, _ = group[0]
+            other_centre, other_direction = group[0][0], group[0][1]
             angle = math.degrees(math.acos(min(1.0, abs(float(direction @ other_direction)))))
             normal = np.array([-other_direction[1], other_direction[0]])
             if angle <= angle_deg and abs(float((centre - other_centre) @ normal)) <= offset_px:
@@ -346,7 +372,7 @@ def _distinct(lines: list, contour: np.ndarray, angle_deg: float = 3.0, offset_p
 def _wedge(line_plus, line_minus):
     """Apex (row, col) and the edge angles from the beam axis (rad) of two edges, or None when
     they do not form a fan opening along the beam."""
-    (p1, d1, _), (p2, d2, _) = line_plus, line_minus
+    (p1, d1), (p2, d2) = line_plus[:2], line_minus[:2]
     A = np.stack([d1, -d2], axis=1)
     if abs(np.linalg.det(A)) < 1e-6:
         return None
@@ -379,13 +405,20 @@ def _wedge_overlap(plane: _Plane, apex_rc: np.ndarray, a_plus: float, a_minus: f
 def _refine(contour: np.ndarray, theta: float, dist: float, config: SectorDetectConfig):
     """Total-least-squares line through the contour points (row, col) near a Hough line.
 
-    Returns (point (row, col), unit direction (drow, dcol), rms residual px) or None.
+    Returns (point (row, col), unit direction (drow, dcol), rms residual px, inlier points) or None.
     """
     if len(contour) < config.min_edge_points:
         return None
     normal = np.array([math.sin(theta), math.cos(theta)])  # (row, col) components
     offset = dist
     tolerance = config.refine_tolerance_px
+    if not config.refine:  # the Hough line itself; its support decides only whether it is an edge
+        near = contour[np.abs(contour @ normal - offset) <= tolerance]
+        direction = np.array([normal[1], -normal[0]])
+        if len(near) < config.min_edge_points or np.ptp(near @ direction) < config.min_edge_points:
+            return None
+        centre = offset * normal + float(near.mean(axis=0) @ direction) * direction
+        return centre, direction, float(np.sqrt(np.mean((near @ normal - offset) ** 2))), near
     for _ in range(4):
         residual = contour @ normal - offset
         near = contour[np.abs(residual) <= tolerance]
@@ -401,7 +434,7 @@ def _refine(contour: np.ndarray, theta: float, dist: float, config: SectorDetect
     extent = np.ptp(near @ direction)
     if extent < config.min_edge_points:
         return None
-    return centre, direction, rms
+    return centre, direction, rms, near
 
 
 def _overlap(sector: SectorGeometry, plane: _Plane) -> float:

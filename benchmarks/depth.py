@@ -1,0 +1,138 @@
+"""Depth rendering speed and accuracy: a head-sized ellipsoid in a 128^3 volume seen by a 480 x 480 camera.
+
+Ours: :class:`echofusion.depth.DepthRenderer` (marching cubes on the foreground's bounding box,
+Open3D ``RaycastingScene`` with the cached ray bundle, rays only over the mesh's projected box),
+with marching-cube steps of 1 and 2 voxels and with 1-voxel smoothing. Baseline in the same run:
+the straightforward version (marching cubes over the whole volume, the ray bundle rebuilt and every
+ray cast each frame). Accuracy: median |depth - analytic ray-ellipsoid depth| over pixels that see
+the ellipsoid, in voxels; coverage = pixels with a depth / pixels whose ray meets the ellipsoid.
+
+    .venv/bin/python benchmarks/depth.py [--size 128] [--width 480] [--repeats 15]
+
+Prints a table and writes it to benchmarks/results/depth.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from echofusion.depth import DepthConfig, DepthImage, DepthRenderer, surface_mesh  # noqa: E402
+from echofusion.geometry import se3  # noqa: E402
+from echofusion.geometry.camera import camera_from_sector  # noqa: E402
+from echofusion.geometry.sector import SectorGeometry  # noqa: E402
+from echofusion.io.volume import Volume  # noqa: E402
+
+
+def scene(size: int):
+    """A (size^3, 1 mm) grid in the simulator's layout with a rotated ellipsoid (radii 0.3, 0.26, 0.22 of
+    the volume) as a binary mask, and its analytic description."""
+    volume = Volume(np.zeros((size,) * 3, np.uint8), origin_xyz_mm=(-(size - 1) / 2, 0.0, -(size - 1) / 2))
+    centre = np.array([0.03, 0.55, -0.02]) * size
+    radii = np.array([0.30, 0.26, 0.22]) * size
+    R = se3.from_rotvec_deg([15.0, -25.0, 10.0])[:3, :3]
+    z, y, x = np.mgrid[0:size, 0:size, 0:size]
+    points = volume.physical_points(np.stack([x, y, z], -1).reshape(-1, 3))
+    local = (points - centre) @ R
+    mask = (np.sum((local / radii) ** 2, axis=1) <= 1.0).reshape((size,) * 3).astype(np.uint8)
+    return volume, mask, (centre, radii, R)
+
+
+def analytic_depth(camera, centre, radii, R) -> np.ndarray:
+    rays = camera.pixel_rays().reshape(-1, 3)
+    S = np.diag(1.0 / radii) @ R.T
+    o = S @ (camera.position_mm - centre)
+    d = rays @ (S @ camera.T_volume_from_camera[:3, :3]).T
+    a, b, c = np.sum(d * d, 1), 2 * d @ o, o @ o - 1.0
+    disc = b * b - 4 * a * c
+    return ((-b - np.sqrt(np.where(disc >= 0, disc, np.nan))) / (2 * a)).reshape(camera.height_px, camera.width_px)
+
+
+def baseline_render(camera, mask, volume) -> DepthImage:
+    """Uncropped marching cubes, the ray bundle rebuilt and all rays cast every frame."""
+    import open3d as o3d
+    from skimage.measure import marching_cubes
+
+    verts, faces, _, _ = marching_cubes(np.pad(mask.astype(np.float32), 1), 0.5)
+    vertices = se3.apply(camera.T_camera_from_volume @ volume.T_volume_from_index(), verts[:, ::-1] - 1.0)
+    rays_dir = camera.pixel_rays().reshape(-1, 3)
+    rays = o3d.core.Tensor(np.concatenate([np.zeros_like(rays_dir), rays_dir], 1).astype(np.float32))
+    sc = o3d.t.geometry.RaycastingScene()
+    sc.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)), o3d.core.Tensor(faces.astype(np.uint32)))
+    t = sc.cast_rays(rays)["t_hit"].numpy().reshape(camera.height_px, camera.width_px)
+    valid = np.isfinite(t)
+    return DepthImage(np.where(valid, t, 0).astype(np.float32), valid, not valid.any())
+
+
+def time_it(fn, repeats: int):
+    fn()  # warm up
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return out, np.array(times) * 1000.0
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--size", type=int, default=128)
+    parser.add_argument("--width", type=int, default=480)
+    parser.add_argument("--repeats", type=int, default=15)
+    args = parser.parse_args()
+
+    volume, mask, (centre, radii, R) = scene(args.size)
+    sector = SectorGeometry(apex_mm=(0.0, -0.16 * args.size, 0.0), azimuth_fov_deg=72.0, elevation_fov_deg=62.0)
+    camera = camera_from_sector(sector, args.width)
+    truth = analytic_depth(camera, centre, radii, R)
+    hit = np.isfinite(truth)
+    methods = {
+        "baseline: whole volume, all rays": lambda: baseline_render(camera, mask, volume),
+        "ours (step 1)": (lambda r: lambda: r.render(mask, volume))(DepthRenderer(camera)),
+        "ours (step 2)": (lambda r: lambda: r.render(mask, volume))(DepthRenderer(camera, DepthConfig(step_size=2))),
+        "ours (step 1, smoothed 1 vox)": (lambda r: lambda: r.render(mask, volume))(
+            DepthRenderer(camera, DepthConfig(smooth_sigma_vox=1.0))),
+    }
+    vertices, triangles = surface_mesh(mask)
+    rows = []
+    for name, fn in methods.items():
+        image, ms = time_it(fn, args.repeats)
+        both = hit & image.valid
+        rows.append({"method": name, "ms_median": float(np.median(ms)), "ms_p90": float(np.percentile(ms, 90)),
+                     "median_error_vox": float(np.median(np.abs(image.depth_mm[both] - truth[both]))),
+                     "p95_error_vox": float(np.percentile(np.abs(image.depth_mm[both] - truth[both]), 95)),
+                     "coverage": float(both.sum() / hit.sum()),
+                     "false_pixels": int(np.count_nonzero(image.valid & ~hit))})
+    base = rows[0]["ms_median"]
+    for row in rows:
+        row["speedup_vs_baseline"] = base / row["ms_median"]
+    print(f"depth image of a {args.size}^3 mask (ellipsoid, {len(triangles)} triangles at step 1), "
+          f"{args.width}x{args.width} px, {args.repeats} repeats")
+    print(f"{'method':<34} {'median ms':>9} {'p90 ms':>7} {'speedup':>7} {'err med':>8} {'err p95':>8} {'cover':>6}")
+    for r in rows:
+        print(f"{r['method']:<34} {r['ms_median']:9.1f} {r['ms_p90']:7.1f} {r['speedup_vs_baseline']:7.2f} "
+              f"{r['median_error_vox']:8.3f} {r['p95_error_vox']:8.3f} {r['coverage']:6.3f}")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    result = {"benchmark": "depth", "command": "python benchmarks/depth.py " + " ".join(sys.argv[1:]),
+              "machine": f"{platform.machine()} ({os.cpu_count()} cores), load average {load:.1f} at the end",
+              "size": args.size, "width_px": args.width, "triangles_step1": int(len(triangles)),
+              "goal_ms": 60.0, "goal_median_error_vox": 0.5, "rows": rows}
+    out = ROOT / "benchmarks" / "results" / "depth.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=1))
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
