@@ -98,24 +98,50 @@ class Fetus:
     def rasterise(self, spacing_mm: float, limb_angles_deg=None) -> tuple[np.ndarray, Grid]:
         """Tissue ids (Z, Y, X) uint8 on a grid of ``spacing_mm`` in the fetus frame (0 = not fetus).
         ``limb_angles_deg`` (n_limbs, 2) or None (rest posture); limbs are painted under the body."""
+        body, grid = self.rasterise_body(spacing_mm)
+        return self.with_limbs(body, grid, limb_angles_deg), grid
+
+    def rasterise_body(self, spacing_mm: float) -> tuple[np.ndarray, Grid]:
+        """Like :meth:`rasterise` without the limbs (the grid has room for them)."""
         lo, hi = self.bounds()
         lo, hi = lo - 2 * spacing_mm, hi + 2 * spacing_mm
         shape = tuple(int(math.ceil((hi[k] - lo[k]) / spacing_mm)) + 1 for k in (2, 1, 0))
         grid = Grid(shape=shape, origin=tuple(lo), spacing=float(spacing_mm))
         body = np.zeros(shape, np.uint8)
         paint(body, grid, self.strokes)
-        return self.with_limbs(body, grid, limb_angles_deg), grid
+        return body, grid
 
-    def with_limbs(self, body: np.ndarray, grid: Grid, limb_angles_deg=None) -> np.ndarray:
-        """A copy of the limbless ``body`` grid with the limbs painted where the body is not."""
+    def with_limbs(self, body: np.ndarray, grid: Grid, limb_angles_deg=None, cache: dict | None = None) -> np.ndarray:
+        """A copy of the limbless ``body`` grid with the limbs painted where the body is not.
+        ``cache`` (a dict kept by the caller) reuses the painted limbs whose angles did not change."""
         out = body.copy()
-        limbs = np.zeros_like(body)
+        cache = {} if cache is None else cache
         for k, limb in enumerate(self.limbs):
-            angles = limb.rest_deg if limb_angles_deg is None else tuple(limb_angles_deg[k])
-            paint(limbs, grid, limb.strokes(angles))
-        free = (out == 0) | (limbs == ID["bone"])
-        out[free & (limbs > 0)] = limbs[free & (limbs > 0)]
+            angles = tuple(float(a) for a in (limb.rest_deg if limb_angles_deg is None else limb_angles_deg[k]))
+            if k not in cache or cache[k][0] != angles:
+                cache[k] = (angles, *self._paint_limb(limb, angles, grid))
+            _, sl, local = cache[k]
+            if sl is None:
+                continue
+            view = out[sl]
+            free = (view == 0) & (local > 0)
+            view[free] = local[free]
         return out
+
+    @staticmethod
+    def _paint_limb(limb: Limb, angles, grid: Grid):
+        strokes = limb.strokes(angles)
+        lo, hi = zip(*(shape.bounds(grid.spacing) for _, shape in strokes))
+        found = grid.box(np.min(lo, axis=0), np.max(hi, axis=0))
+        if found is None:
+            return None, None
+        sl, _ = found
+        shape = tuple(s.stop - s.start for s in sl)
+        start = np.array([sl[2].start, sl[1].start, sl[0].start])
+        sub = Grid(shape=shape, spacing=grid.spacing, origin=tuple(np.asarray(grid.origin) + grid.spacing * start))
+        local = np.zeros(shape, np.uint8)
+        paint(local, sub, strokes)
+        return sl, local
 
 
 def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_body_target: bool,
@@ -137,13 +163,9 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
 
     s: list = [(soft, head), (bone, Band(head, inner, -scalp)), (csf, Band(head, inner - 1.4, inner)),
                (ID["brain"], Band(head, -1e9, inner - 1.4))]
-    # sutures and the anterior fontanelle: gaps in the skull where sound passes
-    s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1), Slab((1, 0, 0), 0.0, 0.9),
-                               Halfspace((0, 0, -1), -0.25 * az)))))
+    # the anterior fontanelle: a gap in the skull where sound passes
     s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1),
-                               Ellipsoid((0.0, 0.3 * ay, 0.9 * az), (0.22 * ax, 0.2 * ay, 0.3 * az))))))
-    s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1), Slab((0, 0.45, 0.89), 0.55 * az, 0.8),
-                               Halfspace((0, 0, -1), -0.2 * az)))))
+                               Ellipsoid((0.0, 0.3 * ay, 0.9 * az), (0.18 * ax, 0.16 * ay, 0.3 * az))))))
     brain_in = Band(head, -1e9, inner - 2.0)
     s.append((ID["falx"], Intersect((brain_in, Slab((1, 0, 0), 0.0, 0.6), Halfspace((0, 0, -1), 0.15 * az)))))
     for side in (-1.0, 1.0):

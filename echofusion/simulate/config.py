@@ -24,16 +24,17 @@ PHANTOM_GA_WEEKS = 20.0         # Kyotokagaku UTU-1: about 20 weeks
 class ImagingConfig:
     """Image formation along the beams. Attenuation in dB/mm one way at the imaging frequency."""
 
-    range_step_vox: float = 0.8          # beam-space range sample step, in voxels
-    lateral_step_vox: float = 1.2        # beam spacing at the deepest imaged range, in voxels
-    axial_psf_samples: float = 0.9       # Gaussian sigma of the pulse along the range, in samples
-    lateral_psf_samples: float = 0.9     # Gaussian sigma of the beam across azimuth/elevation, in beams
+    range_step_vox: float = 1.0          # beam-space range sample step, in voxels
+    lateral_step_vox: float = 1.6        # beam spacing at the deepest imaged range, in voxels
+    axial_psf_samples: float = 0.8       # Gaussian sigma of the pulse along the range, in samples
+    lateral_psf_samples: float = 0.8     # Gaussian sigma of the beam across azimuth/elevation, in beams
     soft_tissue_attenuation_db_mm: float = 0.06
     tgc_fraction: float = 0.9            # depth gain compensates this fraction of soft-tissue attenuation
     noise_floor_db: float = -62.0        # electronic noise (complex Gaussian), dB re. a unit scatterer
     dynamic_range_db: float = 55.0       # log compression window
     gain_db: float = -12.0                # overall gain added before log compression
-    specular_gain: float = 3.0           # amplitude of interface reflections relative to scattering
+    specular_gain: float = 4.0           # amplitude of interface reflections relative to scattering
+    specular_power: float = 2.0          # angle dependence: reflection x cos(incidence)^power
 
 
 @dataclasses.dataclass(frozen=True)

@@ -43,6 +43,30 @@ class BeamGrid:
     points_volume_mm: np.ndarray
     inside: np.ndarray
     coords: np.ndarray
+    _linear: object = None       # sparse (n_inside, n_beam) trilinear interpolation matrix, built on first use
+
+    def linear_matrix(self):
+        """The scan conversion as a sparse matrix: trilinear weights of the 8 beam samples around each
+        inside voxel (the same as ``map_coordinates(order=1, mode='nearest')``)."""
+        if self._linear is None:
+            from scipy import sparse
+
+            shape = np.array(self.shape)
+            c = self.coords.astype(np.float64)
+            c = np.clip(c, 0, (shape - 1)[:, None])
+            base = np.minimum(np.floor(c).astype(np.int64), (shape - 2)[:, None].clip(0))
+            frac = c - base
+            n = c.shape[1]
+            cols = np.empty((n, 8), np.int32)
+            vals = np.empty((n, 8), np.float32)
+            for corner in range(8):
+                offs = np.array([(corner >> 2) & 1, (corner >> 1) & 1, corner & 1])[:, None]
+                idx = np.minimum(base + offs, (shape - 1)[:, None])
+                vals[:, corner] = np.prod(np.where(offs == 1, frac, 1.0 - frac), axis=0)
+                cols[:, corner] = np.ravel_multi_index(tuple(idx), tuple(shape))
+            indptr = np.arange(0, 8 * n + 1, 8, dtype=np.int64)
+            self._linear = sparse.csr_matrix((vals.ravel(), cols.ravel(), indptr), shape=(n, int(np.prod(shape))))
+        return self._linear
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -66,9 +90,9 @@ def make_beam_grid(sector: SectorGeometry, shape_zyx, spacing_mm: float, origin_
                    config: ImagingConfig) -> BeamGrid:
     """The beam-space grid of ``sector`` that covers the volume grid, and its scan-conversion map."""
     pts = volume_points(shape_zyx, spacing_mm, origin_xyz_mm)
-    az, el, r = sector.beam_coordinates(pts)
     inside = sector.contains(pts)
-    r_in = r[inside]
+    az, el, r = sector.beam_coordinates(pts[inside])
+    r_in = r
     r_lo = float(sector.radius_min_mm)
     r_hi = float(min(sector.radius_max_mm, r_in.max() if r_in.size else sector.radius_max_mm)) + spacing_mm
     dr = config.range_step_vox * spacing_mm
@@ -83,9 +107,9 @@ def make_beam_grid(sector: SectorGeometry, shape_zyx, spacing_mm: float, origin_
     elevation = np.linspace(-half_el, half_el, n_el)
     A, E, R = np.meshgrid(azimuth, elevation, radius, indexing="ij")
     points = sector.points_from_beam(A, E, R).transpose(2, 0, 1, 3).astype(np.float32)   # (r, az, el, 3)
-    coords = np.stack([(r[inside] - r_lo) / dr,
-                       (az[inside] + half_az) / (2 * half_az) * (n_az - 1),
-                       (el[inside] + half_el) / (2 * half_el) * (n_el - 1)]).astype(np.float32)
+    coords = np.stack([(r - r_lo) / dr,
+                       (az + half_az) / (2 * half_az) * (n_az - 1),
+                       (el + half_el) / (2 * half_el) * (n_el - 1)]).astype(np.float32)
     return BeamGrid(sector=sector, shape_zyx=tuple(shape_zyx), radius_mm=radius, azimuth_rad=azimuth,
                     elevation_rad=elevation, points_volume_mm=points, inside=inside, coords=coords)
 
@@ -115,7 +139,7 @@ def iq_from_tissue(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
     one_way = att * dr - 10.0 * np.log10(1.0 - refl ** 2 + 1e-6)
     loss_db = 2.0 * (np.cumsum(one_way, axis=0) - one_way) + att * dr
     shape = echo.shape
-    amp = echo + config.specular_gain * refl
+    amp = echo + config.specular_gain * refl * _incidence_weight(z, beams, config.specular_power)
     rf_re = amp * rng.standard_normal(shape, dtype=np.float32)
     rf_im = amp * rng.standard_normal(shape, dtype=np.float32)
     sigma = (config.axial_psf_samples, config.lateral_psf_samples, config.lateral_psf_samples)
@@ -132,6 +156,23 @@ def iq_from_tissue(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
     tgc = (10.0 ** (tgc_db / 20.0)).astype(np.float32)
     gain = tgc[:, None, None]
     return rf_re * gain, rf_im * gain
+
+
+def _incidence_weight(z: np.ndarray, beams: BeamGrid, power: float) -> np.ndarray:
+    """cos(angle between beam and interface normal)^power from the smoothed impedance gradient in
+    beam space (range, azimuth and elevation steps converted to mm): interfaces facing the probe
+    reflect strongly, interfaces along the beam hardly at all."""
+    if power == 0:
+        return np.ones_like(z)
+    zs = ndimage.gaussian_filter(z, 1.0, mode="nearest")
+    r = beams.radius_mm.astype(np.float32)[:, None, None]
+    d_az = float(beams.azimuth_rad[1] - beams.azimuth_rad[0])
+    d_el = float(beams.elevation_rad[1] - beams.elevation_rad[0])
+    g_r = np.gradient(zs, axis=0) / np.float32(beams.range_step_mm)
+    g_a = np.gradient(zs, axis=1) / (r * np.float32(d_az))
+    g_e = np.gradient(zs, axis=2) / (r * np.float32(d_el))
+    cos2 = g_r * g_r / (g_r * g_r + g_a * g_a + g_e * g_e + np.float32(1e-12))
+    return cos2 ** np.float32(power / 2.0)
 
 
 def _psf_power(sigma) -> float:
@@ -157,6 +198,9 @@ def log_compress(envelope: np.ndarray, config: ImagingConfig) -> np.ndarray:
 def scan_convert(beam_array: np.ndarray, beams: BeamGrid, order: int = 1) -> np.ndarray:
     """Resample a beam-space array onto the Cartesian volume grid (Z, Y, X) float32; 0 outside the sector."""
     out = np.zeros(beams.shape_zyx, np.float32)
-    out[beams.inside] = ndimage.map_coordinates(beam_array, beams.coords, order=order, mode="nearest",
-                                                prefilter=False)
+    if order == 1:
+        out[beams.inside] = beams.linear_matrix() @ np.ascontiguousarray(beam_array, np.float32).ravel()
+    else:
+        out[beams.inside] = ndimage.map_coordinates(beam_array, beams.coords, order=order, mode="nearest",
+                                                    prefilter=False)
     return out

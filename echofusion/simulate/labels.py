@@ -20,10 +20,11 @@ from echofusion.simulate.shapes import transform
 
 
 def shape_mask(shape, T_shape_from_volume: np.ndarray, points_volume_mm: np.ndarray, spacing_mm: float,
-               radius_mm: float, centre_shape_mm: np.ndarray) -> np.ndarray:
+               radius_mm: float, centre_shape_mm: np.ndarray, stride: int = 4) -> np.ndarray:
     """(Z, Y, X) bool: voxel centres (``points_volume_mm`` (Z, Y, X, 3)) inside ``shape`` (an implicit
     shape in its own frame) under ``T_shape_from_volume``. Only voxels within ``radius_mm`` of
-    ``centre_shape_mm`` (mapped into the volume) are evaluated."""
+    ``centre_shape_mm`` (mapped into the volume) are evaluated: first on every ``stride``-th voxel,
+    then exactly on the voxels near the surface (the rest take the sign of their coarse node)."""
     out = np.zeros(points_volume_mm.shape[:3], bool)
     centre_vol = se3.apply(se3.invert(T_shape_from_volume), centre_shape_mm)
     origin = points_volume_mm[0, 0, 0]
@@ -34,9 +35,26 @@ def shape_mask(shape, T_shape_from_volume: np.ndarray, points_volume_mm: np.ndar
     if np.any(hi <= lo):
         return out
     sl = (slice(lo[2], hi[2]), slice(lo[1], hi[1]), slice(lo[0], hi[0]))
-    pts = points_volume_mm[sl].reshape(-1, 3)
-    local = transform(T_shape_from_volume, pts)
-    out[sl] = (shape.signed(local) <= 0.0).reshape(out[sl].shape)
+    box = points_volume_mm[sl]
+    # coarse pass on nodes at the centres of stride^3 blocks
+    half = stride // 2
+    coarse_pts = box[half::stride, half::stride, half::stride]
+    if min(coarse_pts.shape[:3]) == 0:
+        inside = shape.signed(transform(T_shape_from_volume, box.reshape(-1, 3))) <= 0.0
+        out[sl] = inside.reshape(box.shape[:3])
+        return out
+    s_coarse = shape.signed(transform(T_shape_from_volume, coarse_pts.reshape(-1, 3))).reshape(coarse_pts.shape[:3])
+    # a node decides its block when the surface is farther than the block's half diagonal (with a margin
+    # for the first-order distance), otherwise the block is evaluated voxel by voxel
+    near = np.abs(s_coarse) < 1.5 * stride * spacing_mm
+    near = ndimage.binary_dilation(near)
+    reps = [np.minimum(np.arange(box.shape[k]) // stride, s_coarse.shape[k] - 1) for k in range(3)]
+    fine_inside = (s_coarse <= 0)[np.ix_(*reps)]
+    fine_near = near[np.ix_(*reps)]
+    pts = box[fine_near]
+    if len(pts):
+        fine_inside[fine_near] = shape.signed(transform(T_shape_from_volume, pts)) <= 0.0
+    out[sl] = fine_inside
     return out
 
 

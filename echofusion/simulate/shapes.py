@@ -110,6 +110,15 @@ class Grid:
     origin: tuple[float, float, float]
     spacing: float
 
+    def T_index_from_frame(self) -> np.ndarray:
+        """4x4 map from the parent frame (x, y, z mm) to continuous (z, y, x) grid indices."""
+        T = np.zeros((4, 4))
+        T[3, 3] = 1.0
+        for row, axis in enumerate((2, 1, 0)):
+            T[row, axis] = 1.0 / self.spacing
+            T[row, 3] = -self.origin[axis] / self.spacing
+        return T
+
     def index_from_points(self, points: np.ndarray) -> np.ndarray:
         """(3, N) continuous (z, y, x) indices of (N, 3) (x, y, z) points, for map_coordinates."""
         idx = (np.asarray(points) - np.asarray(self.origin)) / self.spacing

@@ -157,10 +157,8 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
     beams: BeamGrid = make_beam_grid(sector, (cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm(), cfg.imaging)
     pts_beam = beams.points_volume_mm.reshape(-1, 3)
     pts_vox = volume_points((cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm()).astype(np.float32)
-    body, grid = fetus.rasterise(_grid_spacing(cfg), limb_angles_deg=None)
-    body_no_limbs = np.zeros_like(body)
-    paint(body_no_limbs, grid, fetus.strokes)
-    last_angles, fetal_grid = None, None
+    body_no_limbs, grid = fetus.rasterise_body(_grid_spacing(cfg))
+    last_angles, fetal_grid, limb_cache = None, None, {}
     target_volume_vox = _target_volume_mm3(fetus) / cfg.spacing_mm ** 3
     b, _, v = sector.axes()
     depth_axis = 2 - int(np.flatnonzero(b)[0])           # array axis (Z, Y, X) of the beam
@@ -171,7 +169,7 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
     for i in range(cfg.frames):
         angles = motion.limb_angles_deg[i]
         if last_angles is None or not np.allclose(angles, last_angles):
-            fetal_grid = fetus.with_limbs(body_no_limbs, grid, angles)
+            fetal_grid = fetus.with_limbs(body_no_limbs, grid, angles, limb_cache)
             last_angles = angles.copy()
         T_wv = motion.T_world_from_volume[i]
         T_fv = se3.invert(motion.T_world_from_fetus[i]) @ T_wv
@@ -205,8 +203,8 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
 def _scene_tissue(points_volume: np.ndarray, T_fetus_from_volume, T_mother_from_volume, fetal_grid, grid,
                   mother: Mother) -> np.ndarray:
     """(N,) uint8 tissue ids at (N, 3) volume-frame points: the fetus where it is, the mother elsewhere."""
-    p_f = transform(T_fetus_from_volume, points_volume)
-    coords = grid.index_from_points(p_f)
+    M = (grid.T_index_from_frame() @ T_fetus_from_volume).astype(np.float32)
+    coords = M[:3, :3] @ points_volume.T + M[:3, 3:4]          # (3, N) grid indices (z, y, x)
     fet = ndimage.map_coordinates(fetal_grid, coords, order=0, mode="constant", cval=0, prefilter=False)
     p_m = transform(T_mother_from_volume, points_volume)
     mom = mother.tissue(p_m)

@@ -15,19 +15,19 @@ _TABLE = {
     "none": (0.0, 0.0, 1.54),
     "fluid": (0.006, 0.0005, 1.50),      # amniotic fluid: anechoic
     "skin": (0.9, 0.10, 1.70),
-    "fat": (0.22, 0.05, 1.38),
-    "muscle": (0.42, 0.09, 1.70),
-    "myometrium": (0.5, 0.07, 1.62),
-    "placenta": (0.62, 0.06, 1.63),
-    "fetal_soft": (0.42, 0.05, 1.60),
+    "fat": (0.14, 0.05, 1.38),
+    "muscle": (0.3, 0.09, 1.70),
+    "myometrium": (0.3, 0.07, 1.62),
+    "placenta": (0.4, 0.06, 1.63),
+    "fetal_soft": (0.26, 0.05, 1.60),
     "bone": (3.5, 3.0, 4.2),             # fetal bone: bright, shadows but partly transmits
     "brain": (0.13, 0.03, 1.56),
     "csf": (0.008, 0.0005, 1.51),
     "falx": (0.7, 0.05, 1.68),
     "choroid": (0.75, 0.05, 1.66),
     "lens": (0.9, 0.05, 1.65),
-    "organ": (0.30, 0.05, 1.60),
-    "gel": (0.025, 0.01, 1.52),          # phantom medium
+    "organ": (0.2, 0.05, 1.60),
+    "gel": (0.007, 0.01, 1.52),          # phantom medium
     "phantom_skin": (0.85, 0.08, 1.75),
     "septum": (0.9, 0.08, 1.72),         # fascia, septa in fat: thin bright lines
 }

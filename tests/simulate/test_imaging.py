@@ -68,7 +68,7 @@ def test_log_compression_and_sector_mask(beams):
     grey = log_compress(np.array([0.0, 10 ** (-cfg.dynamic_range_db / 20), 1.0, 10.0]), cfg)
     assert grey[0] == 1.0 and grey[1] == pytest.approx(1.0) and grey[2] == 255 and grey[3] == 255
     ones = scan_convert(np.ones(beams.shape, np.float32), beams)
-    assert np.all(ones[beams.inside] == 1.0) and np.all(ones[~beams.inside] == 0.0)
+    assert np.allclose(ones[beams.inside], 1.0, atol=1e-6) and np.all(ones[~beams.inside] == 0.0)
 
 
 @pytest.mark.parametrize("axis", ["+x", "-z"])

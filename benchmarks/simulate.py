@@ -1,0 +1,98 @@
+"""Seconds per simulated 128^3 volume (the issue's goal: at most 1 s on this 2-core machine).
+
+    .venv/bin/python benchmarks/simulate.py [--frames N] [--sizes 128 64]
+
+For each size: a fetal-head sequence (seed 0, 1 mm spacing at 128^3, 2 mm at 64^3) simulated in
+memory with ``iter_frames``; reported are the one-time scene set-up (anatomy rasterisation, beam
+grid, scan-conversion matrix), the steady per-frame time (median over the frames after the first)
+and the total per volume over the whole sequence, plus the time to write a sequence to disk. The
+baseline, timed in the same run on the same frames, scan-converts with
+``scipy.ndimage.map_coordinates`` (order 1) instead of the precomputed sparse interpolation matrix.
+Writes benchmarks/results/simulate.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from echofusion.simulate import SimulationConfig, simulate_sequence  # noqa: E402
+from echofusion.simulate import imaging  # noqa: E402
+from echofusion.simulate.simulator import build_scene, frames_of_scene  # noqa: E402
+
+RESULTS = Path(__file__).resolve().parent / "results" / "simulate.json"
+
+
+def time_frames(cfg: SimulationConfig) -> dict:
+    t0 = time.perf_counter()
+    scene = build_scene(cfg)
+    stamps = [time.perf_counter()]
+    for _ in frames_of_scene(scene):
+        stamps.append(time.perf_counter())
+    steps = np.diff(stamps)
+    total = stamps[-1] - t0
+    # the first frame carries the set-up (rasterisation, beam grid, scan-conversion matrix)
+    steady = float(np.median(steps[1:])) if len(steps) > 1 else float(steps[0])
+    return {"setup_s": float(steps[0] - steady + (stamps[0] - t0)), "per_frame_s": steady,
+            "per_volume_total_s": total / cfg.frames, "frames": cfg.frames}
+
+
+def baseline_scan_convert(beam_array, beams, order=1):
+    from scipy import ndimage
+
+    out = np.zeros(beams.shape_zyx, np.float32)
+    out[beams.inside] = ndimage.map_coordinates(beam_array, beams.coords, order=order, mode="nearest",
+                                                prefilter=False)
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--frames", type=int, default=10)
+    ap.add_argument("--sizes", type=int, nargs="+", default=[128, 64])
+    args = ap.parse_args()
+    rows = []
+    for size in args.sizes:
+        spacing = 128.0 / size
+        cfg = SimulationConfig(preset="fetal-head", frames=args.frames, seed=0, size=size, spacing_mm=spacing)
+        ours = time_frames(cfg)
+        original = imaging.scan_convert
+        from echofusion.simulate import simulator
+        simulator.scan_convert = baseline_scan_convert
+        try:
+            base = time_frames(cfg)
+        finally:
+            simulator.scan_convert = original
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            simulate_sequence(cfg, Path(tmp) / "seq", progress=False)
+            written = (time.perf_counter() - t0) / cfg.frames
+        rows.append({"size": size, "spacing_mm": spacing, **ours, "write_per_volume_s": written,
+                     "baseline_per_frame_s": base["per_frame_s"],
+                     "speedup_vs_baseline": base["per_frame_s"] / ours["per_frame_s"]})
+    header = f"{'size':>5} {'frames':>6} {'setup s':>8} {'s/frame':>8} {'s/vol total':>11} {'s/vol written':>13} " \
+             f"{'baseline s/frame':>16} {'speed-up':>8}"
+    print(header)
+    for r in rows:
+        print(f"{r['size']:>5} {r['frames']:>6} {r['setup_s']:>8.2f} {r['per_frame_s']:>8.3f} "
+              f"{r['per_volume_total_s']:>11.3f} {r['write_per_volume_s']:>13.3f} "
+              f"{r['baseline_per_frame_s']:>16.3f} {r['speedup_vs_baseline']:>8.2f}")
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    doc = {"benchmark": "simulate", "goal": "<= 1 s per 128^3 volume", "machine": platform.processor() or
+           platform.machine(), "cpus": os.cpu_count(), "load_average": list(os.getloadavg()), "rows": rows}
+    RESULTS.write_text(json.dumps(doc, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
