@@ -150,10 +150,14 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
     surface_key = sequence.meta.get("target_surface")
     if surface_key and T_target_from_model is not None:
         ref_v, ref_t = _read_surface(sequence.file(surface_key))
-        mesh_v, _ = _read_surface(run_dir / "mesh.ply")
-        s = surface_error(mesh_v, ref_v, ref_t, T_target_from_model)
-        out.update({"surface_error_mm": s["median_mm"], "surface_error_p95_mm": s["p95_mm"],
-                    "surface_error_mean_mm": s["mean_mm"], "mesh_vertices": s["vertices"]})
+        try:
+            mesh_v, _ = _read_surface(run_dir / "mesh.ply")
+        except InputError as exc:  # an empty mesh (nothing fused): no surface error, say why
+            out["surface_error_note"] = str(exc)
+        else:
+            s = surface_error(mesh_v, ref_v, ref_t, T_target_from_model)
+            out.update({"surface_error_mm": s["median_mm"], "surface_error_p95_mm": s["p95_mm"],
+                        "surface_error_mean_mm": s["mean_mm"], "mesh_vertices": s["vertices"]})
         out["compounding_coverage"] = coverage(read_volume(run_dir / "compounded.nii.gz"), ref_v, ref_t,
                                                T_target_from_model)
     out.update(_dice_of_run(sequence, run_dir))

@@ -115,7 +115,10 @@ def _figure_surface(run_dir: Path) -> str:
     path = run_dir / "mesh.ply"
     if not path.is_file():
         return "<p class='note'>no mesh.ply</p>"
-    v, t = read_mesh(path)
+    try:
+        v, t = read_mesh(path)
+    except InputError as exc:
+        return f"<p class='note'>{html.escape(str(exc))}</p>"
     return _img(figure_png(surface_figure(v, t)), "surface render of mesh.ply")
 
 

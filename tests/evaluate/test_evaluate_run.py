@@ -164,3 +164,16 @@ def test_compound_cli_with_ground_truth_poses(seq_and_run, tmp_path, capsys):
     # bad input: one line, exit 2
     assert main(["compound", str(seq_dir), str(out)]) == 2
     assert "--poses" in capsys.readouterr().err
+
+
+def test_empty_mesh_and_empty_trajectory(seq_and_run):
+    """A run that fused nothing: figures it cannot have are None, the rest is still reported."""
+    seq_dir, run_dir = seq_and_run
+    (run_dir / "mesh.ply").write_text("ply\nformat ascii 1.0\nelement vertex 0\nelement face 0\n"
+                                      "property list uchar int vertex_indices\nend_header\n")
+    r = evaluate_run(read_sequence(seq_dir), run_dir)
+    assert r["surface_error_mm"] is None and "no mesh vertices" in r["surface_error_note"]
+    assert r["ate_rmse_mm"] < 1e-4
+    (run_dir / "trajectory.tum").write_text("")
+    r = evaluate_run(read_sequence(seq_dir), run_dir)
+    assert r["ate_rmse_mm"] is None and r["compounding_coverage"] is None and r["frames"] == 6
