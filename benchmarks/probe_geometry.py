@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests" / "geometry"))
 
-from conftest import fill_sector, sector_grid  # noqa: E402  (the tests' synthetic sector volumes)
+from sector_helpers import fill_sector, sector_grid  # noqa: E402  (the tests' synthetic sector volumes)
 
 from echofusion.errors import SectorNotFoundError  # noqa: E402
 from echofusion.geometry.sector import SectorGeometry  # noqa: E402

@@ -9,8 +9,9 @@ from echofusion.errors import InputError, SectorNotFoundError
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.geometry.sector_detect import detect_sector, estimate_sequence_sector, infer_beam_axis
 from echofusion.io.volume import Volume
+from sector_helpers import assert_sector_close
 
-APEX_TOL_MM = 1.0
+APEX_TOL_MM = 1.0   # the issue's accuracy (assert_sector_close)
 FOV_TOL_DEG = 1.0
 
 CASES = {
@@ -34,15 +35,6 @@ CASES = {
     "-y": SectorGeometry(apex_mm=(0.0, 15.0, 0.0), beam_axis="-y", azimuth_fov_deg=62.0, elevation_fov_deg=52.0,
                          radius_min_mm=15.0, radius_max_mm=200.0),
 }
-
-
-def assert_sector_close(found: SectorGeometry, truth: SectorGeometry):
-    assert found.beam_axis == truth.beam_axis
-    np.testing.assert_allclose(found.apex_mm, truth.apex_mm, atol=APEX_TOL_MM)
-    assert found.azimuth_fov_deg == pytest.approx(truth.azimuth_fov_deg, abs=FOV_TOL_DEG)
-    assert found.elevation_fov_deg == pytest.approx(truth.elevation_fov_deg, abs=FOV_TOL_DEG)
-    assert found.azimuth_offset_mm == pytest.approx(truth.azimuth_offset_mm, abs=APEX_TOL_MM)
-    assert found.elevation_offset_mm == pytest.approx(truth.elevation_offset_mm, abs=APEX_TOL_MM)
 
 
 @pytest.mark.parametrize("name", list(CASES))
@@ -83,7 +75,7 @@ def test_flipped_direction(make_sector_volume):
 
 def test_anisotropic_spacing(rng):
     """0.6 mm along the beam, 1.2 mm across it."""
-    from conftest import fill_sector
+    from sector_helpers import fill_sector
 
     truth = CASES["pyramid"]
     grid = Volume(np.zeros((40, 100, 40), np.uint8), spacing_zyx_mm=(1.2, 0.6, 1.2),

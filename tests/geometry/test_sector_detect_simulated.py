@@ -7,18 +7,10 @@ import pytest
 
 from echofusion.geometry.sector_detect import detect_sector, estimate_sequence_sector
 from echofusion.simulate import SimulationConfig, iter_frames, simulate_sequence
+from sector_helpers import assert_sector_close
 
 APEX_TOL_MM = 1.0
 FOV_TOL_DEG = 1.0
-
-
-def check(found, truth):
-    assert found.beam_axis == truth.beam_axis
-    np.testing.assert_allclose(found.apex_mm, truth.apex_mm, atol=APEX_TOL_MM)
-    assert found.azimuth_fov_deg == pytest.approx(truth.azimuth_fov_deg, abs=FOV_TOL_DEG)
-    assert found.elevation_fov_deg == pytest.approx(truth.elevation_fov_deg, abs=FOV_TOL_DEG)
-    assert found.azimuth_offset_mm == pytest.approx(truth.azimuth_offset_mm, abs=APEX_TOL_MM)
-    assert found.elevation_offset_mm == pytest.approx(truth.elevation_offset_mm, abs=APEX_TOL_MM)
 
 
 @pytest.mark.parametrize("probe, size, seed", [("curvilinear", 96, 0), ("curvilinear", 96, 1)])
@@ -26,7 +18,7 @@ def test_simulated_curvilinear_frames(probe, size, seed):
     cfg = SimulationConfig(preset="phantom", frames=1, seed=seed, size=size, probe=probe, breathing=False)
     frame = next(iter(iter_frames(cfg)))
     assert frame.sector.azimuth_offset_mm > 10.0   # the two fans really have different apexes
-    check(detect_sector(frame.volume), frame.sector)
+    assert_sector_close(detect_sector(frame.volume), frame.sector)
 
 
 def test_simulated_sequence_folder_through_the_cli(tmp_path, capsys):
@@ -37,7 +29,7 @@ def test_simulated_sequence_folder_through_the_cli(tmp_path, capsys):
     seq_dir = simulate_sequence(cfg, tmp_path / "seq", progress=False)
     seq = read_sequence(seq_dir)
     truth = seq.probe
-    check(estimate_sequence_sector(seq.volume(i) for i in range(len(seq))), truth)
+    assert_sector_close(estimate_sequence_sector(seq.volume(i) for i in range(len(seq))), truth)
     assert main(["probe-geometry", str(seq_dir), "--json", "--frames", "2"]) == 0
     out = json.loads(capsys.readouterr().out)
     np.testing.assert_allclose(out["apex_mm"], truth.apex_mm, atol=APEX_TOL_MM)
