@@ -10,7 +10,12 @@ into PLUS's output grid (its spacing, origin and extent) and reports the normali
 cross-correlation with PLUS's volume where both hold data, and the seconds it took. A control row
 places every frame 1 mm off to show how sensitive the figure is. A second table times each mode
 on a synthetic 128^3 pyramid-sector volume (1 mm) placed with a rotated pose into a 0.75 mm grid
-around its footprint. Writes benchmarks/results/compound_plus.json.
+around its footprint. With ``--sequence SEQ`` (e.g. one written by ``echofusion simulate``) a third
+table compounds that sequence with its ground-truth poses (model frame = target frame) in each mode:
+seconds per frame (reading included) and the coverage of the true target.
+Writes benchmarks/results/compound_plus.json.
+
+    .venv/bin/python benchmarks/compound_plus.py [--sequence SEQ]
 """
 
 from __future__ import annotations
@@ -82,7 +87,38 @@ def time_modes(repeats: int = 3) -> list[dict]:
     return rows
 
 
+def sequence_rows(path: str) -> list[dict]:
+    from echofusion.compound import compound_frames, trajectory_frames
+    from echofusion.compound.sources import target_points_model
+    from echofusion.evaluate.surface import coverage
+    from echofusion.io.mesh import read_mesh
+    from echofusion.io.sequence import read_sequence
+
+    seq = read_sequence(path)
+    order = sorted(seq.groundtruth)
+    times = np.array([seq.frames[i].time_s for i in order])
+    poses = np.stack([seq.groundtruth[i] for i in order])
+    surface = read_mesh(seq.file(seq.meta["target_surface"])) if seq.meta.get("target_surface") else None
+    rows = []
+    for mode in ("weighted", "mean", "max", "latest"):
+        config = CompoundConfig(mode=mode)
+        t0 = time.perf_counter()
+        frames = trajectory_frames(seq, times, poses)
+        comp = compound_frames(frames, config, grid_points_model_mm=target_points_model(seq, frames))
+        seconds = time.perf_counter() - t0
+        result = comp.result()
+        rows.append({"mode": mode, "sequence": str(path), "frames": len(frames), "grid_xyz": list(result.shape[::-1]),
+                     "spacing_mm": config.spacing_mm, "s_per_frame": seconds / len(frames),
+                     "target_coverage": coverage(result, *surface) if surface else None})
+    return rows
+
+
 def main() -> int:
+    import argparse
+
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--sequence", help="also compound this sequence with its ground-truth poses")
+    args = p.parse_args()
     config = read_plus_config(DATA / "PlusDeviceSet_SpinePhantomFreehandReconstructionOnly.xml")
     reference = read_volume(DATA / "SpinePhantomFreehandReconstructed.mha")
     spacing = config.output_spacing_mm[0]
@@ -101,9 +137,19 @@ def main() -> int:
     print(f"{'mode':<10} {'first ms':>9} {'ms/volume':>9}")
     for r in modes:
         print(f"{r['mode']:<10} {r['first_volume_ms']:>9.0f} {r['ms_per_volume']:>9.0f}")
+    doc = {"benchmark": "compound_plus", "reference_grid_xyz": list(reference.shape[::-1]),
+           "spacing_mm": spacing, "rows": rows, "modes": modes}
+    if args.sequence:
+        seq_rows = sequence_rows(args.sequence)
+        print(f"\n{args.sequence} with its ground-truth poses ({seq_rows[0]['frames']} frames, grid "
+              f"{seq_rows[0]['grid_xyz']} at {seq_rows[0]['spacing_mm']} mm around the fused target + 10 mm)")
+        print(f"{'mode':<10} {'s/frame':>8} {'target coverage':>16}")
+        for r in seq_rows:
+            cov = "n/a" if r["target_coverage"] is None else f"{r['target_coverage']:.3f}"
+            print(f"{r['mode']:<10} {r['s_per_frame']:>8.2f} {cov:>16}")
+        doc["sequence"] = seq_rows
     RESULTS.parent.mkdir(exist_ok=True)
-    RESULTS.write_text(json.dumps({"benchmark": "compound_plus", "reference_grid_xyz": list(reference.shape[::-1]),
-                                   "spacing_mm": spacing, "rows": rows, "modes": modes}, indent=1))
+    RESULTS.write_text(json.dumps(doc, indent=1))
     return 0
 
 
