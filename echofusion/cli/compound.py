@@ -27,6 +27,10 @@ def add_arguments(p) -> None:
     p.add_argument("--interpolation", choices=("linear", "nearest"), default="linear")
     p.add_argument("--grid", metavar="VOLUME", help="use this volume's grid (origin, spacing, size) as the output grid")
     p.add_argument("--max-diff-s", type=float, default=0.01, help="timestamp tolerance matching poses to frames")
+    p.add_argument("--sector", choices=("auto", "detect", "none"), default="auto",
+                   help="the US sector that masks and weights each volume: auto = sequence.json's probe, else "
+                        "detected in the first frames (whole volumes when none is found); detect = always "
+                        "detect; none = whole volumes")
 
 
 def _out_path(out):
@@ -36,6 +40,26 @@ def _out_path(out):
     if out.name.lower().endswith(VOLUME_SUFFIXES):
         return out
     return out / "compounded.nii.gz"
+
+
+def _choose_sector(frames, sequence, policy: str) -> None:
+    """Set every frame's sector by ``--sector`` (sequence.json's probe, detected, or none)."""
+    import sys
+
+    from echofusion.errors import SectorNotFoundError
+
+    sector = sequence.probe if policy == "auto" else None
+    if policy == "detect" or (policy == "auto" and sector is None):
+        from echofusion.geometry.sector_detect import estimate_sequence_sector
+
+        try:
+            sector = estimate_sequence_sector(f.volume() for f in frames)
+        except SectorNotFoundError as exc:
+            if policy == "detect":
+                raise
+            print(f"compound: no sector found ({exc}); compounding whole volumes", file=sys.stderr)
+    for f in frames:
+        f.sector = sector
 
 
 def run(args) -> int:
@@ -60,6 +84,7 @@ def run(args) -> int:
         if not args.poses:
             raise InputError("--poses TRAJECTORY.tum is required for a sequence")
         frames, sequence = sequence_frames(args.sequence, args.poses, args.max_diff_s)
+        _choose_sector(frames, sequence, args.sector)
         spacing = args.spacing_mm or defaults.spacing_mm
         mode = args.mode or defaults.mode
         target_pts = target_points_model(sequence, frames)

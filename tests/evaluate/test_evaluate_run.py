@@ -177,3 +177,15 @@ def test_empty_mesh_and_empty_trajectory(seq_and_run):
     (run_dir / "trajectory.tum").write_text("")
     r = evaluate_run(read_sequence(seq_dir), run_dir)
     assert r["ate_rmse_mm"] is None and r["compounding_coverage"] is None and r["frames"] == 6
+
+
+def test_compound_cli_sector_choice(seq_and_run, tmp_path, capsys):
+    """--sector none compounds whole volumes (more of the grid covered than with sequence.json's sector)."""
+    seq_dir, _ = seq_and_run
+    covered = {}
+    for policy in ("auto", "none"):
+        out = tmp_path / f"{policy}.nii.gz"
+        assert main(["compound", str(seq_dir), str(out), "--poses", str(seq_dir / "groundtruth.tum"), "--mode",
+                     "mean", "--spacing-mm", "1.0", "--sector", policy]) == 0
+        covered[policy] = float(capsys.readouterr().out.rsplit("frames, ", 1)[1].split("%")[0])
+    assert covered["none"] > covered["auto"]
