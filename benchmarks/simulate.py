@@ -34,17 +34,22 @@ RESULTS = Path(__file__).resolve().parent / "results" / "simulate.json"
 
 
 def time_frames(cfg: SimulationConfig) -> dict:
-    t0 = time.perf_counter()
+    """Wall-clock and CPU (this process) seconds: set-up, steady per frame, total per volume."""
+    out = {"frames": cfg.frames}
+    t0, c0 = time.perf_counter(), time.process_time()
     scene = build_scene(cfg)
-    stamps = [time.perf_counter()]
+    wall, cpu = [time.perf_counter()], [time.process_time()]
     for _ in frames_of_scene(scene):
-        stamps.append(time.perf_counter())
-    steps = np.diff(stamps)
-    total = stamps[-1] - t0
-    # the first frame carries the set-up (rasterisation, beam grid, scan-conversion matrix)
-    steady = float(np.median(steps[1:])) if len(steps) > 1 else float(steps[0])
-    return {"setup_s": float(steps[0] - steady + (stamps[0] - t0)), "per_frame_s": steady,
-            "per_volume_total_s": total / cfg.frames, "frames": cfg.frames}
+        wall.append(time.perf_counter())
+        cpu.append(time.process_time())
+    for key, stamps, start in (("", wall, t0), ("cpu_", cpu, c0)):
+        steps = np.diff(stamps)
+        # the first frame carries the set-up (rasterisation, beam grid, scan-conversion matrix)
+        steady = float(np.median(steps[1:])) if len(steps) > 1 else float(steps[0])
+        out[key + "setup_s"] = float(steps[0] - steady + (stamps[0] - start))
+        out[key + "per_frame_s"] = steady
+        out[key + "per_volume_total_s"] = (stamps[-1] - start) / cfg.frames
+    return out
 
 
 def baseline_scan_convert(beam_array, beams, order=1):
@@ -62,6 +67,7 @@ def main() -> int:
     ap.add_argument("--sizes", type=int, nargs="+", default=[128, 64])
     args = ap.parse_args()
     rows = []
+    load = os.getloadavg()
     for size in args.sizes:
         spacing = 128.0 / size
         cfg = SimulationConfig(preset="fetal-head", frames=args.frames, seed=0, size=size, spacing_mm=spacing)
@@ -78,18 +84,21 @@ def main() -> int:
             simulate_sequence(cfg, Path(tmp) / "seq", progress=False)
             written = (time.perf_counter() - t0) / cfg.frames
         rows.append({"size": size, "spacing_mm": spacing, **ours, "write_per_volume_s": written,
-                     "baseline_per_frame_s": base["per_frame_s"],
-                     "speedup_vs_baseline": base["per_frame_s"] / ours["per_frame_s"]})
-    header = f"{'size':>5} {'frames':>6} {'setup s':>8} {'s/frame':>8} {'s/vol total':>11} {'s/vol written':>13} " \
-             f"{'baseline s/frame':>16} {'speed-up':>8}"
+                     "baseline_cpu_per_frame_s": base["cpu_per_frame_s"],
+                     "cpu_speedup_vs_baseline": base["cpu_per_frame_s"] / ours["cpu_per_frame_s"]})
+    print(f"load average at start: {load[0]:.1f} (2 cores): wall-clock figures include waiting for other jobs; "
+          "CPU figures are this process's own time")
+    header = (f"{'size':>5} {'frames':>6} {'setup s':>8} {'s/frame':>8} {'s/vol total':>11} {'cpu setup':>9} "
+              f"{'cpu s/frame':>11} {'cpu s/vol':>9} {'s/vol written':>13} {'baseline cpu s/frame':>20} {'speed-up':>8}")
     print(header)
     for r in rows:
         print(f"{r['size']:>5} {r['frames']:>6} {r['setup_s']:>8.2f} {r['per_frame_s']:>8.3f} "
-              f"{r['per_volume_total_s']:>11.3f} {r['write_per_volume_s']:>13.3f} "
-              f"{r['baseline_per_frame_s']:>16.3f} {r['speedup_vs_baseline']:>8.2f}")
+              f"{r['per_volume_total_s']:>11.3f} {r['cpu_setup_s']:>9.2f} {r['cpu_per_frame_s']:>11.3f} "
+              f"{r['cpu_per_volume_total_s']:>9.3f} {r['write_per_volume_s']:>13.3f} "
+              f"{r['baseline_cpu_per_frame_s']:>20.3f} {r['cpu_speedup_vs_baseline']:>8.2f}")
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     doc = {"benchmark": "simulate", "goal": "<= 1 s per 128^3 volume", "machine": platform.processor() or
-           platform.machine(), "cpus": os.cpu_count(), "load_average": list(os.getloadavg()), "rows": rows}
+           platform.machine(), "cpus": os.cpu_count(), "load_average_at_start": list(load), "rows": rows}
     RESULTS.write_text(json.dumps(doc, indent=1))
     return 0
 

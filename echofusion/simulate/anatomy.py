@@ -112,14 +112,25 @@ class Fetus:
         return body, grid
 
     def with_limbs(self, body: np.ndarray, grid: Grid, limb_angles_deg=None, cache: dict | None = None) -> np.ndarray:
-        """A copy of the limbless ``body`` grid with the limbs painted where the body is not.
-        ``cache`` (a dict kept by the caller) reuses the painted limbs whose angles did not change."""
-        out = body.copy()
+        """The limbless ``body`` grid with the limbs painted where the body is not.
+
+        Without ``cache`` this returns a new array. With ``cache`` (a dict the caller keeps between
+        calls) one grid is kept up to date in place: only limbs whose angles changed are repainted,
+        and the returned array is the cached grid (valid until the next call)."""
+        persistent = cache is not None
         cache = {} if cache is None else cache
+        out = cache.get("out")
+        if out is None:
+            out = body.copy()
+            cache["out"] = out if persistent else None
         for k, limb in enumerate(self.limbs):
             angles = tuple(float(a) for a in (limb.rest_deg if limb_angles_deg is None else limb_angles_deg[k]))
             if k not in cache or cache[k][0] != angles:
+                if k in cache and cache[k][1] is not None:
+                    old = cache[k][1]
+                    out[old] = body[old]          # erase the limb's old position
                 cache[k] = (angles, *self._paint_limb(limb, angles, grid))
+        for k in range(len(self.limbs)):
             _, sl, local = cache[k]
             if sl is None:
                 continue
@@ -289,14 +300,17 @@ class Mother:
         cavity = depth >= self.cavity_depth_mm
         out[cavity] = self.cavity_tissue
         if self.placenta_dir is not None:
-            cos = (p @ self.placenta_dir.astype(np.float32)) / np.maximum(np.sqrt(x * x + y * y + z * z), 1e-3)
+            # placenta: a lens on the cavity wall (only points near the wall are examined)
+            cand = np.flatnonzero(cavity & (depth < self.cavity_depth_mm + self.placenta_thickness_mm + 1.0))
+            q = p[cand]
+            norm = np.maximum(np.sqrt((q * q).sum(axis=1)), 1e-3)
+            cos = (q @ self.placenta_dir.astype(np.float32)) / norm
             ang = np.degrees(np.arccos(np.clip(cos, -1, 1)))
             frac = np.clip(1.0 - (ang / self.placenta_half_angle_deg) ** 2, 0.0, 1.0)
             thick = self.placenta_thickness_mm * np.sqrt(frac)
-            inner = depth - self.cavity_depth_mm
-            plac = cavity & (inner < thick) & (frac > 0)
-            out[plac] = ID["placenta"]
-            out[cavity & (frac > 0) & (inner >= thick) & (inner < thick + 0.9)] = ID["septum"]   # chorionic plate
+            inner = depth[cand] - self.cavity_depth_mm
+            out[cand[(frac > 0) & (inner < thick)]] = ID["placenta"]
+            out[cand[(frac > 0) & (inner >= thick) & (inner < thick + 0.9)]] = ID["septum"]   # chorionic plate
         return out
 
 

@@ -130,49 +130,63 @@ def iq_from_tissue(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
     echo = ECHO[tissue]
     att = ATTENUATION_DB_MM[tissue]
     z = IMPEDANCE_MRAYL[tissue]
-    # interface reflection coefficient between consecutive range samples
-    refl = np.zeros_like(echo)
-    refl[1:] = np.abs(z[1:] - z[:-1]) / (z[1:] + z[:-1])
-    dr = beams.range_step_mm
+    dr = np.float32(beams.range_step_mm)
+    # interface reflection coefficients between consecutive range samples (sparse: interfaces only)
+    edge = np.flatnonzero((tissue[1:] != tissue[:-1]).ravel()) + tissue[0].size
+    z_flat = z.ravel()
+    z_prev = z_flat[edge - tissue[0].size]
+    refl = np.abs(z_flat[edge] - z_prev) / (z_flat[edge] + z_prev)
     # round trip: attenuation (2 x one-way) and transmission losses (1 - R^2) in both directions
     # (losses of the path in front of a sample, plus half of the sample's own attenuation)
-    one_way = att * dr - 10.0 * np.log10(1.0 - refl ** 2 + 1e-6)
+    one_way = att * dr
+    one_way.ravel()[edge] -= 10.0 * np.log10(1.0 - refl ** 2 + 1e-6)
     loss_db = 2.0 * (np.cumsum(one_way, axis=0) - one_way) + att * dr
     shape = echo.shape
-    amp = echo + config.specular_gain * refl * _incidence_weight(z, beams, config.specular_power)
+    amp = echo
+    amp.ravel()[edge] += config.specular_gain * refl * _incidence_weight(z, edge, beams, config.specular_power)
     rf_re = amp * rng.standard_normal(shape, dtype=np.float32)
     rf_im = amp * rng.standard_normal(shape, dtype=np.float32)
     sigma = (config.axial_psf_samples, config.lateral_psf_samples, config.lateral_psf_samples)
     rf_re = ndimage.gaussian_filter(rf_re, sigma, mode="nearest", truncate=3.0)
     rf_im = ndimage.gaussian_filter(rf_im, sigma, mode="nearest", truncate=3.0)
-    # normalise the PSF so that a homogeneous unit-echo region has unit mean-square amplitude
+    # normalise the PSF so that a homogeneous unit-echo region has unit mean-square amplitude;
+    # depth gain (TGC) in dB per range sample
     norm = 1.0 / math.sqrt(_psf_power(sigma))
-    trans = (10.0 ** (-loss_db / 20.0)).astype(np.float32) * np.float32(norm)
-    noise = np.float32(10.0 ** (config.noise_floor_db / 20.0) / math.sqrt(2.0))
-    rf_re = rf_re * trans + noise * rng.standard_normal(shape, dtype=np.float32)
-    rf_im = rf_im * trans + noise * rng.standard_normal(shape, dtype=np.float32)
     depth = beams.radius_mm - beams.radius_mm[0]
-    tgc_db = config.tgc_fraction * 2.0 * config.soft_tissue_attenuation_db_mm * depth + config.gain_db
-    tgc = (10.0 ** (tgc_db / 20.0)).astype(np.float32)
-    gain = tgc[:, None, None]
-    return rf_re * gain, rf_im * gain
+    tgc_db = (config.tgc_fraction * 2.0 * config.soft_tissue_attenuation_db_mm * depth + config.gain_db)
+    ln10_20 = np.float32(math.log(10.0) / 20.0)
+    gain = np.exp((tgc_db * ln10_20)).astype(np.float32)[:, None, None]
+    trans = np.exp((tgc_db.astype(np.float32)[:, None, None] - loss_db) * ln10_20) * np.float32(norm)
+    noise = np.float32(10.0 ** (config.noise_floor_db / 20.0) / math.sqrt(2.0)) * gain
+    rf_re *= trans
+    rf_re += noise * rng.standard_normal(shape, dtype=np.float32)
+    rf_im *= trans
+    rf_im += noise * rng.standard_normal(shape, dtype=np.float32)
+    return rf_re, rf_im
 
 
-def _incidence_weight(z: np.ndarray, beams: BeamGrid, power: float) -> np.ndarray:
-    """cos(angle between beam and interface normal)^power from the smoothed impedance gradient in
-    beam space (range, azimuth and elevation steps converted to mm): interfaces facing the probe
-    reflect strongly, interfaces along the beam hardly at all."""
-    if power == 0:
-        return np.ones_like(z)
-    zs = ndimage.gaussian_filter(z, 1.0, mode="nearest")
-    r = beams.radius_mm.astype(np.float32)[:, None, None]
-    d_az = float(beams.azimuth_rad[1] - beams.azimuth_rad[0])
-    d_el = float(beams.elevation_rad[1] - beams.elevation_rad[0])
-    g_r = np.gradient(zs, axis=0) / np.float32(beams.range_step_mm)
-    g_a = np.gradient(zs, axis=1) / (r * np.float32(d_az))
-    g_e = np.gradient(zs, axis=2) / (r * np.float32(d_el))
+def _incidence_weight(z: np.ndarray, edge: np.ndarray, beams: BeamGrid, power: float) -> np.ndarray:
+    """cos(angle between beam and interface normal)^power at the interface samples ``edge`` (flat
+    indices), from central differences of the smoothed impedance in beam space (range, azimuth and
+    elevation steps converted to mm): interfaces facing the probe reflect strongly, interfaces along
+    the beam hardly at all."""
+    if power == 0 or edge.size == 0:
+        return np.ones(edge.size, np.float32)
+    zs = ndimage.gaussian_filter(z, 1.0, mode="nearest", truncate=2.0).ravel()
+    n_r, n_az, n_el = z.shape
+    ir, ia, ie = np.unravel_index(edge, z.shape)
+    step = (n_az * n_el, n_el, 1)
+    grads = []
+    for k, (i, n) in enumerate(((ir, n_r), (ia, n_az), (ie, n_el))):
+        up = np.where(i < n - 1, edge + step[k], edge)
+        down = np.where(i > 0, edge - step[k], edge)
+        grads.append((zs[up] - zs[down]) / np.maximum(((i < n - 1).astype(np.float32) + (i > 0)), 1))
+    r = beams.radius_mm.astype(np.float32)[ir]
+    g_r = grads[0] / np.float32(beams.range_step_mm)
+    g_a = grads[1] / (r * np.float32(beams.azimuth_rad[1] - beams.azimuth_rad[0]))
+    g_e = grads[2] / (r * np.float32(beams.elevation_rad[1] - beams.elevation_rad[0]))
     cos2 = g_r * g_r / (g_r * g_r + g_a * g_a + g_e * g_e + np.float32(1e-12))
-    return cos2 ** np.float32(power / 2.0)
+    return (cos2 ** np.float32(power / 2.0)).astype(np.float32)
 
 
 def _psf_power(sigma) -> float:

@@ -45,9 +45,8 @@ def shape_mask(shape, T_shape_from_volume: np.ndarray, points_volume_mm: np.ndar
         return out
     s_coarse = shape.signed(transform(T_shape_from_volume, coarse_pts.reshape(-1, 3))).reshape(coarse_pts.shape[:3])
     # a node decides its block when the surface is farther than the block's half diagonal (with a margin
-    # for the first-order distance), otherwise the block is evaluated voxel by voxel
-    near = np.abs(s_coarse) < 1.5 * stride * spacing_mm
-    near = ndimage.binary_dilation(near)
+    # for the first-order distance); otherwise the block is evaluated voxel by voxel
+    near = np.abs(s_coarse) < 1.25 * stride * spacing_mm      # > the block's half diagonal, sqrt(3) stride / 2
     reps = [np.minimum(np.arange(box.shape[k]) // stride, s_coarse.shape[k] - 1) for k in range(3)]
     fine_inside = (s_coarse <= 0)[np.ix_(*reps)]
     fine_near = near[np.ix_(*reps)]
@@ -81,9 +80,10 @@ def annotate_slice(truth: np.ndarray, guess: np.ndarray, depth_axis: int, revers
     return np.moveaxis(out, 0, depth_axis)
 
 
-def weak_label(truth: np.ndarray, guess: np.ndarray, inside: np.ndarray, depth_axis: int, reverse: bool,
+def weak_label(truth: np.ndarray, guess, inside: np.ndarray, depth_axis: int, reverse: bool,
                slice_axis: int, n_slices: int, spacing_mm: float) -> np.ndarray:
-    """(Z, Y, X) bool weak label from the true label ``truth`` and the annotator's convex ``guess``:
+    """(Z, Y, X) bool weak label from the true label ``truth`` and the annotator's convex ``guess``
+    ((Z, Y, X) bool, or a function of a slice index along ``slice_axis`` giving that 2D slice):
     ``n_slices`` slices along ``slice_axis`` spread over the target, annotated with
     :func:`annotate_slice`, interpolated in 3D and cut to the sector (``inside``)."""
     present = np.flatnonzero(truth.any(axis=tuple(a for a in range(3) if a != slice_axis)))
@@ -96,7 +96,7 @@ def weak_label(truth: np.ndarray, guess: np.ndarray, inside: np.ndarray, depth_a
     slices = {}
     for k in idx:
         t = np.take(truth, k, axis=slice_axis)
-        g = np.take(guess, k, axis=slice_axis)
+        g = guess(int(k)) if callable(guess) else np.take(guess, k, axis=slice_axis)
         slices[int(k)] = annotate_slice(t, g, in_slice_depth, reverse)
     mask = interpolate_slices(slices, truth.shape, axis=slice_axis, spacing_mm=(spacing_mm,) * 3)
     return mask & inside

@@ -183,8 +183,11 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
                                       fetus.target_centre_mm) & beams.inside
         visible = bool(truth.sum() >= VISIBLE_FRACTION * target_volume_vox) and not motion.turned_away[i]
         if truth.any():
-            guess = labels_mod.shape_mask(scene.guess, T_fv, pts_vox, cfg.spacing_mm, scene.target_radius_mm,
-                                          fetus.target_centre_mm)
+            def guess(k, T=T_fv):
+                slab = np.take(pts_vox, [k], axis=slice_axis)
+                return labels_mod.shape_mask(scene.guess, T, slab, cfg.spacing_mm, scene.target_radius_mm,
+                                             fetus.target_centre_mm).squeeze(axis=slice_axis)
+
             n_slices = int(annot_rng.integers(6, 8))
             weak = labels_mod.weak_label(truth, guess, beams.inside, depth_axis, reverse, slice_axis, n_slices,
                                          cfg.spacing_mm)
@@ -204,8 +207,15 @@ def _scene_tissue(points_volume: np.ndarray, T_fetus_from_volume, T_mother_from_
                   mother: Mother) -> np.ndarray:
     """(N,) uint8 tissue ids at (N, 3) volume-frame points: the fetus where it is, the mother elsewhere."""
     M = (grid.T_index_from_frame() @ T_fetus_from_volume).astype(np.float32)
+    M[:3, 3] += 0.5                                            # nearest voxel = floor(index + 0.5)
     coords = M[:3, :3] @ points_volume.T + M[:3, 3:4]          # (3, N) grid indices (z, y, x)
-    fet = ndimage.map_coordinates(fetal_grid, coords, order=0, mode="constant", cval=0, prefilter=False)
+    idx = coords.astype(np.int32)                              # truncation = floor for coords >= 0
+    shape = fetal_grid.shape
+    valid = np.ones(idx.shape[1], bool)
+    for k in range(3):
+        valid &= (coords[k] >= 0) & (idx[k] < shape[k])
+    flat = (idx[0] * shape[1] + idx[1]) * shape[2] + idx[2]
+    fet = np.where(valid, fetal_grid.ravel()[np.where(valid, flat, 0)], 0)
     p_m = transform(T_mother_from_volume, points_volume)
     mom = mother.tissue(p_m)
     return np.where(fet > 0, fet, mom).astype(np.uint8)
