@@ -20,6 +20,8 @@ def add_arguments(p) -> None:
                    help="the beam direction in the volume frame (default: auto, from the sector's shape)")
     p.add_argument("--width-px", type=int, default=480, help="the virtual camera's image width = height (480)")
     p.add_argument("--frames", type=int, default=3, help="for a sequence: how many first frames to measure (3)")
+    p.add_argument("--threshold", type=float, default=0.0,
+                   help="voxels above this value belong to the sector (default 0: non-zero)")
 
 
 def run(args) -> int:
@@ -33,7 +35,7 @@ def run(args) -> int:
     if args.frames < 1:
         raise InputError("--frames must be at least 1")
     path = Path(args.volume)
-    sector = _measure(path, args.beam_axis, args.frames)
+    sector = _measure(path, args.beam_axis, args.frames, args.threshold)
     report = geometry_report(sector, args.width_px)
     if args.json:
         print(json.dumps(report, indent=1))
@@ -60,18 +62,20 @@ def geometry_report(sector, width_px: int = 480) -> dict:
             "camera": camera.to_json(), "sector": sector.to_json()}
 
 
-def _measure(path, beam_axis: str, frames: int):
-    from echofusion.geometry.sector_detect import detect_sector, estimate_sequence_sector
+def _measure(path, beam_axis: str, frames: int, threshold: float = 0.0):
+    from echofusion.geometry.sector_detect import SectorDetectConfig, detect_sector, estimate_sequence_sector
+
+    config = SectorDetectConfig(threshold=threshold)
 
     if _is_sequence(path):
         from echofusion.io.sequence import read_sequence
 
         seq = read_sequence(path)
         n = min(frames, len(seq))
-        return estimate_sequence_sector((seq.volume(i) for i in range(n)), beam_axis, max_frames=n)
+        return estimate_sequence_sector((seq.volume(i) for i in range(n)), beam_axis, max_frames=n, config=config)
     from echofusion.io.volume import read_volume
 
-    return detect_sector(read_volume(path), beam_axis)
+    return detect_sector(read_volume(path), beam_axis, config)
 
 
 def _is_sequence(path) -> bool:

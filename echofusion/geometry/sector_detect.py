@@ -175,7 +175,9 @@ def estimate_sequence_sector(volumes: Iterable[Volume], beam_axis: str = "auto",
              if np.linalg.norm(p[:3] - median[:3]) <= apex_tolerance_mm
              and np.all(np.abs(p[3:5] - median[3:5]) <= fov_tolerance_deg)]
     n_tried = len(found) + len(errors)
-    if 2 * len(agree) <= len(found) and len(found) > 1 or 2 * len(found) < n_tried:
+    if 2 * len(found) < n_tried:
+        raise SectorNotFoundError(f"a sector was found in only {len(found)} of {n_tried} frames ({'; '.join(errors)})")
+    if len(found) > 1 and 2 * len(agree) <= len(found):
         raise SectorNotFoundError(
             f"the sector differs between frames ({len(agree)} of {n_tried} agree within {apex_tolerance_mm:g} mm "
             f"and {fov_tolerance_deg:g} deg): apexes {[list(np.round(p[:3], 1)) for p in params]}")
