@@ -29,7 +29,7 @@ class RegistrationConfig:
     shrink_factors: tuple[int, ...] = (4, 2, 1)
     smoothing_sigmas_vox: tuple[float, ...] = (2.0, 1.0, 0.0)
     histogram_bins: int = 32
-    sampling_fraction: float = 0.2
+    sampling_fraction: float = 0.1
     iterations: int = 100
     learning_rate_mm: float = 2.0
     min_step_mm: float = 1e-3
