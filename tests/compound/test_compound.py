@@ -197,3 +197,30 @@ def test_compound_a_sequence_with_a_trajectory():
     np.testing.assert_allclose(comp.result().array[comp.covered()], ramp_model(pts), atol=2.0)
     with pytest.raises(InputError, match="matches"):
         trajectory_frames(seq, [9.0], POSES[:1])
+
+
+@pytest.mark.parametrize("interpolation", ["linear", "nearest"])
+def test_sphere_seen_in_rotated_partial_views(interpolation):
+    """A sphere (radius 9 mm, centre off-axis) fixed in the model frame, seen through three rotated
+    partial sector views: the compounded volume thresholded at half its contrast is the sphere."""
+    centre = np.array([2.0, 22.0, -3.0])
+
+    def sphere(points_model_mm):
+        return np.where(np.linalg.norm(points_model_mm - centre, axis=1) <= 9.0, 200.0, 20.0)
+
+    volumes = [view_of(sphere, T) for T in POSES]
+    grid = grid_around(np.array([centre - 12, centre + 12]), 0.5, 0.0)
+    comp = Compounder(grid, CompoundConfig(mode="mean", interpolation=interpolation))
+    for v, T in zip(volumes, POSES):
+        comp.add(v, T, SECTOR)
+    covered = comp.covered()
+    assert covered.mean() > 0.95
+    pts = grid.physical_points(np.argwhere(np.ones(grid.shape, bool))[:, ::-1].astype(float))
+    truth = (np.linalg.norm(pts - centre, axis=1) <= 9.0).reshape(grid.shape)
+    recon = comp.result().array > 110.0
+    both = covered
+    dice = 2 * (recon & truth & both).sum() / ((recon & both).sum() + (truth & both).sum())
+    assert dice > 0.95
+    # the boundary is within one source voxel (1 mm) of the true sphere
+    wrong = pts[((recon != truth) & both).ravel()]
+    assert np.all(np.abs(np.linalg.norm(wrong - centre, axis=1) - 9.0) < 1.0)
