@@ -1,7 +1,6 @@
 """The SimpleITK baseline recovers a known small rigid offset, pairwise and chained."""
 
 import numpy as np
-import pytest
 import SimpleITK as sitk
 from scipy import ndimage
 

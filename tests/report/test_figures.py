@@ -1,7 +1,6 @@
 """Report figures draw the data they are given."""
 
 import numpy as np
-import pytest
 
 from echofusion.geometry import se3
 from echofusion.report.figures import decimate, figure_png, status_figure, surface_figure, trajectory_figure
