@@ -41,4 +41,4 @@ class CompoundConfig:
     edge_falloff_deg: float = 5.0
     edge_falloff_mm: float = 3.0
     min_weight: float = 0.02
-    max_voxels: int = 400_000_000 // 4
+    max_voxels: int = 100_000_000

@@ -48,8 +48,8 @@ def footprint_points_mm(volume: Volume, sector: SectorGeometry | None = None) ->
     corners = volume_corners_mm(volume)
     if sector is None:
         return corners
-    az = np.linspace(-0.5, 0.5, 5) * np.radians(sector.azimuth_fov_deg)
-    el = np.linspace(-0.5, 0.5, 5) * np.radians(sector.elevation_fov_deg)
+    az = np.linspace(-0.5, 0.5, 9) * np.radians(sector.azimuth_fov_deg)
+    el = np.linspace(-0.5, 0.5, 9) * np.radians(sector.elevation_fov_deg)
     r = np.linspace(sector.radius_min_mm, sector.radius_max_mm, 5)
     A, E, R = np.meshgrid(az, el, r, indexing="ij")
     pts = sector.points_from_beam(A.ravel(), E.ravel(), R.ravel())
