@@ -224,3 +224,24 @@ def test_sphere_seen_in_rotated_partial_views(interpolation):
     # the boundary is within one source voxel (1 mm) of the true sphere
     wrong = pts[((recon != truth) & both).ravel()]
     assert np.all(np.abs(np.linalg.norm(wrong - centre, axis=1) - 9.0) < 1.0)
+
+
+def test_subgrid_restriction_loses_nothing():
+    """Resampling only the part of the grid a volume's footprint reaches gives the same result as
+    resampling the whole grid."""
+
+    class WholeGrid(Compounder):
+        def _subgrid(self, volume, T, sector):
+            return tuple(slice(0, n) for n in self.grid.shape)
+
+    sector = SectorGeometry(apex_mm=(0.0, -10.0, 0.0), azimuth_fov_deg=80, elevation_fov_deg=75,
+                            radius_min_mm=10.0, radius_max_mm=70.0)
+    volumes = [view_of(ramp_model, T) for T in POSES]
+    grid = grid_around(np.array([[-45.0, -20.0, -45.0], [45.0, 75.0, 45.0]]), 1.0, 0.0)
+    for mode in ("weighted", "latest"):
+        a, b = Compounder(grid, CompoundConfig(mode=mode)), WholeGrid(grid, CompoundConfig(mode=mode))
+        for v, T in zip(volumes, POSES):
+            a.add(v, T, sector)
+            b.add(v, T, sector)
+        np.testing.assert_array_equal(a.covered(), b.covered())
+        np.testing.assert_allclose(a.result().array, b.result().array, atol=1e-4)
