@@ -241,6 +241,10 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
         s.append((bone, Intersect((Band(torso, -3.4, -2.2), Slab((0, 0, 1), z, 0.75),
                                    Halfspace((0, 1, 0), ty + 0.3 * ad)))))
 
+    # umbilical cord: a coiled tube from the umbilicus into the fluid, two arteries and a vein inside;
+    # painted first so that body and head strokes cover it where they overlap
+    s[:0] = _cord_strokes(rng, np.array([0.0, ty + 0.48 * ad, tz - 0.12 * torso_len]), bpd)
+
     # limbs (flexed fetal posture), angles vary per seed
     jitter = (lambda: rng.uniform(-12, 12)) if limb_variation else (lambda: 0.0)
     limbs = []
@@ -263,6 +267,32 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
         centre = np.zeros(3)
     return Fetus(gestational_age_weeks=ga, bpd_mm=bpd, ofd_mm=ofd, strokes=s, limbs=limbs, target=target,
                  target_hull=hull, target_centre_mm=centre)
+
+
+def _cord_strokes(rng: np.random.Generator, umbilicus: np.ndarray, bpd: float, n: int = 16) -> list:
+    """Strokes of an umbilical cord leaving ``umbilicus`` (fetus frame) forward with coils."""
+    forward = np.array([rng.uniform(-0.4, 0.4), 1.0, rng.uniform(-0.2, 0.5)])
+    forward /= np.linalg.norm(forward)
+    e1 = np.cross(forward, [0.0, 0.0, 1.0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(forward, e1)
+    length = bpd * rng.uniform(1.0, 1.5)
+    t = np.linspace(0.0, 1.0, n)
+    path = (umbilicus + length * (t[:, None] * forward + 0.3 * np.sin(2 * np.pi * 1.2 * t)[:, None] * e1
+                                  + 0.25 * (1 - np.cos(2 * np.pi * t))[:, None] * e2))
+    radius = 0.085 * bpd
+    strokes = []
+    for k in range(n - 1):
+        strokes.append((ID["organ"], Capsule(tuple(path[k]), tuple(path[k + 1]), radius, radius)))
+    for vessel, (offset, r) in enumerate(((0.5, 0.22), (0.5, 0.22), (0.35, 0.34))):
+        phase = 2 * np.pi * vessel / 3
+        for k in range(n - 1):
+            pts = []
+            for j in (k, k + 1):
+                ang = phase + 5 * np.pi * t[j]
+                pts.append(path[j] + offset * radius * (np.cos(ang) * e1 + np.sin(ang) * e2))
+            strokes.append((ID["fluid"], Capsule(tuple(pts[0]), tuple(pts[1]), r * radius, r * radius)))
+    return strokes
 
 
 @dataclasses.dataclass

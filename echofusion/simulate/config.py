@@ -35,6 +35,8 @@ class ImagingConfig:
     gain_db: float = -12.0                # overall gain added before log compression
     specular_gain: float = 4.0           # amplitude of interface reflections relative to scattering
     specular_power: float = 2.0          # angle dependence: reflection x cos(incidence)^power
+    particle_density: float = 4e-4       # floating particles in fluid, per beam-space sample
+    particle_echo: float = 0.35          # their scattering amplitude
 
 
 @dataclasses.dataclass(frozen=True)

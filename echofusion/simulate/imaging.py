@@ -23,7 +23,7 @@ from scipy import ndimage
 
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.simulate.config import ImagingConfig
-from echofusion.simulate.tissues import ATTENUATION_DB_MM, ECHO, IMPEDANCE_MRAYL
+from echofusion.simulate.tissues import ATTENUATION_DB_MM, ECHO, ID, IMPEDANCE_MRAYL
 
 
 @dataclasses.dataclass
@@ -144,6 +144,11 @@ def iq_from_tissue(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
     shape = echo.shape
     amp = echo
     amp.ravel()[edge] += config.specular_gain * refl * _incidence_weight(z, edge, beams, config.specular_power)
+    if config.particle_density > 0:
+        # floating particles (vernix, debris) in fluid: sparse bright point scatterers
+        picks = rng.integers(0, amp.size, size=int(config.particle_density * amp.size))
+        picks = picks[tissue.ravel()[picks] == ID["fluid"]]
+        amp.ravel()[picks] += np.float32(config.particle_echo)
     rf_re = amp * rng.standard_normal(shape, dtype=np.float32)
     rf_im = amp * rng.standard_normal(shape, dtype=np.float32)
     sigma = (config.axial_psf_samples, config.lateral_psf_samples, config.lateral_psf_samples)

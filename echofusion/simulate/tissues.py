@@ -20,7 +20,7 @@ _TABLE = {
     "myometrium": (0.3, 0.07, 1.62),
     "placenta": (0.4, 0.06, 1.63),
     "fetal_soft": (0.26, 0.05, 1.60),
-    "bone": (3.5, 3.0, 4.2),             # fetal bone: bright, shadows but partly transmits
+    "bone": (3.5, 2.4, 4.2),             # fetal bone: bright, shadows but partly transmits
     "brain": (0.13, 0.03, 1.56),
     "csf": (0.008, 0.0005, 1.51),
     "falx": (0.7, 0.05, 1.68),
