@@ -125,6 +125,7 @@ def status_figure(fragments: dict):
     """A strip of the frames' statuses (fragments.json) coloured by status, fragment ids above."""
     from matplotlib.figure import Figure
     from matplotlib.patches import Patch
+    from matplotlib.ticker import MaxNLocator
 
     frames = sorted(fragments.get("frames") or [], key=lambda f: int(f["index"]))
     fig = Figure(figsize=(10, 1.6))
@@ -139,6 +140,7 @@ def status_figure(fragments: dict):
     ax.set_yticks([])
     ax.set_xlim(-0.5, max(len(frames), 1) - 0.5)
     ax.set_xlabel("frame")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.legend(handles=[Patch(color=c, label=s) for s, c in STATUS_COLOURS.items()], ncol=5, fontsize=7,
               loc="upper center", bbox_to_anchor=(0.5, -0.55), frameon=False)
     return fig
