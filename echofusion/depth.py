@@ -32,6 +32,8 @@ class DepthConfig:
     min_valid_pixels: int = 16      # fewer pixels with a surface: empty
     smooth_sigma_vox: float = 0.0   # Gaussian smoothing of the segmentation before marching cubes
                                     # (voxels): smoother surfaces and normals from binary masks
+    cull_back_faces: bool = True    # drop triangles facing away from the camera before ray casting
+                                    # (exact for a camera outside the closed surface; ~2x faster cast)
 
 
 @dataclasses.dataclass
@@ -87,6 +89,8 @@ class DepthRenderer:
             return self.empty_image()
         T_camera_from_index = self.camera.T_camera_from_volume @ volume.T_volume_from_index()
         vertices_camera = se3.apply(T_camera_from_index, vertices_index)
+        if self.config.cull_back_faces:
+            triangles = front_faces(vertices_camera, triangles)
         return self._cast(vertices_camera, triangles)
 
     def render_mesh(self, vertices_camera_mm: np.ndarray, triangles: np.ndarray) -> DepthImage:
@@ -122,6 +126,22 @@ class DepthRenderer:
         if int(np.count_nonzero(valid)) < self.config.min_valid_pixels:
             return self.empty_image()
         return DepthImage(depth, valid, False)
+
+
+def front_faces(vertices_camera_mm: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """The triangles of a closed mesh (camera frame) that face the camera at the origin.
+
+    A ray from outside a closed surface first meets it where it enters, on a face turned towards
+    the camera, so dropping the others changes no depth. ``det(v0, v1, v2)`` is the face normal
+    (by its winding) dotted with the direction to the face; the mesh's signed volume (the sum of the
+    determinants) tells whether the winding turns the normals outwards (marching cubes' winding
+    depends on the axis order and on the volume's direction matrix).
+    """
+    v = np.asarray(vertices_camera_mm, dtype=np.float64)
+    f = np.asarray(triangles)
+    det = np.einsum("ij,ij->i", v[f[:, 0]], np.cross(v[f[:, 1]], v[f[:, 2]]))
+    outward = 1.0 if det.sum() >= 0 else -1.0
+    return f[outward * det < 0]
 
 
 def render_depth(segmentation, volume: Volume, camera: VirtualCamera, threshold: float = 0.5) -> DepthImage:

@@ -188,3 +188,19 @@ def test_renderer_reuses_its_rays_across_frames(camera):
         depths.append(renderer.render(mask, volume).depth_mm[WIDTH // 2, WIDTH // 2])
     # the centre pixel sees the sphere's near pole: y - 10 - (-20)
     assert depths[0] == pytest.approx(40.0, abs=0.6) and depths[1] == pytest.approx(50.0, abs=0.6)
+
+
+@pytest.mark.parametrize("flip", [False, True])
+def test_back_face_culling_changes_no_depth(camera, flip):
+    """Same depth with and without culling, also on a grid with a mirrored direction (det -1)."""
+    direction = np.diag([-1.0, 1.0, 1.0]) if flip else np.eye(3)
+    volume = Volume(np.zeros((N, N, N), np.uint8), origin_xyz_mm=((N - 1) / 2 if flip else -(N - 1) / 2, 0.0,
+                                                                  -(N - 1) / 2), direction=direction)
+    points = voxel_points(volume)
+    mask = ((np.linalg.norm(points - [3.0, 30.0, 0.0], axis=-1) <= 12.0)
+            | (np.linalg.norm(points - [-8.0, 45.0, 4.0], axis=-1) <= 14.0)).astype(np.uint8)   # non-convex
+    culled = DepthRenderer(camera).render(mask, volume)
+    full = DepthRenderer(camera, DepthConfig(cull_back_faces=False)).render(mask, volume)
+    assert culled.valid_pixels > 1000
+    np.testing.assert_array_equal(culled.valid, full.valid)
+    np.testing.assert_allclose(culled.depth_mm, full.depth_mm, atol=1e-4)
