@@ -97,7 +97,7 @@ def _ate_per_fragment(sequence: Sequence, run_dir: Path, fragments: dict) -> lis
         row = {"id": frag.get("id"), "poses": int(len(times)), "matched": 0, "rmse_mm": None, "rmse_deg": None}
         if len(times):
             try:
-                a = ate(times_ref, T_ref, times, poses)
+                a = ate(T_ref, poses, times_ref, times)
                 row.update({"matched": a["matched"], "rmse_mm": a["rmse_mm"], "rmse_deg": a["rmse_deg"]})
             except InputError:  # a fragment made only of frames without ground truth
                 pass
@@ -134,8 +134,8 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
                 "rpe_rot_deg": None, "rpe_per_frame": None, "T_target_from_model": None})
     if sequence.groundtruth and len(times_est):
         times_ref, T_ref = _groundtruth_arrays(sequence)
-        a = ate(times_ref, T_ref, times_est, T_est)
-        r = rpe(times_ref, T_ref, times_est, T_est)
+        a = ate(T_ref, T_est, times_ref, times_est)
+        r = rpe(T_ref, T_est, times_ref, times_est)
         T_target_from_model = np.array(a["T_ref_from_est"])
         out.update({"ate_rmse_mm": a["rmse_mm"], "ate_rmse_deg": a["rmse_deg"], "ate_matched_frames": a["matched"],
                     "ate_per_frame": {"times_s": a["times_s"], "trans_mm": a["trans_mm"], "rot_deg": a["rot_deg"]},

@@ -83,17 +83,36 @@ def _rmse(x: np.ndarray) -> float:
     return float(np.sqrt(np.mean(np.square(x)))) if len(x) else float("nan")
 
 
-def ate(times_ref_s, T_ref, times_est_s, T_est, align: bool = True,
+def _pairs(P_ref, P_est, times_ref_s, times_est_s, max_diff_s: float):
+    """Associated indices and the reference times: by timestamp, or one to one without times."""
+    if times_ref_s is None and times_est_s is None:
+        if len(P_ref) != len(P_est):
+            raise InputError(f"without timestamps the trajectories must pair one to one "
+                             f"({len(P_ref)} vs {len(P_est)} poses)")
+        idx = np.arange(len(P_ref))
+        return idx, idx, idx.astype(float)
+    if times_ref_s is None or times_est_s is None:
+        raise InputError("give the timestamps of both trajectories, or of neither")
+    times_ref_s = np.asarray(times_ref_s, float)
+    if len(times_ref_s) != len(P_ref) or len(np.asarray(times_est_s)) != len(P_est):
+        raise InputError("each trajectory needs one timestamp per pose")
+    i_ref, i_est = associate(times_ref_s, times_est_s, max_diff_s)
+    return i_ref, i_est, times_ref_s
+
+
+def ate(T_ref, T_est, times_ref_s=None, times_est_s=None, align: bool = True,
         max_diff_s: float = DEFAULT_MAX_DIFF_S) -> dict:
     """Absolute trajectory error after rigid alignment (``evo_ape tum REF EST --align``).
 
     T_ref: (N, 4, 4) reference poses (e.g. ``T_target_from_volume``); T_est: (M, 4, 4) estimates
-    (``T_model_from_volume``). Returns ``rmse_mm``, ``rmse_deg``, ``mean_mm``, ``median_mm``,
+    (``T_model_from_volume``); times_ref_s (N,) / times_est_s (M,): their timestamps, used to
+    associate the poses (None for both: the poses pair one to one, N == M). ``times_s`` of the
+    result are the reference times (the pose indices without timestamps). Returns ``rmse_mm``, ``rmse_deg``, ``mean_mm``, ``median_mm``,
     ``max_mm``, per-frame ``trans_mm`` / ``rot_deg`` / ``times_s``, ``matched`` and
     ``T_ref_from_est`` (the alignment, 4x4 list; e.g. ``T_target_from_model``).
     """
     P_ref, P_est = _check_poses(T_ref, "reference"), _check_poses(T_est, "estimate")
-    i_ref, i_est = associate(times_ref_s, times_est_s, max_diff_s)
+    i_ref, i_est, times_ref_s = _pairs(P_ref, P_est, times_ref_s, times_est_s, max_diff_s)
     if len(i_ref) == 0:
         raise InputError("no pose of the estimate matches a reference timestamp")
     ref, est = P_ref[i_ref], P_est[i_est]
@@ -105,17 +124,18 @@ def ate(times_ref_s, T_ref, times_est_s, T_est, align: bool = True,
     return {"rmse_mm": _rmse(trans), "rmse_deg": _rmse(rot), "mean_mm": float(trans.mean()),
             "median_mm": float(np.median(trans)), "max_mm": float(trans.max()),
             "trans_mm": trans.tolist(), "rot_deg": rot.tolist(),
-            "times_s": np.asarray(times_ref_s, float)[i_ref].tolist(), "matched": int(len(i_ref)),
+            "times_s": times_ref_s[i_ref].tolist(), "matched": int(len(i_ref)),
             "T_ref_from_est": A.tolist()}
 
 
-def rpe(times_ref_s, T_ref, times_est_s, T_est, delta: int = 1,
+def rpe(T_ref, T_est, times_ref_s=None, times_est_s=None, delta: int = 1,
         max_diff_s: float = DEFAULT_MAX_DIFF_S) -> dict:
     """Relative pose error between associated poses ``delta`` frames apart (``evo_rpe --delta``,
-    frames of the associated list, consecutive pairs ``(0, d), (d, 2d), ...`` as evo forms them). Returns ``rmse_mm``, ``rmse_deg``, ``mean_mm``, ``mean_deg``
+    frames of the associated list, consecutive pairs ``(0, d), (d, 2d), ...`` as evo forms them);
+    arguments as :func:`ate`. Returns ``rmse_mm``, ``rmse_deg``, ``mean_mm``, ``mean_deg``
     and per-pair ``trans_mm`` / ``rot_deg`` / ``times_s`` (time of the second pose of each pair)."""
     P_ref, P_est = _check_poses(T_ref, "reference"), _check_poses(T_est, "estimate")
-    i_ref, i_est = associate(times_ref_s, times_est_s, max_diff_s)
+    i_ref, i_est, times_ref_s = _pairs(P_ref, P_est, times_ref_s, times_est_s, max_diff_s)
     if delta < 1:
         raise InputError(f"RPE delta must be >= 1 frame, got {delta}")
     ids = np.arange(0, len(i_ref), delta)  # evo: consecutive pairs of every delta-th pose
@@ -132,4 +152,4 @@ def rpe(times_ref_s, T_ref, times_est_s, T_est, delta: int = 1,
     rot = _angles_deg(E[:, :3, :3])
     return {"rmse_mm": _rmse(trans), "rmse_deg": _rmse(rot), "mean_mm": float(trans.mean()),
             "mean_deg": float(rot.mean()), "trans_mm": trans.tolist(), "rot_deg": rot.tolist(),
-            "times_s": np.asarray(times_ref_s, float)[i_ref][second].tolist(), "pairs": int(len(trans))}
+            "times_s": times_ref_s[i_ref][second].tolist(), "pairs": int(len(trans))}

@@ -55,8 +55,8 @@ def test_ate_and_rpe_match_evo_on_the_same_files(tmp_path):
     write_tum(tmp_path / "est.tum", t[keep] + 0.002, np.stack(noisy)[keep])  # small timestamp jitter
     t_ref, P_ref = read_tum(tmp_path / "gt.tum")
     t_est, P_est = read_tum(tmp_path / "est.tum")
-    ours_a = ate(t_ref, P_ref, t_est, P_est)
-    ours_r = rpe(t_ref, P_ref, t_est, P_est)
+    ours_a = ate(P_ref, P_est, t_ref, t_est)
+    ours_r = rpe(P_ref, P_est, t_ref, t_est)
     theirs = evo_numbers(tmp_path / "gt.tum", tmp_path / "est.tum")
     assert ours_a["matched"] == keep.sum()
     assert ours_a["rmse_mm"] == pytest.approx(theirs["ate_mm"], rel=1e-6)
@@ -73,12 +73,12 @@ def test_known_rigid_offset_gives_zero_ate_after_alignment():
     t, gt = sweep()
     T_model_from_target = se3.from_rotvec_deg([120, 30, -60], [100.0, -50.0, 20.0])
     est = T_model_from_target[None] @ gt
-    a = ate(t, gt, t, est)
+    a = ate(gt, est, t, t)
     assert a["rmse_mm"] < 1e-6 and a["rmse_deg"] < 1e-5
     np.testing.assert_allclose(np.array(a["T_ref_from_est"]), se3.invert(T_model_from_target), atol=1e-6)
-    r = rpe(t, gt, t, est)
+    r = rpe(gt, est)
     assert r["rmse_mm"] < 1e-6 and r["rmse_deg"] < 1e-5
-    unaligned = ate(t, gt, t, est, align=False)
+    unaligned = ate(gt, est, align=False)
     assert unaligned["rmse_mm"] > 50
 
 
@@ -91,7 +91,7 @@ def test_known_rotation_noise_gives_known_rmse():
     axes = rng.normal(size=(len(t), 3))
     axes /= np.linalg.norm(axes, axis=1, keepdims=True)
     est = np.stack([offset @ T @ se3.from_rotvec_deg(2.0 * a) for T, a in zip(gt, axes)])
-    a = ate(t, gt, t, est)
+    a = ate(gt, est, t, t)
     assert a["rmse_deg"] == pytest.approx(2.0, abs=1e-6)
     assert a["rmse_mm"] < 1e-6
 
@@ -102,7 +102,7 @@ def test_known_translation_noise_without_alignment():
     shifts[:, 2] = 0.7 * np.where(np.arange(len(t)) % 2, 1.0, -1.0)
     est = gt.copy()
     est[:, :3, 3] += shifts
-    assert ate(t, gt, t, est, align=False)["rmse_mm"] == pytest.approx(0.7, abs=1e-9)
+    assert ate(gt, est, align=False)["rmse_mm"] == pytest.approx(0.7, abs=1e-9)
 
 
 def test_umeyama_recovers_a_rotation_and_translation():
@@ -120,6 +120,10 @@ def test_association_picks_nearest_within_max_diff():
 def test_no_match_is_an_input_error():
     t, gt = sweep(5)
     with pytest.raises(InputError, match="matches"):
-        ate(t, gt, t + 100.0, gt)
+        ate(gt, gt, t, t + 100.0)
     with pytest.raises(InputError, match="4, 4"):
-        ate(t, gt[:, :3], t, gt)
+        ate(gt[:, :3], gt)
+    with pytest.raises(InputError, match="one to one"):
+        ate(gt, gt[:3])
+    with pytest.raises(InputError, match="neither"):
+        rpe(gt, gt, t, None)
