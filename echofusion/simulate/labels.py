@@ -36,25 +36,32 @@ def shape_mask(shape, T_shape_from_volume: np.ndarray, points_volume_mm: np.ndar
         return out
     sl = (slice(lo[2], hi[2]), slice(lo[1], hi[1]), slice(lo[0], hi[0]))
     box = points_volume_mm[sl]
-    # coarse pass on nodes at the centres of stride^3 blocks
-    half = stride // 2
-    coarse_pts = box[half::stride, half::stride, half::stride]
-    if min(coarse_pts.shape[:3]) == 0:
-        inside = shape.signed(transform(T_shape_from_volume, box.reshape(-1, 3))) <= 0.0
-        out[sl] = inside.reshape(box.shape[:3])
-        return out
-    s_coarse = shape.signed(transform(T_shape_from_volume, coarse_pts.reshape(-1, 3))).reshape(coarse_pts.shape[:3])
-    # a node decides its block when the surface is farther than the block's half diagonal (with a margin
-    # for the first-order distance); otherwise the block is evaluated voxel by voxel
-    near = np.abs(s_coarse) < 1.25 * stride * spacing_mm      # > the block's half diagonal, sqrt(3) stride / 2
-    reps = [np.minimum(np.arange(box.shape[k]) // stride, s_coarse.shape[k] - 1) for k in range(3)]
-    fine_inside = (s_coarse <= 0)[np.ix_(*reps)]
-    fine_near = near[np.ix_(*reps)]
-    pts = box[fine_near]
-    if len(pts):
-        fine_inside[fine_near] = shape.signed(transform(T_shape_from_volume, pts)) <= 0.0
-    out[sl] = fine_inside
+    out[sl] = coarse_to_fine_signed(lambda p: shape.signed(transform(T_shape_from_volume, p)), box, spacing_mm,
+                                    stride) <= 0.0
     return out
+
+
+def coarse_to_fine_signed(signed, points: np.ndarray, spacing_mm: float, stride: int = 4) -> np.ndarray:
+    """(A, B, C) float32 signed distances of a grid of points (A, B, C, 3), exact near the surface.
+
+    ``signed`` maps (N, 3) points to (N,) signed distances (mm). It is evaluated on every
+    ``stride``-th point first (block centres); blocks whose centre lies farther from the surface than
+    1.25 stride spacings (more than the block's half diagonal, sqrt(3) stride / 2) keep that value,
+    the others are evaluated point by point. The sign is exact everywhere; the value is exact near
+    the surface."""
+    half = stride // 2
+    coarse_pts = points[half::stride, half::stride, half::stride]
+    if stride <= 1 or min(coarse_pts.shape[:3]) == 0:
+        return signed(points.reshape(-1, 3)).reshape(points.shape[:3]).astype(np.float32)
+    s_coarse = signed(coarse_pts.reshape(-1, 3)).reshape(coarse_pts.shape[:3]).astype(np.float32)
+    near = np.abs(s_coarse) < 1.25 * stride * spacing_mm
+    reps = [np.minimum(np.arange(points.shape[k]) // stride, s_coarse.shape[k] - 1) for k in range(3)]
+    field = s_coarse[np.ix_(*reps)]
+    fine_near = near[np.ix_(*reps)]
+    pts = points[fine_near]
+    if len(pts):
+        field[fine_near] = signed(pts)
+    return field
 
 
 def annotate_slice(truth: np.ndarray, guess: np.ndarray, depth_axis: int, reverse: bool,

@@ -242,7 +242,7 @@ def target_surface_of_scene(scene: Scene, spacing_mm: float = 0.5) -> tuple[np.n
     lo, hi = fetus.target.bounds(0.0)
     lo, hi = lo - 2 * spacing_mm, hi + 2 * spacing_mm
     axes = [np.arange(lo[k], hi[k] + spacing_mm, spacing_mm) for k in range(3)]
-    g = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)          # (X, Y, Z, 3)
-    sdf = fetus.target.signed(g.reshape(-1, 3).astype(np.float32)).reshape(g.shape[:3])
+    g = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).astype(np.float32)     # (X, Y, Z, 3)
+    sdf = labels_mod.coarse_to_fine_signed(fetus.target.signed, g, spacing_mm)
     verts, faces, _, _ = marching_cubes(sdf, level=0.0, spacing=(spacing_mm,) * 3)
     return verts.astype(np.float64) + lo, faces.astype(np.int64)
