@@ -6,6 +6,8 @@ with marching-cube steps of 1 and 2 voxels and with 1-voxel smoothing. Baseline 
 the straightforward version (marching cubes over the whole volume, the ray bundle rebuilt and every
 ray cast each frame). Accuracy: median |depth - analytic ray-ellipsoid depth| over pixels that see
 the ellipsoid, in voxels; coverage = pixels with a depth / pixels whose ray meets the ellipsoid.
+Also the simulator's fetal-head label (timing only). Wall-clock and CPU time (all threads of the
+process) per image: on a shared machine the wall clock grows with the other jobs' load.
 
     .venv/bin/python benchmarks/depth.py [--size 128] [--width 480] [--repeats 15]
 
@@ -17,7 +19,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -27,6 +28,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from run_all import machine  # noqa: E402  (CPU, cores, library versions)
 from echofusion.depth import DepthConfig, DepthImage, DepthRenderer, surface_mesh  # noqa: E402
 from echofusion.geometry import se3  # noqa: E402
 from echofusion.geometry.camera import camera_from_sector  # noqa: E402
@@ -75,13 +77,15 @@ def baseline_render(camera, mask, volume) -> DepthImage:
 
 
 def time_it(fn, repeats: int):
+    """(result, wall-clock ms per call, CPU ms per call of this process: all its threads together)."""
     fn()  # warm up
-    times = []
+    times, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = fn()
         times.append(time.perf_counter() - t0)
-    return out, np.array(times) * 1000.0
+        cpu.append(time.process_time() - c0)
+    return out, np.array(times) * 1000.0, np.array(cpu) * 1000.0
 
 
 def main() -> int:
@@ -89,6 +93,7 @@ def main() -> int:
     parser.add_argument("--size", type=int, default=128)
     parser.add_argument("--width", type=int, default=480)
     parser.add_argument("--repeats", type=int, default=15)
+    parser.add_argument("--no-sim", action="store_true", help="skip the simulator's fetal-head label (timing only)")
     args = parser.parse_args()
 
     volume, mask, (centre, radii, R) = scene(args.size)
@@ -106,25 +111,42 @@ def main() -> int:
     vertices, triangles = surface_mesh(mask)
     rows = []
     for name, fn in methods.items():
-        image, ms = time_it(fn, args.repeats)
+        image, ms, cpu = time_it(fn, args.repeats)
         both = hit & image.valid
         rows.append({"method": name, "ms_median": float(np.median(ms)), "ms_p90": float(np.percentile(ms, 90)),
+                     "cpu_ms_median": float(np.median(cpu)),
                      "median_error_vox": float(np.median(np.abs(image.depth_mm[both] - truth[both]))),
                      "p95_error_vox": float(np.percentile(np.abs(image.depth_mm[both] - truth[both]), 95)),
                      "coverage": float(both.sum() / hit.sum()),
                      "false_pixels": int(np.count_nonzero(image.valid & ~hit))})
+    if not args.no_sim:
+        from echofusion.simulate import SimulationConfig, iter_frames
+
+        frame = next(iter(iter_frames(SimulationConfig(frames=1, seed=0, size=args.size))))
+        sim_camera = camera_from_sector(frame.sector, args.width)
+        for name, config in (("ours (step 1), simulator head label", DepthConfig()),
+                             ("ours (step 2), simulator head label", DepthConfig(step_size=2))):
+            renderer = DepthRenderer(sim_camera, config)
+            image, ms, cpu = time_it(lambda: renderer.render(frame.label.array, frame.label), args.repeats)
+            rows.append({"method": name, "ms_median": float(np.median(ms)), "ms_p90": float(np.percentile(ms, 90)),
+                         "cpu_ms_median": float(np.median(cpu)),
+                         "median_error_vox": float("nan"), "p95_error_vox": float("nan"),
+                         "coverage": float("nan"), "valid_pixels": image.valid_pixels})
     base = rows[0]["ms_median"]
     for row in rows:
         row["speedup_vs_baseline"] = base / row["ms_median"]
     print(f"depth image of a {args.size}^3 mask (ellipsoid, {len(triangles)} triangles at step 1), "
           f"{args.width}x{args.width} px, {args.repeats} repeats")
-    print(f"{'method':<34} {'median ms':>9} {'p90 ms':>7} {'speedup':>7} {'err med':>8} {'err p95':>8} {'cover':>6}")
+    print(f"{'method':<36} {'median ms':>9} {'p90 ms':>7} {'CPU ms':>7} {'speedup':>7} {'err med':>8} {'err p95':>8} "
+          f"{'cover':>6}")
     for r in rows:
-        print(f"{r['method']:<34} {r['ms_median']:9.1f} {r['ms_p90']:7.1f} {r['speedup_vs_baseline']:7.2f} "
+        print(f"{r['method']:<36} {r['ms_median']:9.1f} {r['ms_p90']:7.1f} {r['cpu_ms_median']:7.1f} "
+              f"{r['speedup_vs_baseline']:7.2f} "
               f"{r['median_error_vox']:8.3f} {r['p95_error_vox']:8.3f} {r['coverage']:6.3f}")
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"load average {load:.1f} on {os.cpu_count()} cores")
     result = {"benchmark": "depth", "command": "python benchmarks/depth.py " + " ".join(sys.argv[1:]),
-              "machine": f"{platform.machine()} ({os.cpu_count()} cores), load average {load:.1f} at the end",
+              "machine": machine(), "load_average_at_end": load,
               "size": args.size, "width_px": args.width, "triangles_step1": int(len(triangles)),
               "goal_ms": 60.0, "goal_median_error_vox": 0.5, "rows": rows}
     out = ROOT / "benchmarks" / "results" / "depth.json"

@@ -16,7 +16,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import platform
 import sys
 import time
 from pathlib import Path
@@ -29,6 +28,7 @@ sys.path.insert(0, str(ROOT / "tests" / "geometry"))
 
 from sector_helpers import fill_sector, sector_grid  # noqa: E402  (the tests' synthetic sector volumes)
 
+from run_all import machine  # noqa: E402  (CPU, cores, library versions)
 from echofusion.errors import SectorNotFoundError  # noqa: E402
 from echofusion.geometry.sector import SectorGeometry  # noqa: E402
 from echofusion.geometry.sector_detect import SectorDetectConfig, detect_sector  # noqa: E402
@@ -119,9 +119,8 @@ def main() -> int:
                 rows, secs = zip(*(measure(v, t, config) for t, v in cases))
                 table.append(summarise(f"{probe} (simulator frames)", method, list(rows), list(secs)))
                 print(_row(table[-1]), flush=True)
-    machine = f"{platform.machine()} {platform.processor() or ''} ({__import__('os').cpu_count()} cores)".strip()
     result = {"benchmark": "probe_geometry", "command": "python benchmarks/probe_geometry.py " + " ".join(sys.argv[1:]),
-              "machine": machine, "size": args.size, "spacing_mm": 1.0,
+              "machine": machine(), "size": args.size, "spacing_mm": 1.0,
               "tolerances": {"apex_mm": APEX_TOL_MM, "fov_deg": FOV_TOL_DEG}, "rows": table}
     out = ROOT / "benchmarks" / "results" / "probe_geometry.json"
     out.parent.mkdir(parents=True, exist_ok=True)

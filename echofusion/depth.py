@@ -137,10 +137,10 @@ def front_faces(vertices_camera_mm: np.ndarray, triangles: np.ndarray) -> np.nda
     determinants) tells whether the winding turns the normals outwards (marching cubes' winding
     depends on the axis order and on the volume's direction matrix).
     """
-    v = np.asarray(vertices_camera_mm, dtype=np.float64)
+    v = np.asarray(vertices_camera_mm, dtype=np.float32)
     f = np.asarray(triangles)
     det = np.einsum("ij,ij->i", v[f[:, 0]], np.cross(v[f[:, 1]], v[f[:, 2]]))
-    outward = 1.0 if det.sum() >= 0 else -1.0
+    outward = 1.0 if float(det.sum(dtype=np.float64)) >= 0 else -1.0
     return f[outward * det < 0]
 
 
