@@ -102,7 +102,7 @@ class DepthRenderer:
         h, w = self.camera.height_px, self.camera.width_px
         # Only the rays of the pixels the mesh can cover: the bounding box of its projection.
         in_front = vertices_camera[:, 2] > 1e-6
-        if not np.any(in_front):
+        if len(triangles) == 0 or not np.any(in_front):
             return self.empty_image()
         if np.all(in_front):
             uv = self.camera.project(vertices_camera)

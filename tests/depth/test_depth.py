@@ -116,7 +116,7 @@ def test_pixel_convention_against_an_exact_mesh(camera):
     assert np.abs(shifted - truth).max() > 20 * np.abs(image.depth_mm - truth).max()
 
 
-@pytest.mark.parametrize("kind", ["zeros", "one voxel", "behind the camera", "outside the view"])
+@pytest.mark.parametrize("kind", ["zeros", "one voxel", "behind the camera", "outside the view", "camera inside"])
 def test_empty_and_tiny_segmentations_are_flagged(kind, camera):
     volume = grid()
     mask = np.zeros((N, N, N), np.uint8)
@@ -125,6 +125,9 @@ def test_empty_and_tiny_segmentations_are_flagged(kind, camera):
     elif kind == "behind the camera":
         volume = Volume(mask, origin_xyz_mm=(-31.5, -100.0, -31.5))   # whole grid at y < -20
         mask[20:40, 20:40, 20:40] = 1
+    elif kind == "camera inside":   # the camera (y = -20) sits inside the segmented block: no surface ahead
+        volume = Volume(mask, origin_xyz_mm=(-31.5, -40.0, -31.5))
+        mask[10:50, 5:40, 10:50] = 1
     elif kind == "outside the view":
         mask[28:34, 2:6, 0:4] = 1    # near the top face, far to the side: outside the 70 degree view
     image = DepthRenderer(camera).render(mask, volume)
