@@ -29,7 +29,7 @@ class ImagingConfig:
     axial_psf_samples: float = 0.8       # Gaussian sigma of the pulse along the range, in samples
     lateral_psf_samples: float = 0.8     # Gaussian sigma of the beam across azimuth/elevation, in beams
     soft_tissue_attenuation_db_mm: float = 0.06
-    tgc_fraction: float = 0.9            # depth gain compensates this fraction of soft-tissue attenuation
+    tgc_fraction: float = 0.75           # depth gain compensates this fraction of soft-tissue attenuation
     noise_floor_db: float = -62.0        # electronic noise (complex Gaussian), dB re. a unit scatterer
     dynamic_range_db: float = 55.0       # log compression window
     gain_db: float = -12.0                # overall gain added before log compression
