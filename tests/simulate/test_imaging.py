@@ -1,5 +1,6 @@
 """Image formation against known answers: Rayleigh speckle, shadow depth behind bone, sector."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -84,3 +85,48 @@ def test_other_beam_axes_and_curvilinear_sectors(axis):
     assert np.allclose(r.reshape(beams.shape)[:, 0, 0], beams.radius_mm, atol=1e-3)
     assert np.abs(az).max() <= math.radians(30) + 1e-6
     assert beams.inside.any()
+
+
+def test_shadow_behind_the_skull_in_a_simulated_phantom_frame():
+    """Gel behind the fetal head (beams through the skull) vs gel at the same range on beams that met
+    nothing: darker by the round-trip loss the tissue table predicts along each beam (within 2 dB),
+    and by at least 10 dB."""
+    from echofusion.geometry import se3
+    from echofusion.simulate import SimulationConfig
+    from echofusion.simulate.simulator import _scene_tissue, build_scene
+    from echofusion.simulate.tissues import IMPEDANCE_MRAYL as Z
+
+    cfg = SimulationConfig(preset="phantom", frames=1, seed=6, size=64, spacing_mm=2.0)
+    scene = build_scene(cfg)
+    imaging = dataclasses.replace(cfg.imaging, noise_floor_db=-200.0)
+    beams = make_beam_grid(scene.sector, (64,) * 3, 2.0, cfg.origin_xyz_mm(), imaging)
+    body, grid = scene.fetus.rasterise(1.6)
+    T_wv = scene.motion.T_world_from_volume[0]
+    T_fv = se3.invert(scene.motion.T_world_from_fetus[0]) @ T_wv
+    T_mv = se3.invert(scene.motion.T_world_from_mother[0]) @ T_wv
+    tissue = _scene_tissue(beams.points_volume_mm.reshape(-1, 3), T_fv, T_mv, body, grid,
+                           scene.mother).reshape(beams.shape)
+    env = envelope_from_tissue(tissue, beams, imaging, np.random.default_rng(0))
+    # predicted round-trip loss (dB) along every beam down to each range (attenuation + interfaces)
+    z = Z[tissue]
+    refl = np.zeros_like(z)
+    refl[1:] = np.abs(z[1:] - z[:-1]) / (z[1:] + z[:-1])
+    one_way = ATTENUATION_DB_MM[tissue] * beams.range_step_mm - 10 * np.log10(1 - refl ** 2)
+    loss = 2 * np.cumsum(one_way, axis=0)
+    gel = tissue == ID["gel"]
+    crossed = np.cumsum(~np.isin(tissue, [ID["gel"], ID["phantom_skin"]]), axis=0) > 0
+    bone = np.cumsum(tissue == ID["bone"], axis=0) > 0
+    drops = []
+    for k in range(beams.shape[0] // 2, beams.shape[0] - 3):
+        # beams well inside a shadow or well clear of anything (no PSF spill from the edges)
+        shadow = ndimage.binary_erosion(bone[k] & gel[k], iterations=3)
+        clear = ndimage.binary_erosion(gel[k] & ~crossed[k], iterations=3)
+        if shadow.sum() < 30 or clear.sum() < 30:
+            continue
+        measured = 20 * math.log10(env[k][clear].mean() / env[k][shadow].mean())
+        predicted = 20 * math.log10(np.mean(10 ** (-loss[k][clear] / 20)) / np.mean(10 ** (-loss[k][shadow] / 20)))
+        drops.append((measured, predicted))
+    drops = np.array(drops)
+    assert len(drops) >= 5
+    assert np.median(drops[:, 0]) > 10.0
+    assert np.median(np.abs(drops[:, 0] - drops[:, 1])) < 2.0
