@@ -1,0 +1,71 @@
+"""Tracking settings (:class:`TrackingConfig`): TSDF, ICP, loss gates and relocalisation.
+
+Lengths in mm and angles in degrees, as everywhere at the project's interfaces; the engine adapter
+(:mod:`echofusion.slam.engine`) converts them to Open3D's scene units. Defaults were measured on
+the simulator (``benchmarks/tracking.py``, ``docs/tracking.md``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+
+@dataclasses.dataclass
+class TSDFConfig:
+    """The TSDF model (Open3D ``VoxelBlockGrid``)."""
+
+    voxel_size_mm: float = 0.5
+    trunc_voxels: float = 4.0            # truncation distance in voxels
+    block_resolution: int = 8            # voxels per block edge
+    block_count: int = 40000             # initial hash-map capacity (grows when needed)
+    depth_min_mm: float = 1.0
+    depth_max_mm: float = 400.0
+    raycast_weight_threshold: float = 0.5   # NOTES: the default 3.0 shows spurious surfaces on frame 1
+    mesh_weight_threshold: float = 1.0
+    half_voxel_correction: bool = True   # Open3D's raycast is shifted by half a voxel on each axis
+
+
+@dataclasses.dataclass
+class ICPConfig:
+    """Projective point-to-plane ICP, coarse to fine (``rgbd_odometry_multi_scale``)."""
+
+    iterations: tuple[int, ...] = (10, 10, 6)   # coarsest level first
+    outlier_mm: float = 10.0             # depth_outlier_trunc: correspondences farther apart are dropped
+    huber_mm: float = 0.5                # Huber delta of the point-to-plane residual
+    reference: str = "model"             # "model": raycast of the TSDF at the previous pose (KinectFusion);
+                                         # "previous": the previous live depth image (frame to frame)
+
+
+@dataclasses.dataclass
+class LossConfig:
+    """Our own tracking-loss detector (:mod:`echofusion.slam.loss`)."""
+
+    min_valid_fraction: float = 0.01     # fewer valid depth pixels than this: target not seen
+    min_valid_pixels: int = 200
+    inlier_mm: float = 1.5               # |live - model| z-depth below this after alignment: inlier
+    min_overlap: float = 0.5             # live pixels with a model depth behind them / live pixels
+    min_inlier_ratio: float = 0.7        # inliers / overlapping pixels
+    max_median_residual_mm: float = 1.0
+    max_jump_deg: float = 15.0           # pose-jump gate between consecutive frames
+    max_jump_mm: float = 20.0
+
+
+@dataclasses.dataclass
+class RelocaliseConfig:
+    """Relocalisation against the kept model (:mod:`echofusion.slam.relocalise`)."""
+
+    rotation_steps_deg: tuple[float, ...] = (15.0, 30.0, 45.0)  # rotations sampled about the last pose
+    history: int = 5                     # last good poses tried as candidates
+    screen_downsample: int = 4           # candidates are screened on images this many times smaller
+    keep_best: int = 3                   # candidates refined at full resolution
+
+
+@dataclasses.dataclass
+class TrackingConfig:
+    """Everything the tracker needs; ``on_loss`` is ``"relocalise"`` (default) or ``"reset"``."""
+
+    tsdf: TSDFConfig = dataclasses.field(default_factory=TSDFConfig)
+    icp: ICPConfig = dataclasses.field(default_factory=ICPConfig)
+    loss: LossConfig = dataclasses.field(default_factory=LossConfig)
+    relocalise: RelocaliseConfig = dataclasses.field(default_factory=RelocaliseConfig)
+    on_loss: str = "relocalise"

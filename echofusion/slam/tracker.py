@@ -1,0 +1,184 @@
+"""Frame-to-model tracking with fragments: ICP against the TSDF, loss detection, relocalise or reset.
+
+One call of :meth:`Tracker.track` per depth image (z-depth mm, the volume's virtual camera). The
+tracker estimates ``T_model_from_camera``; the model frame of a fragment is the frame of the
+camera pose it was started with (``T_model_from_camera_initial``, e.g. the camera's
+``T_volume_from_camera`` so that the model frame is the first volume's frame).
+
+Statuses (``fragments.json``): ``initial`` (first frame of fragment 0), ``tracked``,
+``relocalised`` (found again in the kept model), ``lost`` (not localised, not integrated) and
+``reset`` (first frame of a new fragment, ``on_loss="reset"``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from echofusion.errors import ConfigError
+from echofusion.geometry import se3
+from echofusion.slam.config import TrackingConfig
+from echofusion.slam.engine import OdometryFailed, TSDFEngine
+from echofusion.slam.loss import AlignmentCheck, alignment_residual, jump_ok, residual_ok, valid_depth_ok
+from echofusion.slam.relocalise import relocalise
+
+LOCALISED = ("initial", "tracked", "relocalised", "reset")
+
+
+@dataclasses.dataclass
+class FrameRecord:
+    """What the tracker decided for one frame. ``T_model_from_camera`` is None when lost."""
+
+    index: int
+    status: str
+    fragment: int | None
+    T_model_from_camera: np.ndarray | None
+    reason: str = ""
+    check: AlignmentCheck | None = None
+
+    @property
+    def localised(self) -> bool:
+        return self.status in LOCALISED
+
+
+@dataclasses.dataclass
+class Fragment:
+    """One model: its id, the frames localised in it (index -> ``T_model_from_camera``)."""
+
+    id: int
+    poses: dict[int, np.ndarray] = dataclasses.field(default_factory=dict)
+
+    @property
+    def first(self) -> int:
+        return min(self.poses)
+
+    @property
+    def last(self) -> int:
+        return max(self.poses)
+
+
+class Tracker:
+    """KinectFusion-style tracker over (H, W) depth images with intrinsics ``K``.
+
+    ``timings`` holds the seconds of the last frame's stages (raycast, track, integrate, relocalise).
+    """
+
+    def __init__(self, K: np.ndarray, width_px: int, height_px: int, config: TrackingConfig | None = None,
+                 T_model_from_camera_initial: np.ndarray | None = None):
+        self.config = config or TrackingConfig()
+        if self.config.on_loss not in ("relocalise", "reset"):
+            raise ConfigError(f"on_loss must be 'relocalise' or 'reset', got '{self.config.on_loss}'")
+        if self.config.icp.reference not in ("model", "previous"):
+            raise ConfigError(f"icp.reference must be 'model' or 'previous', got '{self.config.icp.reference}'")
+        self.K = np.asarray(K, np.float64)
+        self.width_px, self.height_px = int(width_px), int(height_px)
+        self.T_initial = np.eye(4) if T_model_from_camera_initial is None else np.asarray(T_model_from_camera_initial, float)
+        self.engine = TSDFEngine(self.K, self.width_px, self.height_px, self.config.tsdf, self.config.icp)
+        self.main_engine: TSDFEngine | None = None     # fragment 0's model once another fragment starts
+        self.fragments: list[Fragment] = []
+        self.records: list[FrameRecord] = []
+        self.timings: dict[str, float] = {}
+        self._previous_depth: np.ndarray | None = None
+        self._tracking = False                            # was the previous frame localised?
+
+    # --- public ----------------------------------------------------------------------------
+
+    @property
+    def model_engine(self) -> TSDFEngine:
+        """The engine of fragment 0 (the main model: mesh.ply, trajectory.tum)."""
+        return self.main_engine if self.main_engine is not None else self.engine
+
+    def good_poses(self) -> list[np.ndarray]:
+        """``T_model_from_camera`` of the current fragment's localised frames, oldest first."""
+        if not self.fragments:
+            return []
+        poses = self.fragments[-1].poses
+        return [poses[i] for i in sorted(poses)]
+
+    def track(self, depth_mm: np.ndarray) -> FrameRecord:
+        """Localise and fuse one (H, W) z-depth image (mm, 0 = none)."""
+        depth = np.ascontiguousarray(np.asarray(depth_mm, np.float32))
+        if depth.shape != (self.height_px, self.width_px):
+            raise ValueError(f"depth image {depth.shape} does not match the camera {(self.height_px, self.width_px)}")
+        self.timings = {"raycast": 0.0, "track": 0.0, "integrate": 0.0, "relocalise": 0.0}
+        index = len(self.records)
+        if not valid_depth_ok(depth, self.config.loss):
+            record = FrameRecord(index, "lost", None, None, "target not seen")
+        elif not self.fragments:
+            record = self._start_fragment(index, depth, "initial")
+        elif self._tracking:
+            record = self._track_frame(index, depth)
+        else:
+            record = self._recover(index, depth, "")
+        self._tracking = record.localised
+        if record.localised:
+            self._previous_depth = depth
+        self.records.append(record)
+        return record
+
+    # --- steps -----------------------------------------------------------------------------
+
+    def _integrate(self, depth: np.ndarray, T: np.ndarray) -> None:
+        t = time.perf_counter()
+        self.engine.integrate(depth, T)
+        self.timings["integrate"] += time.perf_counter() - t
+
+    def _start_fragment(self, index: int, depth: np.ndarray, status: str) -> FrameRecord:
+        if self.fragments:
+            if self.main_engine is None:
+                self.main_engine = self.engine
+                self.engine = TSDFEngine(self.K, self.width_px, self.height_px, self.config.tsdf, self.config.icp)
+            else:
+                self.engine.reset()
+        fragment = Fragment(len(self.fragments))
+        self.fragments.append(fragment)
+        T = self.T_initial.copy()
+        self._integrate(depth, T)
+        fragment.poses[index] = T
+        return FrameRecord(index, status, fragment.id, T)
+
+    def _track_frame(self, index: int, depth: np.ndarray) -> FrameRecord:
+        cfg = self.config
+        T_previous = self.good_poses()[-1]
+        t = time.perf_counter()
+        if cfg.icp.reference == "model":
+            reference = self.engine.render(T_previous)
+        else:
+            reference = self._previous_depth
+        self.timings["raycast"] += time.perf_counter() - t
+        t = time.perf_counter()
+        try:
+            odo = self.engine.odometry(depth, reference)
+        except OdometryFailed as exc:
+            self.timings["track"] += time.perf_counter() - t
+            return self._recover(index, depth, f"ICP failed: {exc}")
+        check = alignment_residual(depth, reference, self.K, odo.T_reference_from_live, cfg.loss.inlier_mm)
+        self.timings["track"] += time.perf_counter() - t
+        ok, reason = residual_ok(check, cfg.loss)
+        if ok:
+            ok, reason = jump_ok(odo.T_reference_from_live, cfg.loss)
+        if not ok:
+            return self._recover(index, depth, reason, check)
+        T = T_previous @ odo.T_reference_from_live
+        self._integrate(depth, T)
+        self.fragments[-1].poses[index] = T
+        return FrameRecord(index, "tracked", self.fragments[-1].id, T, check=check)
+
+    def _recover(self, index: int, depth: np.ndarray, reason: str, check: AlignmentCheck | None = None) -> FrameRecord:
+        """After a failed alignment (or while lost): reset or relocalise."""
+        if self.config.on_loss == "reset":
+            record = self._start_fragment(index, depth, "reset")
+            record.reason = reason or "lost before"
+            return record
+        t = time.perf_counter()
+        found = relocalise(self.engine, depth, self.good_poses(), self.config.loss, self.config.relocalise)
+        self.timings["relocalise"] += time.perf_counter() - t
+        if found.T_model_from_camera is None:
+            return FrameRecord(index, "lost", None, None, reason or "not relocalised", found.check or check)
+        T = found.T_model_from_camera
+        self._integrate(depth, T)
+        self.fragments[-1].poses[index] = T
+        return FrameRecord(index, "relocalised", self.fragments[-1].id, T, reason, found.check)
+
