@@ -52,18 +52,19 @@ class BeamGrid:
             from scipy import sparse
 
             shape = np.array(self.shape)
-            c = self.coords.astype(np.float64)
-            c = np.clip(c, 0, (shape - 1)[:, None])
+            c = np.clip(self.coords, 0, (shape - 1)[:, None].astype(np.float32))
             base = np.minimum(np.floor(c).astype(np.int64), (shape - 2)[:, None].clip(0))
-            frac = c - base
+            frac = (c - base).astype(np.float32)
+            weights = (1.0 - frac, frac)                                    # per axis: lower, upper corner
+            strides = (shape[1] * shape[2], shape[2], 1)
+            flat = base[0] * strides[0] + base[1] * strides[1] + base[2]
             n = c.shape[1]
             cols = np.empty((n, 8), np.int32)
             vals = np.empty((n, 8), np.float32)
             for corner in range(8):
-                offs = np.array([(corner >> 2) & 1, (corner >> 1) & 1, corner & 1])[:, None]
-                idx = np.minimum(base + offs, (shape - 1)[:, None])
-                vals[:, corner] = np.prod(np.where(offs == 1, frac, 1.0 - frac), axis=0)
-                cols[:, corner] = np.ravel_multi_index(tuple(idx), tuple(shape))
+                bits = ((corner >> 2) & 1, (corner >> 1) & 1, corner & 1)
+                vals[:, corner] = weights[bits[0]][0] * weights[bits[1]][1] * weights[bits[2]][2]
+                cols[:, corner] = flat + sum(b * st for b, st in zip(bits, strides))
             indptr = np.arange(0, 8 * n + 1, 8, dtype=np.int64)
             self._linear = sparse.csr_matrix((vals.ravel(), cols.ravel(), indptr), shape=(n, int(np.prod(shape))))
         return self._linear
