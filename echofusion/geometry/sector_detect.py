@@ -143,22 +143,23 @@ def infer_beam_axis(points_mm: np.ndarray, step_mm: float = 1.0) -> str:
     return ("+" if best_score > 0 else "-") + best
 
 
-def estimate_sequence_sector(volumes: Iterable[Volume], beam_axis: str = "auto", max_frames: int = 3,
+def estimate_sequence_sector(volumes: Iterable[Volume], beam_axis: str = "auto", max_frames: int | None = None,
                              apex_tolerance_mm: float = 2.0, fov_tolerance_deg: float = 2.0,
                              config: SectorDetectConfig | None = None) -> SectorGeometry:
-    """The sector of a sequence, from its first ``max_frames`` volumes, checked for consistency.
+    """The sector of a sequence, from the volumes given (the first ``max_frames`` of them, when set),
+    checked for consistency.
 
     Each volume is measured with :func:`detect_sector`; frames in which no sector is found are
     skipped. The answer is the median of the frames' estimates; the frames must agree with it
     (apex within ``apex_tolerance_mm``, fields of view within ``fov_tolerance_deg``, the same beam
     axis) — a majority at least — otherwise :class:`SectorNotFoundError` says how they differ.
     """
-    if max_frames < 1:
+    if max_frames is not None and max_frames < 1:
         raise InputError("max_frames must be at least 1")
     found: list[SectorGeometry] = []
     errors: list[str] = []
     for i, volume in enumerate(volumes):
-        if i >= max_frames:
+        if max_frames is not None and i >= max_frames:
             break
         try:
             found.append(detect_sector(volume, beam_axis, config))
