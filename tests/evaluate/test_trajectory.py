@@ -127,3 +127,28 @@ def test_no_match_is_an_input_error():
         ate(gt, gt[:3])
     with pytest.raises(InputError, match="neither"):
         rpe(gt, gt, t, None)
+
+
+def test_evo_ape_command_line_prints_our_rmse(tmp_path):
+    """`evo_ape tum gt.tum est.tum --align [-r angle_deg]` prints ate_rmse_mm / ate_rmse_deg."""
+    import re
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    exe = Path(sys.executable).with_name("evo_ape")
+    if not exe.exists():
+        pytest.skip("evo_ape is not installed beside this Python")
+    t, gt = sweep(20)
+    rng = np.random.default_rng(1)
+    est = np.stack([se3.from_rotvec_deg([0, 30, 0], [5, 0, 0]) @ T @ se3.from_rotvec_deg(rng.normal(0, 1, 3),
+                                                                                            rng.normal(0, 0.5, 3))
+                    for T in gt])
+    write_tum(tmp_path / "gt.tum", t, gt)
+    write_tum(tmp_path / "est.tum", t, est)
+    ours = ate(*[read_tum(tmp_path / n)[1] for n in ("gt.tum", "est.tum")])
+    for extra, key in (([], "rmse_mm"), (["-r", "angle_deg"], "rmse_deg")):
+        out = subprocess.run([str(exe), "tum", str(tmp_path / "gt.tum"), str(tmp_path / "est.tum"), "--align", *extra,
+                              "--no_warnings"], capture_output=True, text=True, timeout=120).stdout
+        printed = float(re.search(r"rmse\s+([0-9.eE+-]+)", out).group(1))
+        assert printed == pytest.approx(ours[key], rel=1e-5)
