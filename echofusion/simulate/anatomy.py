@@ -56,7 +56,10 @@ class Limb:
         tip_dir = d2 if self.kind == "arm" else _rx(a1 - a2 + 90.0) @ down
         tip_len = 0.9 * r1 if self.kind == "arm" else 1.9 * r1
         tip = Capsule(tuple(end), tuple(end + tip_len * tip_dir), 1.05 * r2, 0.9 * r2)
-        strokes = [(soft, upper), (soft, lower), (soft, tip),
+        skin = ID["fetal_skin"]
+        # skin over the whole limb, then the soft-tissue cores (so no skin line inside the joints)
+        strokes = [(skin, upper), (skin, lower), (skin, tip), (soft, Band(upper, -1e9, -0.9)),
+                   (soft, Band(lower, -1e9, -0.9)), (soft, Band(tip, -1e9, -0.9)),
                    (bone, Capsule(tuple(self.root + 0.08 * self.lengths[0] * d1),
                                   tuple(j - 0.08 * self.lengths[0] * d1), br, br)),
                    (bone, Capsule(tuple(j + 0.08 * self.lengths[1] * d2 + 0.4 * br * np.cross(d2, [1, 0, 0])),
@@ -172,7 +175,8 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
     inner = -scalp - skull_t
     soft, bone, csf, fluid = ID["fetal_soft"], ID["bone"], ID["csf"], ID["fluid"]
 
-    s: list = [(soft, head), (bone, Band(head, inner, -scalp)), (csf, Band(head, inner - 1.4, inner)),
+    skin = ID["fetal_skin"]
+    s: list = [(soft, head), (skin, Band(head, -0.9, 0.0)), (bone, Band(head, inner, -scalp)), (csf, Band(head, inner - 1.4, inner)),
                (ID["brain"], Band(head, -1e9, inner - 1.4))]
     # the anterior fontanelle: a gap in the skull where sound passes
     s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1),
@@ -191,6 +195,7 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
     # face: soft-tissue mass anterior-inferior, eyes in bony orbits, nose, lips, mandible
     face = Ellipsoid((0.0, 0.55 * ay, -0.55 * az), (0.56 * ax, 0.43 * ay, 0.43 * az))
     s.append((soft, Intersect((face, Band(head, -scalp, 1e9)))))
+    s.append((skin, Intersect((Band(face, -0.9, 0.0), Band(head, -0.9, 1e9)))))
     r_eye = 0.17 * ax
     for side in (-1.0, 1.0):
         ex, ez = side * 0.31 * ax, -0.3 * az
@@ -202,7 +207,8 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
     nose = Ellipsoid((0.0, 0.96 * ay, -0.47 * az), (0.12 * ax, 0.1 * ay, 0.16 * az))
     lips = Union((Ellipsoid((0.0, 0.93 * ay, -0.67 * az), (0.19 * ax, 0.075 * ay, 0.055 * az)),
                   Ellipsoid((0.0, 0.9 * ay, -0.77 * az), (0.17 * ax, 0.07 * ay, 0.05 * az))))
-    s += [(soft, nose), (soft, lips),
+    s += [(soft, nose), (soft, lips), (skin, Intersect((Band(nose, -0.9, 0.0), Band(face, -0.5, 1e9)))),
+          (skin, Intersect((Band(lips, -0.9, 0.0), Band(face, -0.5, 1e9)))),
           (bone, Capsule((0.0, 0.88 * ay, -0.33 * az), (0.0, 0.97 * ay, -0.43 * az), 0.9, 0.7))]
     jaw = Ellipsoid((0.0, 0.42 * ay, -0.62 * az), (0.42 * ax, 0.5 * ay, 0.32 * az))
     s.append((bone, Intersect((Band(jaw, -1.8, -0.2), Halfspace((0, 0, 1), -0.64 * az),
@@ -218,7 +224,8 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
     neck = Capsule(tuple(neck_top), tuple(neck_bot), 0.36 * ax, 0.42 * ax)
     ty, tz = neck_bot[1] + 0.05 * ad, neck_bot[2] - 0.42 * torso_len
     torso = Ellipsoid((0.0, ty, tz), (0.52 * ad, 0.5 * ad, 0.5 * torso_len), _rx(rng.uniform(-8, 8)))
-    s += [(soft, Intersect((neck, Band(head, -scalp, 1e9)))), (soft, torso)]
+    s += [(soft, Intersect((neck, Band(head, -scalp, 1e9)))), (soft, torso), (skin, Band(torso, -0.9, 0.0)),
+          (skin, Intersect((Band(neck, -0.9, 0.0), Band(head, 0.0, 1e9), Band(torso, 0.0, 1e9))))]
     s.append((ID["organ"], Ellipsoid((-0.1 * ad, ty + 0.05 * ad, tz - 0.02 * torso_len),
                                      (0.3 * ad, 0.3 * ad, 0.16 * torso_len))))           # liver
     s.append((ID["organ"], Ellipsoid((0.06 * ad, ty + 0.1 * ad, tz + 0.22 * torso_len), (0.2 * ad,) * 3)))  # heart

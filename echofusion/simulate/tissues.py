@@ -30,6 +30,7 @@ _TABLE = {
     "gel": (0.007, 0.01, 1.52),          # phantom medium
     "phantom_skin": (0.85, 0.08, 1.75),
     "septum": (0.9, 0.08, 1.72),         # fascia, septa in fat: thin bright lines
+    "fetal_skin": (0.6, 0.08, 1.66),     # the fetus's skin: a bright line on its surface
 }
 
 NAMES = tuple(_TABLE)

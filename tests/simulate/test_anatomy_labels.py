@@ -51,7 +51,7 @@ def test_limbs_kick_and_the_cached_grid_equals_a_fresh_one():
     assert np.array_equal(b, fetus.with_limbs(body, grid, kick))
     moved = a != b
     assert moved.sum() > 500                                  # the kicking leg moved
-    assert np.all(np.isin(a[moved], [0, ID["fetal_soft"], ID["bone"]]))
+    assert np.all(np.isin(a[moved], [0, ID["fetal_soft"], ID["fetal_skin"], ID["bone"]]))
     assert (a == ID["bone"]).sum() > (body == ID["bone"]).sum()   # limb bones are painted
 
 
