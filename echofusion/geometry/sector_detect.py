@@ -51,6 +51,7 @@ class SectorDetectConfig:
     pyramid_tolerance_mm: float = 1.0   # the two apexes closer than this along the beam: one apex
     min_overlap: float = 0.9            # intersection over union of fitted sector and mask, per slice
     min_voxels: int = 500               # fewer non-zero voxels: no sector
+    max_points: int = 200_000           # non-zero voxels sampled for the 3D statistics
 
 
 @dataclasses.dataclass
@@ -105,10 +106,18 @@ def detect_sector(volume: Volume, beam_axis: str = "auto", config: SectorDetectC
     mask3d = array > config.threshold
     if int(mask3d.sum()) < config.min_voxels:
         raise SectorNotFoundError(f"no ultrasound sector: only {int(mask3d.sum())} voxels above {config.threshold:g}")
-    points = volume.physical_points(np.argwhere(mask3d)[:, ::-1])
+    # Physical points (x, y, z) of the non-zero voxels; a regular subsample of at most
+    # ``max_points`` is plenty for the beam axis, the slice extents (padded) and the radii.
+    index_zyx = np.argwhere(mask3d)
+    index_zyx = index_zyx[:: max(1, len(index_zyx) // config.max_points)]
+    points = volume.physical_points(np.ascontiguousarray(index_zyx[:, ::-1], dtype=np.float64))
+    # The slices must hold every non-zero voxel: their extent comes from the index bounding box.
+    bounds = [np.flatnonzero(mask3d.any(axis=tuple(a for a in range(3) if a != k)))[[0, -1]] for k in range(3)]
+    corners_zyx = np.array(np.meshgrid(*bounds, indexing="ij")).reshape(3, -1).T
+    corners = volume.physical_points(corners_zyx[:, ::-1].astype(np.float64))
     if beam_axis == "auto":
         beam_axis = infer_beam_axis(points, step_mm=min(volume.spacing_zyx_mm))
-    return _detect(volume, mask3d, points, beam_axis, config)
+    return _detect(volume, mask3d, points, corners, beam_axis, config)
 
 
 def infer_beam_axis(points_mm: np.ndarray, step_mm: float = 1.0) -> str:
@@ -196,15 +205,15 @@ def _params(s: SectorGeometry) -> np.ndarray:
 
 # --- the kernel ------------------------------------------------------------------------------
 
-def _detect(volume: Volume, mask3d: np.ndarray, points: np.ndarray, beam_axis: str,
+def _detect(volume: Volume, mask3d: np.ndarray, points: np.ndarray, corners: np.ndarray, beam_axis: str,
             config: SectorDetectConfig) -> SectorGeometry:
     b, u, v = sector_axes(beam_axis)
     step = float(min(volume.spacing_zyx_mm))
     # First pass through the median of the non-zero region, second through the apex found.
     c_u, c_v = _snap(points @ u, np.median(points @ u)), _snap(points @ v, np.median(points @ v))
     for _ in range(2):
-        az_plane = _slice(volume, mask3d, points, b, u, v, c_v, step, config)
-        el_plane = _slice(volume, mask3d, points, b, v, u, c_u, step, config)
+        az_plane = _slice(volume, mask3d, corners, b, u, v, c_v, step, config)
+        el_plane = _slice(volume, mask3d, corners, b, v, u, c_u, step, config)
         az = _fit_edges(az_plane, config, "azimuth")
         el = _fit_edges(el_plane, config, "elevation")
         new_u, new_v = _snap(points @ u, az.apex_l_mm), _snap(points @ v, el.apex_l_mm)
@@ -237,13 +246,15 @@ def _snap(values: np.ndarray, target: float) -> float:
     return float(values[np.argmin(np.abs(values - target))])
 
 
-def _slice(volume: Volume, mask3d: np.ndarray, points: np.ndarray, b, l, n, offset_n: float, step: float,
+def _slice(volume: Volume, mask3d: np.ndarray, corners: np.ndarray, b, l, n, offset_n: float, step: float,
            config: SectorDetectConfig) -> _Plane:
+    """The central slice through the beam axis b and the lateral axis l at ``offset_n`` along n,
+    covering the (8, 3) physical ``corners`` of the non-zero region's bounding box."""
     from scipy import ndimage
     from skimage.morphology import disk
 
     pad = config.closing_radius_px + 3
-    w_all, l_all = points @ b, points @ l
+    w_all, l_all = corners @ b, corners @ l
     w0 = float(w_all.min()) - pad * step
     l0 = float(l_all.min()) - pad * step
     rows = int(math.ceil((w_all.max() - w_all.min()) / step)) + 2 * pad + 1
