@@ -89,7 +89,8 @@ def main() -> int:
     print(f"load average at start: {load[0]:.1f} (2 cores): wall-clock figures include waiting for other jobs; "
           "CPU figures are this process's own time")
     header = (f"{'size':>5} {'frames':>6} {'setup s':>8} {'s/frame':>8} {'s/vol total':>11} {'cpu setup':>9} "
-              f"{'cpu s/frame':>11} {'cpu s/vol':>9} {'s/vol written':>13} {'baseline cpu s/frame':>20} {'speed-up':>8}")
+              f"{'cpu s/frame':>11} {'cpu s/vol':>9} {'s/vol written':>13} {'baseline cpu s/frame':>20} "
+              f"{'speed-up':>8}")
     print(header)
     for r in rows:
         print(f"{r['size']:>5} {r['frames']:>6} {r['setup_s']:>8.2f} {r['per_frame_s']:>8.3f} "

@@ -176,8 +176,8 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
     soft, bone, csf, fluid = ID["fetal_soft"], ID["bone"], ID["csf"], ID["fluid"]
 
     skin = ID["fetal_skin"]
-    s: list = [(soft, head), (skin, Band(head, -0.9, 0.0)), (bone, Band(head, inner, -scalp)), (csf, Band(head, inner - 1.4, inner)),
-               (ID["brain"], Band(head, -1e9, inner - 1.4))]
+    s: list = [(soft, head), (skin, Band(head, -0.9, 0.0)), (bone, Band(head, inner, -scalp)),
+               (csf, Band(head, inner - 1.4, inner)), (ID["brain"], Band(head, -1e9, inner - 1.4))]
     # the anterior fontanelle: a gap in the skull where sound passes
     s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1),
                                Ellipsoid((0.0, 0.3 * ay, 0.9 * az), (0.18 * ax, 0.16 * ay, 0.3 * az))))))

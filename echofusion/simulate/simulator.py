@@ -13,7 +13,6 @@ import math
 from typing import Iterator
 
 import numpy as np
-from scipy import ndimage
 from scipy.spatial.transform import Rotation
 
 from echofusion.geometry import se3
@@ -25,7 +24,7 @@ from echofusion.simulate.config import GA_RANGE_WEEKS, PHANTOM_GA_WEEKS, Simulat
 from echofusion.simulate.imaging import (BeamGrid, iq_from_tissue, log_compress, make_beam_grid, scan_convert,
                                          volume_points)
 from echofusion.simulate.motion import Motion, breathing, fetal_motion, limb_motion, probe_sweep
-from echofusion.simulate.shapes import Ellipsoid, Union, paint, transform
+from echofusion.simulate.shapes import Ellipsoid, Union, transform
 
 VISIBLE_FRACTION = 0.02   # a frame shows the target when its label holds >= 2 % of the target's volume
 
@@ -92,16 +91,15 @@ def build_scene(cfg: SimulationConfig) -> Scene:
     sector = cfg.sector if cfg.sector is not None else draw_sector(cfg, rng["sector"])
     L = cfg.extent_mm
     b, _, _ = sector.axes()
-    vol_centre = np.asarray(cfg.origin_xyz_mm()) + (cfg.size - 1) / 2.0 * cfg.spacing_mm * np.array([1, 1, 1]) \
-        - np.array([0.0, 0.0, 0.0])
-    vol_centre[0], vol_centre[2] = 0.0, 0.0
+    vol_centre = np.asarray(cfg.origin_xyz_mm()) + (cfg.size - 1) / 2.0 * cfg.spacing_mm    # (0, L/2, 0)
+    # the target centre sits at 50-60 % of the volume's depth along the beam, on the orbit sphere
     depth_fraction = rng["placement"].uniform(0.5, 0.6)
     orbit_radius = float((vol_centre - np.asarray(sector.apex_mm)) @ b + (depth_fraction - 0.5) * L)
     # place the fetus in the world: target centre at the origin
     pr = rng["placement"]
     if phantom:
-        body_dir = np.array([math.cos(pr.uniform(0, 2 * np.pi)), 0.0, 0.0])
-        body_dir = np.array([body_dir[0], 0.0, math.sqrt(max(1 - body_dir[0] ** 2, 0.0))])
+        heading = pr.uniform(0, 2 * np.pi)                 # the phantom lies flat, any heading
+        body_dir = np.array([math.cos(heading), 0.0, math.sin(heading)])
         R = _random_rotation_with_axis(pr, -body_dir, np.array([0.0, 0.0, 1.0]))
         # turn about the body axis so the face looks up (-y) give or take 60 degrees
         face = R @ np.array([0.0, 1.0, 0.0])
