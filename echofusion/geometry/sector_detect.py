@@ -100,8 +100,7 @@ def detect_sector(volume: Volume, beam_axis: str = "auto", config: SectorDetectC
     if beam_axis != "auto" and beam_axis not in BEAM_AXES:
         raise InputError(f"beam axis must be 'auto' or one of {', '.join(BEAM_AXES)}, got '{beam_axis}'")
     array = np.asarray(volume.array)
-    if not np.issubdtype(array.dtype, np.number) or (np.issubdtype(array.dtype, np.floating)
-                                                      and not np.all(np.isfinite(array))):
+    if array.dtype.kind not in "biuf" or (array.dtype.kind == "f" and not np.all(np.isfinite(array))):
         raise InputError("the volume must hold finite numbers")
     mask3d = array > config.threshold
     if int(mask3d.sum()) < config.min_voxels:
@@ -129,7 +128,6 @@ def infer_beam_axis(points_mm: np.ndarray, step_mm: float = 1.0) -> str:
     sign gives the direction. Raises :class:`SectorNotFoundError` when no axis stands out.
     """
     best, best_score = None, 0.0
-    scores = {}
     for k, name in enumerate("xyz"):
         t = points_mm[:, k]
         lo, hi = np.quantile(t, [0.02, 0.98])
@@ -143,7 +141,6 @@ def infer_beam_axis(points_mm: np.ndarray, step_mm: float = 1.0) -> str:
             continue
         slope = np.polyfit(centres, width, 1)[0]
         score = slope * (hi - lo) / width.mean()
-        scores[name] = score
         if abs(score) > abs(best_score):
             best, best_score = name, score
     if best is None or abs(best_score) < 0.3:
@@ -282,14 +279,13 @@ def _slice(volume: Volume, mask3d: np.ndarray, corners: np.ndarray, b, l, n, off
 
 def _fit_edges(plane: _Plane, config: SectorDetectConfig, name: str) -> _Edges:
     """Hough lines on the Canny edges of the slice mask, refined on its contour; apex and angle."""
+    from scipy import ndimage
     from skimage.feature import canny
     from skimage.measure import find_contours
     from skimage.transform import hough_line, hough_line_peaks
 
     if plane.mask.sum() < 4 * config.min_edge_points ** 2:
         raise SectorNotFoundError(f"no ultrasound sector: the central {name} slice holds almost nothing")
-    from scipy import ndimage
-
     # Edges on the faces of the volume box (where it cuts the sector) are no sector edges.
     interior = ndimage.binary_erosion(plane.in_box, iterations=2)
     edges = canny(plane.mask.astype(np.float32), sigma=config.canny_sigma) & interior

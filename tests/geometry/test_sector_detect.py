@@ -163,3 +163,10 @@ def test_cli_no_sector_is_one_line_exit_2(tmp_path, capsys, rng):
     assert main(["probe-geometry", str(tmp_path / "noise.nii.gz")]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "no ultrasound sector" in err
+
+
+def test_non_finite_volume_is_an_input_error():
+    array = np.ones((24, 24, 24), np.float32)
+    array[3, 4, 5] = np.nan
+    with pytest.raises(InputError, match="finite"):
+        detect_sector(Volume(array))
