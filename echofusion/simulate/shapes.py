@@ -119,11 +119,6 @@ class Grid:
             T[row, 3] = -self.origin[axis] / self.spacing
         return T
 
-    def index_from_points(self, points: np.ndarray) -> np.ndarray:
-        """(3, N) continuous (z, y, x) indices of (N, 3) (x, y, z) points, for map_coordinates."""
-        idx = (np.asarray(points) - np.asarray(self.origin)) / self.spacing
-        return idx[:, ::-1].T
-
     def box(self, lo: np.ndarray, hi: np.ndarray) -> tuple[tuple[slice, slice, slice], np.ndarray] | None:
         """Index slices (z, y, x) covering the box [lo, hi] (x, y, z mm) and its voxel centres (N, 3)."""
         o, s = np.asarray(self.origin), self.spacing
