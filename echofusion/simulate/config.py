@@ -58,7 +58,7 @@ class SimulationConfig:
     breathing: bool = True
     gestational_age_weeks: float | None = None
     volume_rate_hz: float = 4.0          # volumes per second of the 4D probe
-    sweep_deg: float | None = None       # total probe sweep around the target; None: drawn in [110, 150]
+    sweep_deg: float | None = None       # total probe sweep; None: 110-150 deg, at most ~3 deg a frame
     keep_envelope: bool = False          # SimulatedFrame.envelope: the scan-converted envelope (slower)
     keep_tissue: bool = False            # SimulatedFrame.tissue: the scan-converted tissue classes (slower)
     imaging: ImagingConfig = dataclasses.field(default_factory=ImagingConfig)

@@ -119,7 +119,11 @@ def build_scene(cfg: SimulationConfig) -> Scene:
         absent[start:start + cfg.absent_frames] = True
         if absent.sum() < cfg.absent_frames:
             absent[-cfg.absent_frames:] = True
-    sweep = float(cfg.sweep_deg) if cfg.sweep_deg is not None else float(rng["probe"].uniform(110, 150))
+    # default sweep: 110-150 degrees, at most about 3 degrees a frame (short sequences sweep less)
+    if cfg.sweep_deg is not None:
+        sweep = float(cfg.sweep_deg)
+    else:
+        sweep = min(float(rng["probe"].uniform(110, 150)), (cfg.frames - 1) * float(rng["probe"].uniform(2.9, 3.8)))
     T_wv = probe_sweep(rng["probe"], cfg.frames, sector, np.zeros(3), orbit_radius, sweep, absent)
     T_wf = fetal_motion(rng["fetus"], cfg.frames, T0, fetus.target_centre_mm, static=phantom)
     rest = np.array([limb.rest_deg for limb in fetus.limbs])

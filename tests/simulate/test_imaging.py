@@ -119,7 +119,8 @@ def test_shadow_behind_the_skull_in_a_simulated_phantom_frame():
     drops = []
     for k in range(beams.shape[0] // 2, beams.shape[0] - 3):
         # beams well inside a shadow or well clear of anything (no PSF spill from the edges)
-        shadow = ndimage.binary_erosion(bone[k] & gel[k], iterations=3)
+        # (shadowed gel at least 6 samples behind the fetus, so no echo of the head spills into it)
+        shadow = ndimage.binary_erosion(bone[k] & np.all(gel[k - 6:k + 1], axis=0), iterations=3)
         clear = ndimage.binary_erosion(gel[k] & ~crossed[k], iterations=3)
         if shadow.sum() < 30 or clear.sum() < 30:
             continue
