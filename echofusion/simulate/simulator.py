@@ -107,7 +107,8 @@ def build_scene(cfg: SimulationConfig) -> Scene:
         ang = math.atan2(np.cross(face, want) @ body_dir, face @ want)
         R = Rotation.from_rotvec(ang * body_dir).as_matrix() @ R
     else:
-        alpha, beta = math.radians(pr.uniform(15, 40)), pr.uniform(0, 2 * np.pi)
+        # the body points away from the probe side, 25-65 degrees off straight down: side and face views
+        alpha, beta = math.radians(pr.uniform(25, 65)), pr.uniform(0, 2 * np.pi)
         body_dir = np.array([math.sin(alpha) * math.cos(beta), math.cos(alpha), math.sin(alpha) * math.sin(beta)])
         R = _random_rotation_with_axis(pr, -body_dir, np.array([0.0, 0.0, 1.0]))
     T0 = se3.make_pose(R, -R @ fetus.target_centre_mm)
