@@ -1,8 +1,9 @@
 """Depth rendering speed and accuracy: a head-sized ellipsoid in a 128^3 volume seen by a 480 x 480 camera.
 
 Ours: :class:`echofusion.depth.DepthRenderer` (marching cubes on the foreground's bounding box,
-Open3D ``RaycastingScene`` with the cached ray bundle, rays only over the mesh's projected box),
-with marching-cube steps of 1 and 2 voxels and with 1-voxel smoothing. Baseline in the same run:
+back faces culled, Open3D ``RaycastingScene`` with the cached ray bundle, rays only over the mesh's
+projected box): the default (1-voxel Gaussian smoothing of the mask, marching-cube step 2) and steps
+1 and 2 with and without smoothing. Baseline in the same run:
 the straightforward version (marching cubes over the whole volume, the ray bundle rebuilt and every
 ray cast each frame). Accuracy: median |depth - analytic ray-ellipsoid depth| over pixels that see
 the ellipsoid, in voxels; coverage = pixels with a depth / pixels whose ray meets the ellipsoid.
@@ -103,11 +104,13 @@ def main() -> int:
     hit = np.isfinite(truth)
     methods = {
         "baseline: whole volume, all rays": lambda: baseline_render(camera, mask, volume),
-        "ours (step 1)": (lambda r: lambda: r.render(mask, volume))(DepthRenderer(camera)),
-        "ours (step 2)": (lambda r: lambda: r.render(mask, volume))(DepthRenderer(camera, DepthConfig(step_size=2))),
-        "ours (step 1, smoothed 1 vox)": (lambda r: lambda: r.render(mask, volume))(
-            DepthRenderer(camera, DepthConfig(smooth_sigma_vox=1.0))),
+        "ours (default: step 2, smoothed 1 vox)": DepthConfig(),
+        "ours (step 1, not smoothed)": DepthConfig(step_size=1, smooth_sigma_vox=0.0),
+        "ours (step 2, not smoothed)": DepthConfig(step_size=2, smooth_sigma_vox=0.0),
+        "ours (step 1, smoothed 1 vox)": DepthConfig(step_size=1, smooth_sigma_vox=1.0),
     }
+    for name, config in list(methods.items())[1:]:
+        methods[name] = (lambda r: lambda: r.render(mask, volume))(DepthRenderer(camera, config))
     vertices, triangles = surface_mesh(mask)
     rows = []
     for name, fn in methods.items():
@@ -124,8 +127,8 @@ def main() -> int:
 
         frame = next(iter(iter_frames(SimulationConfig(frames=1, seed=0, size=args.size))))
         sim_camera = camera_from_sector(frame.sector, args.width)
-        for name, config in (("ours (step 1), simulator head label", DepthConfig()),
-                             ("ours (step 2), simulator head label", DepthConfig(step_size=2))):
+        for name, config in (("ours (default), simulator head label", DepthConfig()),
+                             ("ours (step 1, not smoothed), head label", DepthConfig(step_size=1, smooth_sigma_vox=0.0))):
             renderer = DepthRenderer(sim_camera, config)
             image, ms, cpu = time_it(lambda: renderer.render(frame.label.array, frame.label), args.repeats)
             rows.append({"method": name, "ms_median": float(np.median(ms)), "ms_p90": float(np.percentile(ms, 90)),
@@ -135,7 +138,7 @@ def main() -> int:
     base = rows[0]["ms_median"]
     for row in rows:
         row["speedup_vs_baseline"] = base / row["ms_median"]
-    print(f"depth image of a {args.size}^3 mask (ellipsoid, {len(triangles)} triangles at step 1), "
+    print(f"depth image of a {args.size}^3 mask (ellipsoid, {len(triangles)} triangles at step 1 unsmoothed), "
           f"{args.width}x{args.width} px, {args.repeats} repeats")
     print(f"{'method':<36} {'median ms':>9} {'p90 ms':>7} {'CPU ms':>7} {'speedup':>7} {'err med':>8} {'err p95':>8} "
           f"{'cover':>6}")

@@ -27,11 +27,12 @@ class DepthConfig:
     """Settings of the depth renderer."""
 
     threshold: float = 0.5          # iso-level of the segmentation (probability or 0/1 mask)
-    step_size: int = 1              # marching-cubes step in voxels (2 is faster and coarser)
+    step_size: int = 2              # marching-cubes step in voxels (1: finer mesh, about 2x slower)
     min_voxels: int = 8             # fewer foreground voxels: empty
     min_valid_pixels: int = 16      # fewer pixels with a surface: empty
-    smooth_sigma_vox: float = 0.0   # Gaussian smoothing of the segmentation before marching cubes
-                                    # (voxels): smoother surfaces and normals from binary masks
+    smooth_sigma_vox: float = 1.0   # Gaussian smoothing of the segmentation before marching cubes
+                                    # (voxels; 0: none): removes the terraces of binary masks, so the
+                                    # coarser step stays accurate (benchmarks/depth.py) and normals smooth
     cull_back_faces: bool = True    # drop triangles facing away from the camera before ray casting
                                     # (exact for a camera outside the closed surface; ~2x faster cast)
 

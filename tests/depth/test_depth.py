@@ -69,9 +69,10 @@ def test_sphere_mask_depth(camera):
     centre, radius = np.array([4.0, 38.0, -3.0]), 16.0
     mask = (np.linalg.norm(voxel_points(volume) - centre, axis=-1) <= radius).astype(np.uint8)
     truth = ellipsoid_truth(camera, centre, [radius] * 3)
-    check_depth(DepthRenderer(camera).render(mask, volume), truth, 1.0)
-    check_depth(DepthRenderer(camera, DepthConfig(smooth_sigma_vox=1.0)).render(mask, volume), truth, 1.0)
-    check_depth(DepthRenderer(camera, DepthConfig(step_size=2)).render(mask, volume), truth, 1.0)
+    check_depth(DepthRenderer(camera).render(mask, volume), truth, 1.0)   # default: step 2, smoothed
+    for step, sigma in ((1, 0.0), (2, 0.0), (1, 1.0)):
+        config = DepthConfig(step_size=step, smooth_sigma_vox=sigma)
+        check_depth(DepthRenderer(camera, config).render(mask, volume), truth, 1.0)
 
 
 def test_rotated_ellipsoid_probability_on_an_anisotropic_oblique_grid(camera):
@@ -91,13 +92,20 @@ def test_plane_gives_z_depth_not_ray_length(camera):
     volume = grid()
     mask = np.zeros((N, N, N), np.uint8)
     mask[:, 40:, :] = 1                      # half space y >= 40: its surface is the plane y = 39.5
-    image = DepthRenderer(camera).render(mask, volume)
+    # step 1 without smoothing puts the plane exactly half-way between the voxel centres
+    image = DepthRenderer(camera, DepthConfig(step_size=1, smooth_sigma_vox=0.0)).render(mask, volume)
     # pixels whose ray meets the plane inside the box (not the caps where the box cuts it)
     hit = camera.unproject(np.full((WIDTH, WIDTH), 59.5))
     inner = image.valid & (np.abs(hit[..., 0]) < 30) & (np.abs(hit[..., 1]) < 30)
     assert inner.sum() > 0.5 * WIDTH * WIDTH
     # z-depth is the same over the whole plane: 39.5 - (-20)
     np.testing.assert_allclose(image.depth_mm[inner], 59.5, atol=1e-3)
+    # the default (step 2 on the smoothed mask) within a quarter voxel, away from the box faces
+    # where the smoothing bends the cut surface
+    default = DepthRenderer(camera).render(mask, volume)
+    away = default.valid & (np.abs(hit[..., 0]) < 26) & (np.abs(hit[..., 1]) < 26)
+    np.testing.assert_allclose(default.depth_mm[away], 59.5, atol=0.25)
+    assert np.median(np.abs(default.depth_mm[away] - 59.5)) < 0.15
 
 
 def test_pixel_convention_against_an_exact_mesh(camera):
@@ -155,12 +163,12 @@ def test_surface_mesh_crop_keeps_index_coordinates():
 
 
 def test_vertex_and_normal_maps_of_a_sphere(camera):
-    """Binary mask smoothed by one voxel before marching cubes (the terraces of a raw binary
-    surface tilt the per-pixel normals by 10-20 degrees)."""
+    """Binary mask smoothed by one voxel before marching cubes at step 1 (the terraces of a raw
+    binary surface tilt the per-pixel normals by 10-20 degrees)."""
     volume = grid()
     centre, radius = np.array([0.0, 36.0, 2.0]), 15.0
     mask = (np.linalg.norm(voxel_points(volume) - centre, axis=-1) <= radius).astype(np.uint8)
-    image = DepthRenderer(camera, DepthConfig(smooth_sigma_vox=1.0)).render(mask, volume)
+    image = DepthRenderer(camera, DepthConfig(step_size=1, smooth_sigma_vox=1.0)).render(mask, volume)
     V = vertex_map(image, camera)
     assert V.shape == (WIDTH, WIDTH, 3)
     np.testing.assert_allclose(V[~image.valid], 0.0)
