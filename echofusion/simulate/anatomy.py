@@ -85,6 +85,8 @@ class Fetus:
     target: object                    # shape with .signed (mm, < 0 inside), fetus frame
     target_hull: list[Ellipsoid]      # rough convex guess of the target (weak labels)
     target_centre_mm: np.ndarray      # orbit centre of the probe sweep, fetus frame
+    head_strokes: int = 0             # strokes[:head_strokes] are the head's (it turns on the neck)
+    neck_joint_mm: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(3))
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         lows, highs = [], []
@@ -106,13 +108,15 @@ class Fetus:
 
     def rasterise_body(self, spacing_mm: float) -> tuple[np.ndarray, Grid]:
         """Like :meth:`rasterise` without the limbs (the grid has room for them)."""
-        lo, hi = self.bounds()
-        lo, hi = lo - 2 * spacing_mm, hi + 2 * spacing_mm
-        shape = tuple(int(math.ceil((hi[k] - lo[k]) / spacing_mm)) + 1 for k in (2, 1, 0))
-        grid = Grid(shape=shape, origin=tuple(lo), spacing=float(spacing_mm))
-        body = np.zeros(shape, np.uint8)
-        paint(body, grid, self.strokes)
-        return body, grid
+        return _raster(self.strokes, self.bounds(), spacing_mm)
+
+    def rasterise_parts(self, spacing_mm: float) -> tuple[tuple[np.ndarray, Grid], tuple[np.ndarray, Grid]]:
+        """The head and the rest (neck, body, cord; room for the limbs) on two grids of the fetus frame,
+        so that the head can turn on the neck: ``((head, head_grid), (body, body_grid))``."""
+        head, rest = self.strokes[:self.head_strokes], self.strokes[self.head_strokes:]
+        lo, hi = zip(*(shape.bounds(0.0) for _, shape in head))
+        head_box = (np.min(lo, axis=0), np.max(hi, axis=0))
+        return _raster(head, head_box, spacing_mm), _raster(rest, self.bounds(), spacing_mm)
 
     def with_limbs(self, body: np.ndarray, grid: Grid, limb_angles_deg=None, cache: dict | None = None) -> np.ndarray:
         """The limbless ``body`` grid with the limbs painted where the body is not.
@@ -158,6 +162,15 @@ class Fetus:
         return sl, local
 
 
+def _raster(strokes, box, spacing_mm: float) -> tuple[np.ndarray, Grid]:
+    lo, hi = box[0] - 2 * spacing_mm, box[1] + 2 * spacing_mm
+    shape = tuple(int(math.ceil((hi[k] - lo[k]) / spacing_mm)) + 1 for k in (2, 1, 0))
+    grid = Grid(shape=shape, origin=tuple(lo), spacing=float(spacing_mm))
+    array = np.zeros(shape, np.uint8)
+    paint(array, grid, strokes)
+    return array, grid
+
+
 def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_body_target: bool,
                 limb_variation: bool = True) -> Fetus:
     """A fetus of the given age with seed variation. ``whole_body_target``: target = head + neck +
@@ -178,9 +191,11 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
     skin = ID["fetal_skin"]
     s: list = [(soft, head), (skin, Band(head, -0.9, 0.0)), (bone, Band(head, inner, -scalp)),
                (csf, Band(head, inner - 1.4, inner)), (ID["brain"], Band(head, -1e9, inner - 1.4))]
-    # the anterior fontanelle: a gap in the skull where sound passes
-    s.append((soft, Intersect((Band(head, inner - 0.1, -scalp + 0.1),
-                               Ellipsoid((0.0, 0.3 * ay, 0.9 * az), (0.18 * ax, 0.16 * ay, 0.3 * az))))))
+    # the anterior fontanelle: a gap in the skull where sound passes, rimmed by thinner bone
+    skull_band = Band(head, inner - 0.1, -scalp + 0.1)
+    s.append((ID["thin_bone"], Intersect((skull_band, Ellipsoid((0.0, 0.3 * ay, 0.9 * az),
+                                                                (0.22 * ax, 0.2 * ay, 0.32 * az))))))
+    s.append((soft, Intersect((skull_band, Ellipsoid((0.0, 0.3 * ay, 0.9 * az), (0.13 * ax, 0.12 * ay, 0.3 * az))))))
     brain_in = Band(head, -1e9, inner - 2.0)
     s.append((ID["falx"], Intersect((brain_in, Slab((1, 0, 0), 0.0, 0.6), Halfspace((0, 0, -1), 0.15 * az)))))
     for side in (-1.0, 1.0):
@@ -214,6 +229,8 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
     s.append((bone, Intersect((Band(jaw, -1.8, -0.2), Halfspace((0, 0, 1), -0.64 * az),
                                Halfspace((0, -1, 0), -0.05 * ay)))))
     head_target = Union((head, face, nose, lips))
+    head_strokes = list(s)
+    s = []
 
     # neck, torso, spine, ribs, organs
     neck_len = 0.22 * ofd
@@ -251,6 +268,8 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
     # umbilical cord: a coiled tube from the umbilicus into the fluid, two arteries and a vein inside;
     # painted first so that body and head strokes cover it where they overlap
     s[:0] = _cord_strokes(rng, np.array([0.0, ty + 0.48 * ad, tz - 0.12 * torso_len]), bpd)
+    n_head = len(head_strokes)
+    s = head_strokes + s
 
     # limbs (flexed fetal posture), angles vary per seed
     jitter = (lambda: rng.uniform(-12, 12)) if limb_variation else (lambda: 0.0)
@@ -273,7 +292,7 @@ def build_fetus(rng: np.random.Generator, gestational_age_weeks: float, whole_bo
         hull = [Ellipsoid((0.0, 0.06 * ay, -0.08 * az), (ax, ay * 1.04, az * 1.06))]
         centre = np.zeros(3)
     return Fetus(gestational_age_weeks=ga, bpd_mm=bpd, ofd_mm=ofd, strokes=s, limbs=limbs, target=target,
-                 target_hull=hull, target_centre_mm=centre)
+                 target_hull=hull, target_centre_mm=centre, head_strokes=n_head, neck_joint_mm=neck_top.copy())
 
 
 def _cord_strokes(rng: np.random.Generator, umbilicus: np.ndarray, bpd: float, n: int = 16) -> list:

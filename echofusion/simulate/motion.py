@@ -24,7 +24,8 @@ from echofusion.geometry.sector import SectorGeometry
 class Motion:
     """Per-frame poses: ``T_world_from_volume`` (F, 4, 4), ``T_world_from_fetus`` (F, 4, 4, breathing
     included), ``T_world_from_mother`` (F, 4, 4, breathing), ``limb_angles_deg`` (F, n_limbs, 2),
-    ``turned_away`` (F,) bool, ``times_s`` (F,)."""
+    ``turned_away`` (F,) bool, ``times_s`` (F,), ``T_head_from_body`` (F, 4, 4) the head's turn on the
+    neck (the fetus frame is the head's; the body's frame differs from it by this turn)."""
 
     T_world_from_volume: np.ndarray
     T_world_from_fetus: np.ndarray
@@ -32,6 +33,7 @@ class Motion:
     limb_angles_deg: np.ndarray
     turned_away: np.ndarray
     times_s: np.ndarray
+    T_head_from_body: np.ndarray | None = None    # (F, 4, 4): the head turning on the neck (None: rigid)
 
 
 def _smooth_walk(rng: np.random.Generator, n: int, dims: int, scale: float, smooth: float = 4.0) -> np.ndarray:
@@ -165,4 +167,24 @@ def breathing(rng: np.random.Generator, times_s: np.ndarray, enabled: bool) -> n
     amp = np.array([0.0, rng.uniform(1.0, 2.0), rng.uniform(2.0, 4.0)])
     wave = np.sin(2 * np.pi * times_s / period + phase) - np.sin(phase)
     out[:, :3, 3] = wave[:, None] * amp
+    return out
+
+
+def neck_motion(rng: np.random.Generator, frames: int, joint_mm: np.ndarray, static: bool) -> np.ndarray:
+    """(F, 4, 4) T_head_from_body: the head turning on the neck about ``joint_mm`` (fetus frame) by a
+    slow wander of a few degrees plus zero to two quicker turns of 8-15 degrees over two frames."""
+    out = np.repeat(np.eye(4)[None], frames, axis=0)
+    if static or frames < 2:
+        return out
+    rot = _smooth_walk(rng, frames, 3, rng.uniform(2.0, 5.0), smooth=5.0)
+    rot -= rot[0]
+    for _ in range(int(rng.integers(0, 3)) if frames >= 8 else 0):
+        k = int(rng.integers(2, frames))
+        axis = rng.normal(size=3) * np.array([0.6, 0.6, 1.0])      # mostly turning about the body axis
+        ramp = np.clip((np.arange(frames) - k + 1) / 2.0, 0, 1)
+        rot += ramp[:, None] * axis / np.linalg.norm(axis) * rng.uniform(8, 15)
+    about = se3.make_pose(None, joint_mm)
+    back = se3.make_pose(None, -np.asarray(joint_mm, float))
+    for i in range(frames):
+        out[i] = about @ se3.from_rotvec_deg(rot[i]) @ back
     return out

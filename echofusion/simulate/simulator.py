@@ -23,7 +23,7 @@ from echofusion.simulate.anatomy import Fetus, Mother, build_fetus, build_mother
 from echofusion.simulate.config import GA_RANGE_WEEKS, PHANTOM_GA_WEEKS, SimulationConfig, draw_sector
 from echofusion.simulate.imaging import (BeamGrid, iq_from_tissue, log_compress, make_beam_grid, scan_convert,
                                          volume_points)
-from echofusion.simulate.motion import Motion, breathing, fetal_motion, limb_motion, probe_sweep
+from echofusion.simulate.motion import Motion, breathing, fetal_motion, limb_motion, neck_motion, probe_sweep
 from echofusion.simulate.shapes import Ellipsoid, Union, transform
 
 VISIBLE_FRACTION = 0.02   # a frame shows the target when its label holds >= 2 % of the target's volume
@@ -63,7 +63,8 @@ class Scene:
 
 
 def _streams(seed: int) -> dict[str, np.random.Generator]:
-    names = ("anatomy", "sector", "placement", "probe", "fetus", "limbs", "breath", "speckle", "annot", "mother")
+    names = ("anatomy", "sector", "placement", "probe", "fetus", "limbs", "breath", "speckle", "annot", "mother",
+             "neck")
     seqs = np.random.SeedSequence(int(seed)).spawn(len(names))
     return {n: np.random.default_rng(s) for n, s in zip(names, seqs)}
 
@@ -131,8 +132,9 @@ def build_scene(cfg: SimulationConfig) -> Scene:
     limbs = limb_motion(rng["limbs"], cfg.frames, rest, static=phantom)
     T_wm = breathing(rng["breath"], times, cfg.breathing and not phantom)
     T_wf = np.einsum("fij,fjk->fik", T_wm, T_wf)
+    T_hb = neck_motion(rng["neck"], cfg.frames, fetus.neck_joint_mm, static=phantom)
     motion = Motion(T_world_from_volume=T_wv, T_world_from_fetus=T_wf, T_world_from_mother=T_wm,
-                    limb_angles_deg=limbs, turned_away=absent, times_s=times)
+                    limb_angles_deg=limbs, turned_away=absent, times_s=times, T_head_from_body=T_hb)
     ar = rng["annot"]
     guess = Union(tuple(Ellipsoid(tuple(np.asarray(e.centre) + ar.uniform(-3, 3, 3)),
                                   tuple(np.asarray(e.axes) * ar.uniform(0.92, 1.08, 3)), e.rotation)
@@ -160,7 +162,7 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
     beams: BeamGrid = make_beam_grid(sector, (cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm(), cfg.imaging)
     pts_beam = beams.points_volume_mm.reshape(-1, 3)
     pts_vox = volume_points((cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm()).astype(np.float32)
-    body_no_limbs, grid = fetus.rasterise_body(_grid_spacing(cfg))
+    (head_grid_array, head_grid), (body_no_limbs, grid) = fetus.rasterise_parts(_grid_spacing(cfg))
     last_angles, fetal_grid, limb_cache = None, None, {}
     target_volume_vox = _target_volume_mm3(fetus) / cfg.spacing_mm ** 3
     b, _, v = sector.axes()
@@ -177,7 +179,9 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
         T_wv = motion.T_world_from_volume[i]
         T_fv = se3.invert(motion.T_world_from_fetus[i]) @ T_wv
         T_mv = se3.invert(motion.T_world_from_mother[i]) @ T_wv
-        tissue = _scene_tissue(pts_beam, T_fv, T_mv, fetal_grid, grid, scene.mother).reshape(beams.shape)
+        T_bv = se3.invert(motion.T_head_from_body[i]) @ T_fv                 # body from volume
+        parts = [(T_fv, head_grid_array, head_grid), (T_bv, fetal_grid, grid)]
+        tissue = _scene_tissue(pts_beam, parts, T_mv, scene.mother).reshape(beams.shape)
         re, im = iq_from_tissue(tissue, beams, cfg.imaging, rng)
         env = np.hypot(scan_convert(re, beams, order=1), scan_convert(im, beams, order=1))
         grey = np.zeros(env.shape, np.uint8)
@@ -206,22 +210,32 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
                              envelope=envelope, tissue=tissue_vol)
 
 
-def _scene_tissue(points_volume: np.ndarray, T_fetus_from_volume, T_mother_from_volume, fetal_grid, grid,
-                  mother: Mother) -> np.ndarray:
-    """(N,) uint8 tissue ids at (N, 3) volume-frame points: the fetus where it is, the mother elsewhere."""
-    M = (grid.T_index_from_frame() @ T_fetus_from_volume).astype(np.float32)
+def _scene_tissue(points_volume: np.ndarray, parts, T_mother_from_volume, mother: Mother) -> np.ndarray:
+    """(N,) uint8 tissue ids at (N, 3) volume-frame points: the fetus's parts [(T_part_from_volume,
+    tissue grid (Z, Y, X), Grid)] in order of priority where they are, the mother elsewhere."""
+    out = np.zeros(len(points_volume), np.uint8)
+    for T_part_from_volume, array, grid in parts:
+        fet = _lookup_nearest(points_volume, T_part_from_volume, array, grid)
+        free = out == 0
+        out[free] = fet[free]
+    p_m = transform(T_mother_from_volume, points_volume)
+    free = out == 0
+    out[free] = mother.tissue(p_m[free])
+    return out
+
+
+def _lookup_nearest(points_volume: np.ndarray, T_grid_frame_from_volume, array: np.ndarray, grid) -> np.ndarray:
+    """(N,) values of ``array`` at its voxel nearest each point (0 outside the grid)."""
+    M = (grid.T_index_from_frame() @ T_grid_frame_from_volume).astype(np.float32)
     M[:3, 3] += 0.5                                            # nearest voxel = floor(index + 0.5)
     coords = M[:3, :3] @ points_volume.T + M[:3, 3:4]          # (3, N) grid indices (z, y, x)
     idx = coords.astype(np.int32)                              # truncation = floor for coords >= 0
-    shape = fetal_grid.shape
+    shape = array.shape
     valid = np.ones(idx.shape[1], bool)
     for k in range(3):
         valid &= (coords[k] >= 0) & (idx[k] < shape[k])
     flat = (idx[0] * shape[1] + idx[1]) * shape[2] + idx[2]
-    fet = np.where(valid, fetal_grid.ravel()[np.where(valid, flat, 0)], 0)
-    p_m = transform(T_mother_from_volume, points_volume)
-    mom = mother.tissue(p_m)
-    return np.where(fet > 0, fet, mom).astype(np.uint8)
+    return np.where(valid, array.ravel()[np.where(valid, flat, 0)], 0).astype(np.uint8)
 
 
 def _target_volume_mm3(fetus: Fetus, spacing: float = 2.0) -> float:

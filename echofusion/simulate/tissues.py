@@ -31,6 +31,7 @@ _TABLE = {
     "phantom_skin": (0.85, 0.08, 1.75),
     "septum": (0.9, 0.08, 1.72),         # fascia, septa in fat: thin bright lines
     "fetal_skin": (0.6, 0.08, 1.66),     # the fetus's skin: a bright line on its surface
+    "thin_bone": (2.2, 1.0, 2.8),        # thin, less mineralised bone (fontanelle rims)
 }
 
 NAMES = tuple(_TABLE)

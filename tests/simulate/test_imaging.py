@@ -104,7 +104,7 @@ def test_shadow_behind_the_skull_in_a_simulated_phantom_frame():
     T_wv = scene.motion.T_world_from_volume[0]
     T_fv = se3.invert(scene.motion.T_world_from_fetus[0]) @ T_wv
     T_mv = se3.invert(scene.motion.T_world_from_mother[0]) @ T_wv
-    tissue = _scene_tissue(beams.points_volume_mm.reshape(-1, 3), T_fv, T_mv, body, grid,
+    tissue = _scene_tissue(beams.points_volume_mm.reshape(-1, 3), [(T_fv, body, grid)], T_mv,
                            scene.mother).reshape(beams.shape)
     env = envelope_from_tissue(tissue, beams, imaging, np.random.default_rng(0))
     # predicted round-trip loss (dB) along every beam down to each range (attenuation + interfaces)

@@ -153,9 +153,12 @@ def test_fetus_moves_and_limbs_kick_phantom_static():
     rel = [se3.rotation_angle_deg(se3.invert(m.T_world_from_fetus[0]) @ T) for T in m.T_world_from_fetus]
     assert max(rel) > 5.0
     assert np.ptp(m.limb_angles_deg, axis=0).max() > 25.0
+    neck = [se3.rotation_angle_deg(T) for T in m.T_head_from_body]          # the head turns on the neck
+    assert 2.0 < max(neck) < 40.0
     p = build_scene(SimulationConfig(preset="phantom", frames=8, seed=4)).motion
     assert np.allclose(p.T_world_from_fetus, p.T_world_from_fetus[0])
     assert np.ptp(p.limb_angles_deg, axis=0).max() == 0.0
+    assert np.allclose(p.T_head_from_body, np.eye(4))
 
 
 def test_absent_frames_have_no_visible_target():
