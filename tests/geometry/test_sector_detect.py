@@ -174,3 +174,20 @@ def test_non_finite_volume_is_an_input_error():
     array[3, 4, 5] = np.nan
     with pytest.raises(InputError, match="finite"):
         detect_sector(Volume(array))
+
+
+def test_annotation_outside_and_noise_floor(make_sector_volume, rng):
+    """A burnt-in annotation block outside the sector is ignored; a noise floor outside the sector
+    is cut by the threshold."""
+    from echofusion.geometry.sector_detect import SectorDetectConfig
+
+    truth = CASES["pyramid"]
+    volume = make_sector_volume(truth, blob_mm=6.0, seed=8)
+    annotated = volume.array.copy()
+    annotated[2:10, 2:6, 2:14] = 200
+    assert not truth.contains(volume.physical_points([[8, 4, 6]]))[0]
+    assert_sector_close(detect_sector(volume.with_array(annotated)), truth)
+    noisy = volume.array.copy()
+    outside = noisy == 0
+    noisy[outside] = rng.integers(0, 4, int(outside.sum()))
+    assert_sector_close(detect_sector(volume.with_array(noisy), config=SectorDetectConfig(threshold=4)), truth)
