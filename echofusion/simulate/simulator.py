@@ -19,7 +19,8 @@ from echofusion.geometry import se3
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.io.volume import Volume
 from echofusion.simulate import labels as labels_mod
-from echofusion.simulate.anatomy import Fetus, Mother, build_fetus, build_mother
+from echofusion.simulate.anatomy import Fetus, build_fetus
+from echofusion.simulate.mother import Mother, build_mother
 from echofusion.simulate.config import GA_RANGE_WEEKS, PHANTOM_GA_WEEKS, SimulationConfig, draw_sector
 from echofusion.simulate.imaging import (BeamGrid, iq_from_tissue, log_compress, make_beam_grid, scan_convert,
                                          volume_points)
