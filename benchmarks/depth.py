@@ -7,7 +7,8 @@ projected box): the default (1-voxel Gaussian smoothing of the mask, marching-cu
 the straightforward version (marching cubes over the whole volume, the ray bundle rebuilt and every
 ray cast each frame). Accuracy: median |depth - analytic ray-ellipsoid depth| over pixels that see
 the ellipsoid, in voxels; coverage = pixels with a depth / pixels whose ray meets the ellipsoid.
-Also the simulator's fetal-head label (timing only). Wall-clock and CPU time (all threads of the
+Also the simulator's fetal-head label (seed 0) against the depth of its true target surface at the
+frame's known pose, over the pixels whose true surface point lies well inside the sector and box. Wall-clock and CPU time (all threads of the
 process) per image: on a shared machine the wall clock grows with the other jobs' load.
 
     .venv/bin/python benchmarks/depth.py [--size 128] [--width 480] [--repeats 15]
@@ -28,6 +29,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests" / "depth"))   # depth_helpers: the simulator's true surface depth
 
 from run_all import machine  # noqa: E402  (CPU, cores, library versions)
 from echofusion.depth import DepthConfig, DepthImage, DepthRenderer, surface_mesh  # noqa: E402
@@ -123,18 +125,24 @@ def main() -> int:
                      "coverage": float(both.sum() / hit.sum()),
                      "false_pixels": int(np.count_nonzero(image.valid & ~hit))})
     if not args.no_sim:
+        from depth_helpers import true_surface_depth
+
         from echofusion.simulate import SimulationConfig, iter_frames
 
-        frame = next(iter(iter_frames(SimulationConfig(frames=1, seed=0, size=args.size))))
+        sim_cfg = SimulationConfig(frames=1, seed=0, size=args.size)
+        frame = next(iter(iter_frames(sim_cfg)))
         sim_camera = camera_from_sector(frame.sector, args.width)
+        sim_truth, sim_inside = true_surface_depth(sim_cfg, frame, sim_camera)
         for name, config in (("ours (default), simulator head label", DepthConfig()),
                              ("ours (step 1, not smoothed), head label", DepthConfig(step_size=1, smooth_sigma_vox=0.0))):
             renderer = DepthRenderer(sim_camera, config)
             image, ms, cpu = time_it(lambda: renderer.render(frame.label.array, frame.label), args.repeats)
+            both = image.valid & sim_inside
+            error = np.abs(image.depth_mm[both] - sim_truth.depth_mm[both]) / sim_cfg.spacing_mm
             rows.append({"method": name, "ms_median": float(np.median(ms)), "ms_p90": float(np.percentile(ms, 90)),
                          "cpu_ms_median": float(np.median(cpu)),
-                         "median_error_vox": float("nan"), "p95_error_vox": float("nan"),
-                         "coverage": float("nan"), "valid_pixels": image.valid_pixels})
+                         "median_error_vox": float(np.median(error)), "p95_error_vox": float(np.percentile(error, 95)),
+                         "coverage": float(both.sum() / sim_inside.sum()), "valid_pixels": image.valid_pixels})
     base = rows[0]["ms_median"]
     for row in rows:
         row["speedup_vs_baseline"] = base / row["ms_median"]
