@@ -95,9 +95,24 @@ class SimulationConfig:
         return (-half, 0.0, -half)
 
     def to_json(self) -> dict:
+        """A JSON-friendly dict (the ``simulation.config`` entry of a simulated ``sequence.json``)."""
         d = dataclasses.asdict(self)
         d["sector"] = self.sector.to_json() if self.sector is not None else None
         return d
+
+    @classmethod
+    def from_json(cls, d: dict) -> "SimulationConfig":
+        """The config back from :meth:`to_json` (e.g. to rebuild a sequence's scene); unknown keys raise."""
+        fields = {f.name for f in dataclasses.fields(cls)}
+        unknown = set(d) - fields
+        if unknown:
+            raise InputError(f"unknown simulation settings: {', '.join(sorted(unknown))}")
+        kwargs = dict(d)
+        if kwargs.get("sector") is not None:
+            kwargs["sector"] = SectorGeometry.from_json(kwargs["sector"])
+        if isinstance(kwargs.get("imaging"), dict):
+            kwargs["imaging"] = ImagingConfig(**kwargs["imaging"])
+        return cls(**kwargs)
 
 
 def draw_sector(cfg: SimulationConfig, rng: np.random.Generator) -> SectorGeometry:

@@ -41,6 +41,15 @@ def test_sequence_follows_the_shared_format(written):
     assert np.allclose(times, frame_times)
 
 
+def test_config_round_trips_through_sequence_json(written):
+    cfg, out = written
+    doc = json.loads((out / "sequence.json").read_text())
+    assert SimulationConfig.from_json(doc["simulation"]["config"]) == cfg
+    sector = read_sequence(out).probe
+    cfg2 = SimulationConfig(frames=1, sector=sector, size=48, spacing_mm=2.5)
+    assert SimulationConfig.from_json(json.loads(json.dumps(cfg2.to_json()))) == cfg2
+
+
 def test_files_load_with_plain_simpleitk_and_match_memory(written):
     cfg, out = written
     frames = list(iter_frames(cfg))
