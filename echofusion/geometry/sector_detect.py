@@ -9,8 +9,9 @@ xy-plane, azimuth, and the yz-plane, elevation):
 4. intersection and angle of the two lines.
 
 Beyond the paper: each Hough line is refined by a total-least-squares fit to the sub-pixel mask
-contour (``skimage.measure.find_contours``) near it, so the apex is found to a fraction of a voxel;
-the beam axis may be any of ``+-x/+-y/+-z`` or found from the shape of the non-zero region
+contour (``skimage.measure.find_contours``) near it; of the candidate pairs the one whose fan covers
+the slice mask best is kept and fitted jointly as a fan symmetric about the beam direction, so the
+apex is found to a fraction of a voxel (``benchmarks/probe_geometry.py``); the beam axis may be any of ``+-x/+-y/+-z`` or found from the shape of the non-zero region
 (``"auto"``: the axis along which the cross-section grows); the slices are resampled in the
 physical (volume) frame, so any direction matrix works; and the result is checked against the mask
 (the fitted sector must cover the mask's slices with a high overlap), so a volume without a sector
