@@ -48,7 +48,7 @@ class SectorDetectConfig:
     max_edge_angle_deg: float = 85.0    # ... and at most this (box faces are 0 or 90 degrees)
     refine: bool = True                 # least-squares refinement (False: the paper's plain Hough lines)
     refine_tolerance_px: float = 2.0    # contour points this close to a Hough line refine it
-    min_edge_points: int = 8            # contour points (and pixels of length) needed on each edge
+    min_edge_points: int = 5            # contour points (and pixels of length) needed on each edge
     pyramid_tolerance_mm: float = 1.0   # the two apexes closer than this along the beam: one apex
     min_overlap: float = 0.9            # intersection over union of fitted sector and mask, per slice
     min_voxels: int = 500               # fewer non-zero voxels: no sector
