@@ -30,6 +30,7 @@ class Mother:
     placenta_half_angle_deg: float = 40.0
     placenta_thickness_mm: float = 25.0
     stretch: bool = True
+    outside_tissue: int = ID["fat"]    # beyond the skin sphere (seen only by a probe rocked far sideways)
 
     def tissue(self, points_world: np.ndarray) -> np.ndarray:
         """(N,) uint8 tissue ids of (N, 3) points (mother frame, mm)."""
@@ -42,7 +43,7 @@ class Mother:
             r = np.sqrt(x * x + y * y + z * z)
         depth = self.skin_radius_mm - r
         starts = np.array([d for d, _ in self.layers], np.float32)
-        ids = np.array([ID["fluid"]] + [t for _, t in self.layers], np.uint8)   # above the skin: coupling gel
+        ids = np.array([self.outside_tissue] + [t for _, t in self.layers], np.uint8)
         out = ids[np.searchsorted(starts, depth, side="right")]
         cavity = depth >= self.cavity_depth_mm
         out[cavity] = self.cavity_tissue
@@ -66,7 +67,7 @@ def build_mother(rng: np.random.Generator, skin_radius_mm: float, phantom: bool)
     fluid and a placenta; or, for the phantom, a thin plastic skin over gel."""
     if phantom:
         return Mother(skin_radius_mm, [(0.0, ID["phantom_skin"]), (1.5, ID["gel"])], 1.5, ID["gel"],
-                      stretch=False)
+                      stretch=False, outside_tissue=ID["gel"])
     d = 0.0
     layers = [(d, ID["skin"])]
     d += rng.uniform(1.5, 2.2)
