@@ -214,29 +214,33 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
 def _scene_tissue(points_volume: np.ndarray, parts, T_mother_from_volume, mother: Mother) -> np.ndarray:
     """(N,) uint8 tissue ids at (N, 3) volume-frame points: the fetus's parts [(T_part_from_volume,
     tissue grid (Z, Y, X), Grid)] in order of priority where they are, the mother elsewhere."""
-    out = np.zeros(len(points_volume), np.uint8)
+    points_t = np.ascontiguousarray(points_volume.T)           # (3, N): products with 3x3 matrices are fast
+    out = np.zeros(points_t.shape[1], np.uint8)
     for T_part_from_volume, array, grid in parts:
-        fet = _lookup_nearest(points_volume, T_part_from_volume, array, grid)
+        fet = _lookup_nearest(points_t, T_part_from_volume, array, grid)
         free = out == 0
         out[free] = fet[free]
-    p_m = transform(T_mother_from_volume, points_volume)
-    free = out == 0
-    out[free] = mother.tissue(p_m[free])
+    free = np.flatnonzero(out == 0)
+    T = np.asarray(T_mother_from_volume, np.float32)
+    p_m = T[:3, :3] @ points_t[:, free] + T[:3, 3:4]
+    out[free] = mother.tissue(p_m.T)
     return out
 
 
-def _lookup_nearest(points_volume: np.ndarray, T_grid_frame_from_volume, array: np.ndarray, grid) -> np.ndarray:
-    """(N,) values of ``array`` at its voxel nearest each point (0 outside the grid)."""
+def _lookup_nearest(points_t: np.ndarray, T_grid_frame_from_volume, array: np.ndarray, grid) -> np.ndarray:
+    """(N,) values of ``array`` at its voxel nearest each of the (3, N) points (0 outside the grid)."""
     M = (grid.T_index_from_frame() @ T_grid_frame_from_volume).astype(np.float32)
     M[:3, 3] += 0.5                                            # nearest voxel = floor(index + 0.5)
-    coords = M[:3, :3] @ points_volume.T + M[:3, 3:4]          # (3, N) grid indices (z, y, x)
-    idx = coords.astype(np.int32)                              # truncation = floor for coords >= 0
+    coords = M[:3, :3] @ points_t + M[:3, 3:4]                 # (3, N) grid indices (z, y, x)
     shape = array.shape
-    valid = np.ones(idx.shape[1], bool)
-    for k in range(3):
-        valid &= (coords[k] >= 0) & (idx[k] < shape[k])
-    flat = (idx[0] * shape[1] + idx[1]) * shape[2] + idx[2]
-    return np.where(valid, array.ravel()[np.where(valid, flat, 0)], 0).astype(np.uint8)
+    valid = (coords[0] >= 0) & (coords[0] < shape[0])
+    for k in (1, 2):
+        valid &= (coords[k] >= 0) & (coords[k] < shape[k])
+    sel = np.flatnonzero(valid)
+    idx = coords[:, sel].astype(np.int32)                      # truncation = floor for coords >= 0
+    out = np.zeros(points_t.shape[1], np.uint8)
+    out[sel] = array.ravel()[(idx[0] * shape[1] + idx[1]) * shape[2] + idx[2]]
+    return out
 
 
 def _target_volume_mm3(fetus: Fetus, spacing: float = 2.0) -> float:
