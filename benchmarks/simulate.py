@@ -8,7 +8,9 @@ grid, scan-conversion matrix), the steady per-frame time (median over the frames
 and the total per volume over the whole sequence, plus the time to write a sequence to disk. The
 baseline, timed in the same run on the same frames, scan-converts with
 ``scipy.ndimage.map_coordinates`` (order 1) instead of the precomputed sparse interpolation matrix.
-Writes benchmarks/results/simulate.json.
+A second table gives image statistics of simulated fetal-head frames (64^3, 2 mm, seeds 0-3, 4
+frames each): per tissue class the mean grey value and the mean envelope in dB relative to fetal
+soft tissue. Writes benchmarks/results/simulate.json.
 """
 
 from __future__ import annotations
@@ -61,6 +63,33 @@ def baseline_scan_convert(beam_array, beams, order=1):
     return out
 
 
+def image_statistics(seeds=range(4), frames: int = 4) -> list[dict]:
+    """Mean grey value and envelope level (dB re. fetal soft tissue) per tissue class."""
+    from echofusion.simulate import iter_frames
+    from echofusion.simulate.tissues import ID
+
+    grey = {name: [] for name in ID}
+    env = {name: [] for name in ID}
+    for seed in seeds:
+        cfg = SimulationConfig(frames=frames, seed=seed, size=64, spacing_mm=2.0, keep_envelope=True,
+                               keep_tissue=True)
+        for f in iter_frames(cfg):
+            inside = f.volume.array > 0
+            for name, k in ID.items():
+                m = inside & (f.tissue == k)
+                if m.sum() >= 50:
+                    grey[name].append(f.volume.array[m].astype(float))
+                    env[name].append(f.envelope[m].astype(float))
+    ref = np.mean(np.concatenate(env["fetal_soft"]))
+    rows = []
+    for name in ID:
+        if grey[name]:
+            g, e = np.concatenate(grey[name]), np.concatenate(env[name])
+            rows.append({"tissue": name, "voxels": int(g.size), "mean_grey": float(g.mean()),
+                         "envelope_db_re_fetal_soft": float(20 * np.log10(e.mean() / ref))})
+    return rows
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--frames", type=int, default=10)
@@ -97,9 +126,14 @@ def main() -> int:
               f"{r['per_volume_total_s']:>11.3f} {r['cpu_setup_s']:>9.2f} {r['cpu_per_frame_s']:>11.3f} "
               f"{r['cpu_per_volume_total_s']:>9.3f} {r['write_per_volume_s']:>13.3f} "
               f"{r['baseline_cpu_per_frame_s']:>20.3f} {r['cpu_speedup_vs_baseline']:>8.2f}")
+    stats = image_statistics()
+    print(f"\n{'tissue':>12} {'voxels':>8} {'mean grey':>9} {'envelope dB':>11}")
+    for r in stats:
+        print(f"{r['tissue']:>12} {r['voxels']:>8} {r['mean_grey']:>9.1f} {r['envelope_db_re_fetal_soft']:>11.1f}")
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     doc = {"benchmark": "simulate", "goal": "<= 1 s per 128^3 volume", "machine": platform.processor() or
-           platform.machine(), "cpus": os.cpu_count(), "load_average_at_start": list(load), "rows": rows}
+           platform.machine(), "cpus": os.cpu_count(), "load_average_at_start": list(load), "rows": rows,
+           "image_statistics": stats}
     RESULTS.write_text(json.dumps(doc, indent=1))
     return 0
 
