@@ -62,6 +62,17 @@ def test_shadow_behind_bone_matches_attenuation_and_reflection(beams):
         + 2 * 2 * 10 * math.log10(1 / (1 - r ** 2))
     assert drop_db > 10.0
     assert abs(drop_db - expected) < 1.0
+    # along the same beams: in front of the plate vs behind it, the bone's loss plus the known net
+    # depth dependence of soft tissue (depth gain minus attenuation) between the two windows
+    front = slice(k0 - 15, k0 - 3)
+    in_front = env[front, 3: n_az // 2 - 3].mean()
+    front_back_db = 20 * math.log10(in_front / shadowed)
+    soft = ATTENUATION_DB_MM[ID["fetal_soft"]]
+    gain_db_per_mm = cfg.tgc_fraction * 2 * cfg.soft_tissue_attenuation_db_mm
+    distance_mm = (behind.start - front.start) * dr           # between matching samples of the windows
+    expected_fb = expected + (2 * soft - gain_db_per_mm) * distance_mm
+    assert front_back_db > 10.0
+    assert abs(front_back_db - expected_fb) < 1.0
 
 
 def test_log_compression_and_sector_mask(beams):
