@@ -1,0 +1,151 @@
+"""Whole-volume inference: padding, resampling to the training spacing, torch vs OpenVINO agreement,
+shipped weights, and the segment / annotate-interpolate commands."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from echofusion.cli.main import main
+from echofusion.errors import WeightsError
+from echofusion.io.sequence import read_sequence
+from echofusion.io.volume import Volume, read_volume, write_volume
+from echofusion.segment.inference import (OpenVINORunner, TorchRunner, UNetSegmenter, foreground_probability,
+                                          load_segmenter, pad_to_multiple)
+from echofusion.segment.network import build_network
+from echofusion.segment.weights import SHIPPED_DIR, WeightsInfo, save_weights
+
+from segment_synthetic import ellipsoid_frame, write_synthetic_dataset
+
+
+def _dice(a, b):
+    a, b = a > 0, b > 0
+    return 2 * (a & b).sum() / max(1, a.sum() + b.sum())
+
+
+@pytest.fixture(scope="module")
+def calibrated_net():
+    """A random network whose batch-norm statistics were set on real-looking inputs (so its output
+    varies over the volume rather than sitting at one value)."""
+    torch.manual_seed(3)
+    net = build_network()
+    rng = np.random.default_rng(0)
+    net.train()
+    with torch.no_grad():
+        for _ in range(3):
+            image, _ = ellipsoid_frame(rng, 48)
+            net(torch.from_numpy(image[None, None] / 255.0).float())
+    return net.eval()
+
+
+@pytest.fixture(scope="module")
+def weights_file(calibrated_net, tmp_path_factory):
+    return save_weights(tmp_path_factory.mktemp("w") / "net.safetensors", calibrated_net.state_dict(), WeightsInfo())
+
+
+def test_pad_to_multiple():
+    a = np.ones((50, 44, 61), np.float32)
+    p, crop = pad_to_multiple(a, 8)
+    assert p.shape == (56, 48, 64) and p[crop].shape == a.shape and p.sum() == a.sum()
+
+
+def test_foreground_probability_is_softmax():
+    logits = np.random.default_rng(0).normal(size=(2, 4, 5, 6)).astype(np.float32) * 5
+    ref = torch.softmax(torch.from_numpy(logits), dim=0)[1].numpy()
+    assert np.allclose(foreground_probability(logits), ref, atol=1e-6)
+
+
+def test_torch_and_openvino_agree(calibrated_net):
+    rng = np.random.default_rng(1)
+    image, _ = ellipsoid_frame(rng, 48)
+    x = (image / 255.0).astype(np.float32)[None, None]
+    p_torch = foreground_probability(TorchRunner(calibrated_net)(x))
+    p_ov = foreground_probability(OpenVINORunner(calibrated_net)(x))
+    assert np.abs(p_torch - p_ov).max() < 1e-3
+    assert p_torch.std() > 1e-3                                   # not a constant output
+    assert _dice(p_torch >= np.median(p_torch), p_ov >= np.median(p_torch)) > 0.99
+
+
+def test_segmenter_keeps_the_input_grid_and_resamples_other_spacings(weights_file):
+    seg = load_segmenter(weights_file, backend="torch")
+    rng = np.random.default_rng(2)
+    image, _ = ellipsoid_frame(rng, 48)
+    vol = Volume(image[:45, :42, :47], spacing_zyx_mm=(1.0, 1.0, 1.0), origin_xyz_mm=(-5, 0, 3))
+    res = seg.segment(vol)
+    assert res.probability.shape == vol.shape and res.mask.shape == vol.shape
+    assert res.probability.dtype == np.float32 and res.mask.dtype == np.uint8
+    assert np.array_equal(res.mask, (res.probability >= 0.5).astype(np.uint8))
+    # the same content at half the spacing (twice the voxels): the net sees a 1 mm version of it
+    import SimpleITK as sitk
+
+    fine = sitk.Resample(vol.to_sitk(), [94, 84, 90], sitk.Transform(), sitk.sitkLinear, vol.origin_xyz_mm,
+                         (0.5, 0.5, 0.5), vol.direction.flatten().tolist())
+    fine_vol = Volume.from_sitk(fine)
+    res_fine = seg.segment(fine_vol)
+    assert res_fine.probability.shape == fine_vol.shape
+    back = sitk.GetArrayFromImage(sitk.Resample(fine_vol.with_array(res_fine.probability).to_sitk(), vol.to_sitk()))
+    inner = (slice(4, -4),) * 3
+    assert np.corrcoef(back[inner].ravel(), res.probability[inner].ravel())[0, 1] > 0.9
+
+
+def test_weights_errors(tmp_path):
+    with pytest.raises(WeightsError):
+        load_segmenter(tmp_path / "none.safetensors")
+    with pytest.raises(WeightsError):
+        load_segmenter(target="no-such-target")
+
+
+@pytest.mark.parametrize("target", ["fetal-head", "phantom"])
+def test_shipped_weights_load_and_both_backends_agree(target):
+    assert (SHIPPED_DIR / f"{target}.safetensors").is_file(), "shipped weights missing from echofusion/weights/"
+    size = sum(p.stat().st_size for p in SHIPPED_DIR.iterdir())
+    assert size <= 10 * 2 ** 20
+    info = json.loads((SHIPPED_DIR / f"{target}.json").read_text())
+    assert info["target"] == target and info["training"]["git_commit"] and info["training"]["seeds"]
+    rng = np.random.default_rng(4)
+    image, _ = ellipsoid_frame(rng, 64)
+    vol = Volume(image)
+    a = load_segmenter(target=target, backend="torch").segment(vol)
+    b = load_segmenter(target=target, backend="openvino").segment(vol)
+    assert np.abs(a.probability - b.probability).max() < 1e-3
+    if a.mask.sum() + b.mask.sum() > 100:
+        assert _dice(a.mask, b.mask) > 0.99
+    else:
+        assert np.abs(a.mask.astype(int) - b.mask).sum() <= 10
+
+
+def test_segment_cli_on_a_sequence_and_a_volume(weights_file, tmp_path):
+    data = write_synthetic_dataset(tmp_path / "d", sequences=1, frames=2, n=40)
+    seq_dir = data / "seq_00"
+    out = tmp_path / "labels"
+    assert main(["segment", str(seq_dir), str(out), "--weights", str(weights_file), "--backend", "torch",
+                 "--probability"]) == 0
+    seq = read_sequence(seq_dir)
+    for i, frame in enumerate(seq.frames):
+        name = frame.volume.split("/")[-1]
+        lab = read_volume(out / name)
+        assert lab.same_grid(seq.volume(i)) and lab.array.dtype == np.uint8
+        assert (out / "probability" / name).is_file()
+    # again without --overwrite: refused with exit 2
+    assert main(["segment", str(seq_dir), str(out), "--weights", str(weights_file)]) == 2
+    single = tmp_path / "one.nii.gz"
+    assert main(["segment", str(seq_dir / seq.frames[0].volume), str(single), "--weights", str(weights_file),
+                 "--backend", "openvino"]) == 0
+    assert np.array_equal(read_volume(single).array, read_volume(out / seq.frames[0].volume.split("/")[-1]).array)
+    assert main(["segment", str(tmp_path / "missing.nii.gz"), str(tmp_path / "x")]) == 2
+
+
+def test_annotate_interpolate_cli(tmp_path):
+    z, y, x = np.mgrid[:40, :40, :40]
+    ball = ((z - 20) ** 2 + (y - 20) ** 2 + (x - 20) ** 2 <= 12 ** 2).astype(np.uint8)
+    sparse = np.zeros_like(ball)
+    for k in (8, 12, 16, 20, 24, 28, 32):
+        sparse[:, k] = ball[:, k]
+    write_volume(Volume(sparse, spacing_zyx_mm=(0.5, 0.5, 0.5)), tmp_path / "sparse.nii.gz")
+    assert main(["annotate-interpolate", str(tmp_path / "sparse.nii.gz"), str(tmp_path / "full.nii.gz"),
+                 "--axis", "1"]) == 0
+    full = read_volume(tmp_path / "full.nii.gz")
+    assert full.spacing_zyx_mm == (0.5, 0.5, 0.5)
+    assert _dice(full.array, ball) > 0.95
+    assert main(["annotate-interpolate", str(tmp_path / "nothing.nii.gz"), str(tmp_path / "o.nii.gz")]) == 2
