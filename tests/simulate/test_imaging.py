@@ -90,12 +90,15 @@ def test_other_beam_axes_and_curvilinear_sectors(axis):
                             azimuth_offset_mm=12.0)
     beams = make_beam_grid(sector, (32, 32, 32), 2.0, (-31.0, 0.0, -31.0), ImagingConfig())
     pts = beams.points_volume_mm.reshape(-1, 3)
-    assert np.all(sector.contains(pts[np.isfinite(pts).all(axis=1)] * 0.999 + 0.001 * np.asarray(sector.apex_mm))
-                  | True)
     az, el, r = sector.beam_coordinates(pts)
-    assert np.allclose(r.reshape(beams.shape)[:, 0, 0], beams.radius_mm, atol=1e-3)
-    assert np.abs(az).max() <= math.radians(30) + 1e-6
-    assert beams.inside.any()
+    # the samples lie on their beams: the radii and angles they were built from come back
+    assert np.allclose(r.reshape(beams.shape), beams.radius_mm[:, None, None], atol=1e-3)
+    assert np.allclose(az.reshape(beams.shape), beams.azimuth_rad[None, :, None], atol=1e-6)
+    assert np.allclose(el.reshape(beams.shape), beams.elevation_rad[None, None, :], atol=1e-6)
+    # the samples cover the sector's fields of view and its radii down to the volume's far side
+    assert abs(np.abs(az).max() - math.radians(30)) < 1e-6 and abs(np.abs(el).max() - math.radians(25)) < 1e-6
+    assert r.min() == pytest.approx(15.0, abs=1e-3) and r.max() <= 90.0 + 2.0
+    assert beams.inside.any() and not beams.inside.all()
 
 
 def test_shadow_behind_the_skull_in_a_simulated_phantom_frame():
