@@ -97,7 +97,7 @@ def test_other_beam_axes_and_curvilinear_sectors(axis):
     assert np.allclose(el.reshape(beams.shape), beams.elevation_rad[None, None, :], atol=1e-6)
     # the samples cover the sector's fields of view and its radii down to the volume's far side
     assert abs(np.abs(az).max() - math.radians(30)) < 1e-6 and abs(np.abs(el).max() - math.radians(25)) < 1e-6
-    assert r.min() == pytest.approx(15.0, abs=1e-3) and r.max() <= 90.0 + 2.0
+    assert r.min() == pytest.approx(15.0, abs=1e-3) and r.max() <= 90.0 + 2 * 2.0   # + a spacing and a step
     assert beams.inside.any() and not beams.inside.all()
 
 
