@@ -21,6 +21,8 @@ def add_arguments(p) -> None:
     p.add_argument("--backend", choices=["auto", "torch", "openvino"], default="auto",
                    help="inference engine (auto: OpenVINO when installed, else torch)")
     p.add_argument("--threshold", type=float, default=0.5, help="probability threshold of the mask (0.5)")
+    p.add_argument("--all-components", action="store_true",
+                   help="keep every connected component of the mask (default: the largest only)")
     p.add_argument("--probability", action="store_true", help="also write the foreground probability")
     p.add_argument("--overwrite", action="store_true", help="replace existing output files")
 
@@ -64,7 +66,8 @@ def run(args) -> int:
         existing = [p for p in names if p.exists()]
         if existing:
             raise InputError(f"{existing[0]} exists already (pass --overwrite to replace it)")
-    segmenter = load_segmenter(args.weights, backend=args.backend, target=args.target, threshold=args.threshold)
+    segmenter = load_segmenter(args.weights, backend=args.backend, target=args.target, threshold=args.threshold,
+                               largest_component=not args.all_components)
     t0 = time.perf_counter()
     for n, (path, load) in enumerate(jobs, 1):
         volume = load()

@@ -3,7 +3,10 @@
 A volume is resampled to the spacing the network was trained at (when it differs), normalised,
 zero-padded to a multiple of 8 on each axis, run through the network in one piece, and the
 foreground probability (softmax of the target channel) is cropped and resampled back to the input
-grid. The mask is ``probability >= threshold``.
+grid. The mask is ``probability >= threshold``, reduced to its largest connected component (the
+target is one object; small false detections near the probe would otherwise be the first surface
+the virtual camera sees); the probability is set to 0 outside that component's 2-voxel
+neighbourhood, so a depth renderer thresholding the probability sees the same surface.
 """
 
 from __future__ import annotations
@@ -36,6 +39,32 @@ def foreground_probability(logits: np.ndarray) -> np.ndarray:
     """(2, Z, Y, X) logits (background, target) -> (Z, Y, X) float32 softmax probability of the target."""
     diff = np.clip(logits[0].astype(np.float32) - logits[1].astype(np.float32), -80.0, 80.0)
     return (1.0 / (1.0 + np.exp(diff))).astype(np.float32)
+
+
+def largest_component(mask: np.ndarray) -> np.ndarray:
+    """(Z, Y, X) bool: the largest 26-connected component of ``mask`` (all False when empty)."""
+    from scipy import ndimage
+
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
+    if n <= 1:
+        return labels > 0
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    return labels == int(np.argmax(sizes))
+
+
+def restrict_to_largest_component(probability: np.ndarray, threshold: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+    """(probability, mask): the mask ``probability >= threshold`` cut to its largest component, and
+    the probability zeroed farther than 2 voxels from that component."""
+    from scipy import ndimage
+
+    raw = probability >= threshold
+    keep = largest_component(raw)
+    if keep.sum() == raw.sum():
+        return probability, keep.astype(np.uint8)
+    near = ndimage.binary_dilation(keep, iterations=2)
+    prob = np.where(near, probability, 0.0).astype(np.float32)
+    return prob, (keep & (prob >= threshold)).astype(np.uint8)
 
 
 class TorchRunner:
@@ -130,6 +159,7 @@ class UNetSegmenter:
     runner: object
     info: WeightsInfo
     threshold: float = 0.5
+    largest_component: bool = True
 
     @property
     def backend(self) -> str:
@@ -153,14 +183,19 @@ class UNetSegmenter:
 
     def segment(self, volume: Volume, frame_index: int | None = None) -> SegmentationResult:
         prob = self.probability(volume)
-        return SegmentationResult(probability=prob, mask=(prob >= self.threshold).astype(np.uint8))
+        if self.largest_component:
+            prob, mask = restrict_to_largest_component(prob, self.threshold)
+        else:
+            mask = (prob >= self.threshold).astype(np.uint8)
+        return SegmentationResult(probability=prob, mask=mask)
 
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
-                   device: str = "cpu", threshold: float = 0.5) -> UNetSegmenter:
+                   device: str = "cpu", threshold: float = 0.5, largest_component: bool = True) -> UNetSegmenter:
     """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
     or a training output folder holding ``model.safetensors``); None = the weights shipped in
-    ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``)."""
+    ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``). ``largest_component``
+    keeps only the largest connected component of the mask (see the module docstring)."""
     if weights is None:
         path = shipped_weights(target)
     else:
@@ -172,4 +207,5 @@ def load_segmenter(weights: str | Path | None = None, backend: str = "auto", tar
     net, info = load_network(path)
     if os.environ.get("ECHOFUSION_BACKEND") and backend == "auto":
         backend = os.environ["ECHOFUSION_BACKEND"]
-    return UNetSegmenter(runner=make_runner(net, backend, device), info=info, threshold=threshold)
+    return UNetSegmenter(runner=make_runner(net, backend, device), info=info, threshold=threshold,
+                         largest_component=largest_component)

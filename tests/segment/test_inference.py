@@ -149,3 +149,18 @@ def test_annotate_interpolate_cli(tmp_path):
     assert full.spacing_zyx_mm == (0.5, 0.5, 0.5)
     assert _dice(full.array, ball) > 0.95
     assert main(["annotate-interpolate", str(tmp_path / "nothing.nii.gz"), str(tmp_path / "o.nii.gz")]) == 2
+
+
+def test_largest_component_removes_small_false_detections():
+    from echofusion.segment.inference import restrict_to_largest_component
+
+    prob = np.zeros((32, 32, 32), np.float32)
+    prob[10:25, 10:25, 10:25] = 0.9          # the target
+    prob[2:4, 2:4, 2:4] = 0.8                # a small false blob near the probe
+    prob[10:25, 10:25, 9] = 0.3              # sub-threshold rim of the target: kept
+    p, m = restrict_to_largest_component(prob)
+    assert m.sum() == 15 ** 3 and not m[2:4, 2:4, 2:4].any()
+    assert p[2:4, 2:4, 2:4].max() == 0.0
+    assert np.array_equal(p[8:27, 8:27, 8:27], prob[8:27, 8:27, 8:27])
+    empty_p, empty_m = restrict_to_largest_component(np.zeros((8, 8, 8), np.float32))
+    assert empty_m.sum() == 0
