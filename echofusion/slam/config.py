@@ -32,6 +32,8 @@ class ICPConfig:
     iterations: tuple[int, ...] = (10, 10, 6)   # coarsest level first
     outlier_mm: float = 10.0             # depth_outlier_trunc: correspondences farther apart are dropped
     huber_mm: float = 0.5                # Huber delta of the point-to-plane residual
+    model_smoothing_px: float = 2.0      # Gaussian sigma (pixels) on the raycast model depth: Open3D's raycast
+                                         # is terraced at voxel steps; measured 3.5 -> 1.4 deg drift (analytic, 160 px)
     reference: str = "model"             # "model": raycast of the TSDF at the previous pose (KinectFusion);
                                          # "previous": the previous live depth image (frame to frame)
 

@@ -15,6 +15,8 @@ Inside, measured on open3d-cpu 0.20 (``/work/shared/NOTES-measured.md``, ``tests
   amount, which puts the rendered surface back where it was integrated.
 * ``ray_cast`` keeps pixels with a voxel weight above ``raycast_weight_threshold``; the default
   3.0 shows spurious surfaces after one frame, 0.5 does not.
+* ``ray_cast`` hangs when its range-map factor does not divide the image size (e.g. 8 and a 30 px
+  image): the factor is chosen to divide it.
 * A ``ray_cast`` that has to grow Open3D's range-map buffer ("Reallocating ... fragments") returns
   an empty image; :meth:`TSDFEngine.render` casts once more when an image comes back empty.
 * ``OdometryResult.fitness`` cannot tell a converged from a failed alignment: the loss detector
@@ -69,6 +71,14 @@ def scaled_intrinsics(K: np.ndarray, factor: int) -> np.ndarray:
     K2[0, 2] /= factor
     K2[1, 2] /= factor
     return K2
+
+
+def _range_map_factor(width: int, height: int) -> int:
+    """Open3D's range-map down-sampling factor: ray_cast hangs when it does not divide the image size."""
+    for factor in (8, 4, 2):
+        if width % factor == 0 and height % factor == 0:
+            return factor
+    return 1
 
 
 def downsample_depth(depth_mm: np.ndarray, factor: int) -> np.ndarray:
@@ -161,7 +171,7 @@ class TSDFEngine:
             result = self.grid.ray_cast(
                 blocks, self._K(K), ext, width, height, ["depth"], 1.0 / TSDF_UNITS_PER_MM,
                 self.tsdf.depth_min_mm * TSDF_UNITS_PER_MM, self.tsdf.depth_max_mm * TSDF_UNITS_PER_MM,
-                self.tsdf.raycast_weight_threshold, self.tsdf.trunc_voxels, 8)
+                self.tsdf.raycast_weight_threshold, self.tsdf.trunc_voxels, _range_map_factor(width, height))
             depth = result["depth"].numpy().reshape(height, width).astype(np.float32)
             depth[~np.isfinite(depth)] = 0.0
             # When Open3D has to grow its range-map buffer, that call renders nothing: cast again.
@@ -183,7 +193,7 @@ class TSDFEngine:
             result = o3d.t.pipelines.odometry.rgbd_odometry_multi_scale(
                 self._rgbd(live_depth_mm), self._rgbd(reference_depth_mm), self._K(K),
                 self.o3c.Tensor(init, self.o3c.float64), 1.0 / ODOMETRY_UNITS_PER_MM,
-                self.tsdf.depth_max_mm * ODOMETRY_UNITS_PER_MM, self._criteria,
+                self.tsdf.depth_max_mm * ODOMETRY_UNITS_PER_MM, self._criteria_for(np.shape(live_depth_mm)),
                 o3d.t.pipelines.odometry.Method.PointToPlane, self._loss_params)
         except RuntimeError as exc:
             raise OdometryFailed(str(exc).strip().splitlines()[-1] if str(exc).strip() else "ICP failed") from None
@@ -192,6 +202,14 @@ class TSDFEngine:
             raise OdometryFailed("ICP returned a non-finite transform")
         T[:3, 3] /= ODOMETRY_UNITS_PER_MM
         return OdometryOutcome(T, float(result.fitness), float(result.inlier_rmse) / ODOMETRY_UNITS_PER_MM)
+
+    def _criteria_for(self, shape) -> list:
+        """Pyramid levels for an image size: the coarsest level keeps at least ~24 px a side
+        (smaller images make Open3D's 6x6 system singular)."""
+        levels = 1
+        while levels < len(self._criteria) and min(shape) / 2 ** levels >= 24:
+            levels += 1
+        return self._criteria[:levels]
 
     def extract_mesh(self, weight_threshold: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Iso-surface of the TSDF: ``(vertices_mm (N, 3) float64 in the model frame, triangles (M, 3) int64)``."""

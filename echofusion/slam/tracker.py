@@ -59,6 +59,22 @@ class Fragment:
         return max(self.poses)
 
 
+def smooth_depth(depth_mm: np.ndarray, sigma_px: float) -> np.ndarray:
+    """Gaussian smoothing of a (H, W) depth image over its valid pixels only (normalised
+    convolution); pixels without depth stay 0 and no depth leaks across the silhouette."""
+    if sigma_px <= 0:
+        return depth_mm
+    from scipy import ndimage
+
+    valid = (depth_mm > 0).astype(np.float32)
+    num = ndimage.gaussian_filter(depth_mm * valid, sigma_px)
+    den = ndimage.gaussian_filter(valid, sigma_px)
+    out = np.zeros_like(depth_mm, dtype=np.float32)
+    keep = (depth_mm > 0) & (den > 1e-3)
+    out[keep] = num[keep] / den[keep]
+    return out
+
+
 class Tracker:
     """KinectFusion-style tracker over (H, W) depth images with intrinsics ``K``.
 
@@ -144,7 +160,7 @@ class Tracker:
         T_previous = self.good_poses()[-1]
         t = time.perf_counter()
         if cfg.icp.reference == "model":
-            reference = self.engine.render(T_previous)
+            reference = smooth_depth(self.engine.render(T_previous), cfg.icp.model_smoothing_px)
         else:
             reference = self._previous_depth
         self.timings["raycast"] += time.perf_counter() - t

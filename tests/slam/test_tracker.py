@@ -1,0 +1,121 @@
+"""Tracker on analytic depth images from known camera poses: accuracy, loss detection, relocalisation, reset."""
+
+import numpy as np
+import pytest
+
+from echofusion.geometry import se3
+from echofusion.slam.config import LossConfig, TrackingConfig
+from echofusion.slam.loss import alignment_residual, jump_ok, residual_ok, valid_depth_ok
+from echofusion.slam.tracker import Tracker
+from tests.slam.analytic import head_mesh, intrinsics, orbit_pose, render_depth
+
+W = 120
+K = intrinsics(W, W)
+
+
+@pytest.fixture(scope="module")
+def mesh():
+    return head_mesh()
+
+
+def _orbit(n, step_deg=2.0, start=-10.0):
+    return [orbit_pose(start + step_deg * i, 3.0 * np.sin(0.5 * i)) for i in range(n)]
+
+
+def _errors(T_est, T_true):
+    E = se3.invert(T_true) @ T_est
+    return se3.rotation_angle_deg(E), se3.translation_norm_mm(E)
+
+
+def _run(mesh, poses, config, blank=()):
+    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=poses[0])
+    for i, T in enumerate(poses):
+        depth = np.zeros((W, W), np.float32) if i in blank else render_depth(mesh, K, W, W, T)
+        tracker.track(depth)
+    return tracker
+
+
+def test_tracks_known_orbit(mesh):
+    poses = _orbit(12)
+    tracker = _run(mesh, poses, TrackingConfig())
+    assert [r.status for r in tracker.records] == ["initial"] + ["tracked"] * 11
+    deg, mm = _errors(tracker.records[-1].T_model_from_camera, poses[-1])
+    # 22 degrees of orbit at 120 px: measured 0.3-0.6 degrees, 0.5-1.2 mm end error
+    assert deg < 1.5 and mm < 3.0
+
+
+def test_residual_test_separates_right_from_wrong_alignment(mesh):
+    T_ref, T_live = orbit_pose(0, 0), orbit_pose(4, 2)
+    ref, live = render_depth(mesh, K, W, W, T_ref), render_depth(mesh, K, W, W, T_live)
+    cfg = LossConfig()
+    right = alignment_residual(live, ref, K, se3.invert(T_ref) @ T_live, cfg.inlier_mm)
+    wrong = alignment_residual(live, ref, K, se3.from_rotvec_deg([0, 0, 30]) @ se3.invert(T_ref) @ T_live, cfg.inlier_mm)
+    assert residual_ok(right, cfg)[0] and right.median_residual_mm < 0.2  # nearest-pixel lookup at 120 px
+    assert not residual_ok(wrong, cfg)[0]
+
+
+def test_jump_gate():
+    cfg = LossConfig()
+    assert jump_ok(se3.from_rotvec_deg([0, 5, 0], [2, 0, 0]), cfg)[0]
+    ok, reason = jump_ok(se3.from_rotvec_deg([0, 30, 0]), cfg)
+    assert not ok and "deg" in reason
+    assert not jump_ok(se3.make_pose(None, [0, 0, 25.0]), cfg)[0]
+
+
+def test_frames_without_target_are_lost_and_not_integrated(mesh):
+    poses = _orbit(8)
+    tracker = _run(mesh, poses, TrackingConfig(), blank=(3, 4))
+    statuses = [r.status for r in tracker.records]
+    assert statuses[3] == statuses[4] == "lost"
+    assert all(r.reason == "target not seen" for r in tracker.records[3:5])
+    assert tracker.engine.frames_integrated == 6
+    assert not valid_depth_ok(np.zeros((W, W), np.float32), LossConfig())
+    # the target comes back close to the last pose: found again in the same model
+    assert statuses[5] in ("tracked", "relocalised") and tracker.records[5].fragment == 0
+    deg, mm = _errors(tracker.records[-1].T_model_from_camera, poses[-1])
+    assert deg < 1.5 and mm < 3.0
+
+
+def _jump_poses():
+    before = _orbit(6)
+    after = [orbit_pose(-10 + 2 * 5 + 30 + 2 * i, 3.0 * np.sin(0.5 * (5 + i))) for i in range(1, 4)]
+    return before + after  # frame 6 jumps 30 degrees of orbit away from frame 5
+
+
+def test_sudden_30_degree_jump_is_detected(mesh):
+    poses = _jump_poses()
+    assert se3.rotation_angle_deg(se3.invert(poses[5]) @ poses[6]) > 28
+    tracker = _run(mesh, poses, TrackingConfig(on_loss="reset"))
+    record = tracker.records[6]
+    assert record.status == "reset" and record.reason
+    assert [r.status for r in tracker.records[:6]] == ["initial"] + ["tracked"] * 5
+
+
+def test_relocalises_after_30_degree_jump(mesh):
+    poses = _jump_poses()
+    tracker = _run(mesh, poses, TrackingConfig(on_loss="relocalise"))
+    statuses = [r.status for r in tracker.records]
+    assert "relocalised" in statuses[6:8]
+    assert len(tracker.fragments) == 1
+    for r in tracker.records[6:]:
+        if r.localised:
+            deg, mm = _errors(r.T_model_from_camera, poses[r.index])
+            # a 30 degree jump recovered to within a few degrees (measured 3.1 deg at 120 px)
+            assert deg < 4.5 and mm < 8.0
+
+
+def test_reset_policy_starts_new_fragment(mesh):
+    poses = _jump_poses()
+    tracker = _run(mesh, poses, TrackingConfig(on_loss="reset"))
+    assert len(tracker.fragments) == 2
+    assert sorted(tracker.fragments[0].poses) == list(range(6))
+    assert sorted(tracker.fragments[1].poses) == [6, 7, 8]
+    # the new fragment's model frame is its first camera placed at T_model_from_camera_initial
+    np.testing.assert_allclose(tracker.fragments[1].poses[6], poses[0], atol=1e-9)
+    # frames after the reset are tracked relative to it: the relative motion is right
+    rel_est = se3.invert(tracker.fragments[1].poses[6]) @ tracker.fragments[1].poses[8]
+    rel_true = se3.invert(poses[6]) @ poses[8]
+    deg, mm = _errors(rel_est, rel_true)
+    assert deg < 2.0 and mm < 3.0  # measured 1.2 deg against a one-frame model at 120 px
+    # the main model (fragment 0) is kept for the mesh
+    assert tracker.model_engine is not tracker.engine and tracker.model_engine.frames_integrated == 6
