@@ -42,7 +42,7 @@ class ICPConfig:
 class LossConfig:
     """Our own tracking-loss detector (:mod:`echofusion.slam.loss`)."""
 
-    min_valid_fraction: float = 0.01     # fewer valid depth pixels than this: target not seen
+    min_valid_fraction: float = 0.05     # fewer valid depth pixels (fraction of the image): target not seen
     min_valid_pixels: int = 200
     inlier_mm: float = 1.5               # |live - model| z-depth below this after alignment: inlier
     min_overlap: float = 0.5             # live pixels with a model depth behind them / live pixels

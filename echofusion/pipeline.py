@@ -1,0 +1,197 @@
+"""The streaming pipeline, one frame at a time: segment -> (sector geometry, once per sequence)
+-> depth image -> track -> integrate; then mesh extraction, compounding, outputs and the report.
+
+``run_pipeline(sequence, out, config, segmenter)`` writes into ``out`` (each file atomically):
+``trajectory.tum`` (``T_model_from_volume`` of the frames localised in fragment 0, the main model),
+``fragments/fragment_K.tum`` (other fragments, reset policy), ``fragments.json``, ``mesh.ply`` (mm,
+model frame), ``compounded.nii.gz``, ``metrics.json`` and ``report.html``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import resource
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from echofusion.config import to_dict
+from echofusion.errors import InputError
+from echofusion.geometry import se3
+from echofusion.io.atomic import write_text
+from echofusion.io.sequence import Sequence
+from echofusion.io.trajectory import write_tum
+from echofusion.segment.base import Segmenter
+from echofusion.slam.config import TrackingConfig
+
+
+def _compound_config():
+    from echofusion.compound import CompoundConfig
+
+    return CompoundConfig()
+
+
+@dataclasses.dataclass
+class PipelineConfig:
+    """Settings of ``echofusion run``. ``sector``: ``"auto"`` (the sequence's probe geometry when
+    ``sequence.json`` has one, else detected) or ``"detect"`` (always detected from the volumes)."""
+
+    tracking: TrackingConfig = dataclasses.field(default_factory=TrackingConfig)
+    image_size_px: int = 480
+    sector: str = "auto"
+    sector_frames: int = 3
+    compound: object = dataclasses.field(default_factory=_compound_config)
+    compound_enabled: bool = True
+    report: bool = True
+    progress: bool = True
+
+
+STAGES = ("segment", "geometry", "depth", "track", "integrate", "raycast", "relocalise", "compound", "output")
+
+
+def _sector(sequence: Sequence, config: PipelineConfig):
+    if config.sector == "auto" and sequence.probe is not None:
+        return sequence.probe
+    if config.sector not in ("auto", "detect"):
+        raise InputError(f"pipeline sector must be 'auto' or 'detect', got '{config.sector}'")
+    from echofusion.geometry.sector_detect import estimate_sequence_sector
+
+    n = min(len(sequence), max(1, config.sector_frames))
+    picks = np.unique(np.linspace(0, len(sequence) - 1, n).round().astype(int))
+    return estimate_sequence_sector(sequence.volume(int(i)) for i in picks)
+
+
+def _peak_memory_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: KiB
+
+
+def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | None = None,
+                 segmenter: Segmenter | None = None) -> dict:
+    """Track and reconstruct ``sequence``; write the outputs into ``out``; return the metrics dict."""
+    from echofusion.depth import DepthRenderer
+    from echofusion.geometry.camera import camera_from_sector
+    from echofusion.slam.tracker import Tracker
+
+    config = config or PipelineConfig()
+    if segmenter is None:
+        raise InputError("run_pipeline needs a segmenter")
+    if len(sequence) == 0:
+        raise InputError("the sequence has no frames")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    seconds = {s: 0.0 for s in STAGES}
+    t_start = time.perf_counter()
+
+    t = time.perf_counter()
+    sector = _sector(sequence, config)
+    camera = camera_from_sector(sector, config.image_size_px)
+    renderer = DepthRenderer(camera)
+    T_volume_from_camera = camera.T_volume_from_camera
+    T_camera_from_volume = se3.invert(T_volume_from_camera)
+    # The model frame of each fragment is the volume frame of its first frame.
+    tracker = Tracker(camera.K(), camera.width_px, camera.height_px, config.tracking, T_volume_from_camera)
+    seconds["geometry"] += time.perf_counter() - t
+
+    n = len(sequence)
+    for i in range(n):
+        t = time.perf_counter()
+        volume = sequence.volume(i)
+        segmentation = segmenter.segment(volume, frame_index=i)
+        seconds["segment"] += time.perf_counter() - t
+        t = time.perf_counter()
+        depth = renderer.render(segmentation, volume)
+        seconds["depth"] += time.perf_counter() - t
+        depth_mm = np.zeros_like(depth.depth_mm) if depth.empty else depth.depth_mm
+        record = tracker.track(depth_mm)
+        for stage in ("raycast", "track", "integrate", "relocalise"):
+            seconds[stage] += tracker.timings.get(stage, 0.0)
+        if config.progress and (i + 1 == n or (i + 1) % 5 == 0):
+            rate = (i + 1) / max(time.perf_counter() - t_start, 1e-9)
+            print(f"\rtracking: {i + 1}/{n} frames ({rate:.1f} frames/s), last: {record.status}",
+                  end="\n" if i + 1 == n else "", file=sys.stderr, flush=True)
+
+    times = sequence.times_s
+    t = time.perf_counter()
+    fragments_doc = _fragments_doc(tracker, times, config.tracking.on_loss)
+    T_model_from_volume = {}
+    for fragment in tracker.fragments:
+        indices = sorted(fragment.poses)
+        poses = [fragment.poses[i] @ T_camera_from_volume for i in indices]
+        path = out / ("trajectory.tum" if fragment.id == 0 else f"fragments/fragment_{fragment.id}.tum")
+        write_tum(path, times[indices], poses)
+        if fragment.id == 0:
+            T_model_from_volume = dict(zip(indices, poses))
+    if not tracker.fragments:
+        write_tum(out / "trajectory.tum", [], [])
+    write_text(out / "fragments.json", json.dumps(fragments_doc, indent=1))
+    vertices, triangles = tracker.model_engine.extract_mesh()
+    from echofusion.io.mesh import write_mesh
+
+    write_mesh(out / "mesh.ply", vertices, triangles)
+    seconds["output"] += time.perf_counter() - t
+
+    t = time.perf_counter()
+    if config.compound_enabled:
+        _compound(sequence, T_model_from_volume, vertices, sector, config, out)
+    seconds["compound"] += time.perf_counter() - t
+
+    from echofusion.evaluate.robustness import robustness
+
+    table = robustness(fragments_doc)
+    total = time.perf_counter() - t_start
+    per_frame = {k: v / n for k, v in seconds.items()}
+    per_frame["total"] = total / n
+    metrics = {
+        "frames": n,
+        "tracked_frames": table["localised_frames"],
+        "tracking_losses": table["tracking_losses"],
+        "longest_tracked_run": table["longest_tracked_run"],
+        "relocalisations": table["relocalisations"],
+        "fragments": len(tracker.fragments),
+        "policy": config.tracking.on_loss,
+        "seconds_per_frame": per_frame,
+        "seconds_total": total,
+        "peak_memory_mb": _peak_memory_mb(),
+        "model_memory_mb": tracker.model_engine.memory_bytes() / 2**20,
+        "mesh_vertices": int(len(vertices)),
+        "image_size_px": [camera.width_px, camera.height_px],
+        "sector": sector.to_json(),
+        "camera": camera.to_json(),
+        "config": {"tracking": to_dict(config.tracking), "image_size_px": config.image_size_px,
+                   "sector": config.sector, "compound": to_dict(config.compound)},
+    }
+    write_text(out / "metrics.json", json.dumps(metrics, indent=1))
+    if config.report:
+        from echofusion.report.html import write_run_report
+
+        write_run_report(out, sequence if sequence.root is not None else None)
+    return metrics
+
+
+def _fragments_doc(tracker, times: np.ndarray, policy: str) -> dict:
+    frames = [{"index": r.index, "time_s": float(times[r.index]), "status": r.status, "fragment": r.fragment,
+               **({"reason": r.reason} if r.reason else {})} for r in tracker.records]
+    fragments = [{"id": f.id, "first": f.first, "last": f.last, "frames": len(f.poses),
+                  "trajectory": "trajectory.tum" if f.id == 0 else f"fragments/fragment_{f.id}.tum"}
+                 for f in tracker.fragments]
+    return {"policy": policy, "main_fragment": 0, "frames": frames, "fragments": fragments}
+
+
+def _compound(sequence: Sequence, T_model_from_volume: dict, vertices: np.ndarray, sector, config, out: Path) -> None:
+    from echofusion.compound import Compounder, grid_around
+    from echofusion.io.volume import Volume, write_volume
+
+    cfg = config.compound
+    if T_model_from_volume and len(vertices):
+        grid = grid_around(vertices, cfg.spacing_mm, cfg.margin_mm, cfg.max_voxels)
+        compounder = Compounder(grid, cfg)
+        for i, T in sorted(T_model_from_volume.items()):
+            compounder.add(sequence.volume(i), T, sector)
+        result = compounder.result()
+    else:  # nothing localised: an empty volume on the first frame's grid, so every output exists
+        first = sequence.volume(0)
+        result = Volume(np.zeros(first.shape, np.float32), first.spacing_zyx_mm, first.origin_xyz_mm, first.direction)
+    write_volume(result, out / "compounded.nii.gz")
