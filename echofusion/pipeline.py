@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from echofusion.config import to_dict
-from echofusion.errors import InputError
+from echofusion.errors import ConfigError, InputError
 from echofusion.geometry import se3
 from echofusion.io.atomic import write_text
 from echofusion.io.sequence import Sequence
@@ -80,6 +80,8 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
         raise InputError("run_pipeline needs a segmenter")
     if len(sequence) == 0:
         raise InputError("the sequence has no frames")
+    if int(config.image_size_px) < 16:
+        raise ConfigError(f"image_size_px must be at least 16, got {config.image_size_px}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     seconds = {s: 0.0 for s in STAGES}

@@ -75,9 +75,11 @@ def test_bad_input_exits_2_with_one_line(argv, tmp_path, capsys):
 
 def test_bad_config_and_unlabelled_sequence_exit_2(small_sequence, tmp_path, capsys):
     bad = tmp_path / "bad.toml"
-    bad.write_text("[tracking]\nvoxel = 3\n")
-    assert main(["run", str(small_sequence), str(tmp_path / "o"), "--segmenter", "oracle", "--config", str(bad)]) == 2
-    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+    for text in ("[tracking]\nvoxel = 3\n", "[tracking.tsdf]\nvoxel_size_mm = -1\n", "[tracking]\non_loss = 'x'\n",
+                 "image_size_px = 4\n"):
+        bad.write_text(text)
+        assert main(["run", str(small_sequence), str(tmp_path / "o"), "--segmenter", "oracle", "--config", str(bad)]) == 2
+        assert len(capsys.readouterr().err.strip().splitlines()) == 1
     plain = tmp_path / "plain"
     plain.mkdir()
     import shutil

@@ -29,7 +29,7 @@ import dataclasses
 
 import numpy as np
 
-from echofusion.errors import MissingDependencyError
+from echofusion.errors import ConfigError, MissingDependencyError
 from echofusion.geometry import se3
 from echofusion.slam.config import ICPConfig, TSDFConfig
 
@@ -46,6 +46,19 @@ def _o3d():
             f"Open3D is needed for tracking ({exc}); install it with `pip install open3d-cpu` "
             "(and the system library libusb-1.0: `apt-get install libusb-1.0-0`)") from None
     return o3d, o3c
+
+
+def _check(tsdf: TSDFConfig, icp: ICPConfig) -> None:
+    positive = {"tsdf.voxel_size_mm": tsdf.voxel_size_mm, "tsdf.trunc_voxels": tsdf.trunc_voxels,
+                "tsdf.block_resolution": tsdf.block_resolution, "tsdf.block_count": tsdf.block_count,
+                "tsdf.depth_max_mm": tsdf.depth_max_mm, "icp.outlier_mm": icp.outlier_mm, "icp.huber_mm": icp.huber_mm}
+    for name, value in positive.items():
+        if not value > 0:
+            raise ConfigError(f"tracking {name} must be > 0, got {value}")
+    if not icp.iterations or any(int(n) < 1 for n in icp.iterations):
+        raise ConfigError(f"tracking icp.iterations must be positive integers, got {icp.iterations}")
+    if not 0 <= tsdf.depth_min_mm < tsdf.depth_max_mm:
+        raise ConfigError("tracking tsdf.depth_min_mm must lie in [0, depth_max_mm)")
 
 
 class OdometryFailed(RuntimeError):
@@ -99,6 +112,7 @@ class TSDFEngine:
         self.width_px, self.height_px = int(width_px), int(height_px)
         self.tsdf = tsdf or TSDFConfig()
         self.icp = icp or ICPConfig()
+        _check(self.tsdf, self.icp)
         self.frames_integrated = 0
         self._criteria = [self.o3d.t.pipelines.odometry.OdometryConvergenceCriteria(int(n))
                           for n in self.icp.iterations]
