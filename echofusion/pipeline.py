@@ -68,6 +68,20 @@ def _peak_memory_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: KiB
 
 
+def make_segmenter(kind: str, sequence: Sequence, weights: str | Path | None = None) -> Segmenter:
+    """The segmenter a command asks for: ``"unet"`` (the network; ``weights`` or the shipped default)
+    or ``"oracle"`` (the sequence's own labels)."""
+    if kind == "oracle":
+        from echofusion.segment.oracle import OracleSegmenter
+
+        return OracleSegmenter(sequence)
+    if kind == "unet":
+        from echofusion.segment.inference import load_segmenter
+
+        return load_segmenter(weights)
+    raise InputError(f"unknown segmenter '{kind}' (unet or oracle)")
+
+
 def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | None = None,
                  segmenter: Segmenter | None = None) -> dict:
     """Track and reconstruct ``sequence``; write the outputs into ``out``; return the metrics dict."""

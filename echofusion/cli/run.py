@@ -27,7 +27,7 @@ def run(args) -> int:
     from echofusion.config import load_config
     from echofusion.errors import InputError
     from echofusion.io.sequence import read_sequence
-    from echofusion.pipeline import PipelineConfig, run_pipeline
+    from echofusion.pipeline import PipelineConfig, make_segmenter, run_pipeline
 
     config = load_config(PipelineConfig(), args.config)
     if args.on_loss:
@@ -42,15 +42,7 @@ def run(args) -> int:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"{out} exists and is not a folder")
-    if args.segmenter == "oracle":
-        from echofusion.segment.oracle import OracleSegmenter
-
-        segmenter = OracleSegmenter(sequence)
-    else:
-        from echofusion.segment.inference import load_segmenter
-
-        segmenter = load_segmenter(args.weights)
-    metrics = run_pipeline(sequence, out, config, segmenter)
+    metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights))
     spf = metrics["seconds_per_frame"]
     print(f"{metrics['frames']} frames, {metrics['tracked_frames']} localised, {metrics['tracking_losses']} losses, "
           f"longest run {metrics['longest_tracked_run']}, {metrics['relocalisations']} relocalisations; "

@@ -19,6 +19,10 @@ def _o3d():
     return o3d
 
 
+_EMPTY_PLY = ("ply\nformat ascii 1.0\nelement vertex 0\nproperty double x\nproperty double y\nproperty double z\n"
+              "element face 0\nproperty list uchar int vertex_indices\nend_header\n")
+
+
 def write_mesh(path: str | Path, vertices_mm: np.ndarray, triangles: np.ndarray) -> None:
     """Write a mesh: ``vertices_mm`` (N, 3) float, ``triangles`` (M, 3) int indices; atomic."""
     o3d = _o3d()
@@ -26,6 +30,11 @@ def write_mesh(path: str | Path, vertices_mm: np.ndarray, triangles: np.ndarray)
     triangles = np.asarray(triangles, np.int64).reshape(-1, 3)
     if triangles.size and (triangles.min() < 0 or triangles.max() >= len(vertices_mm)):
         raise InputError("mesh triangles index vertices that do not exist")
+    if len(vertices_mm) == 0:
+        # Open3D refuses to write an empty mesh; a run that never saw its target still gets a valid PLY.
+        with atomic_path(path) as tmp:
+            Path(tmp).write_text(_EMPTY_PLY)
+        return
     mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(vertices_mm),
                                      o3d.utility.Vector3iVector(triangles.astype(np.int32)))
     with atomic_path(path) as tmp:
@@ -42,5 +51,8 @@ def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     mesh = o3d.io.read_triangle_mesh(str(path))
     vertices = np.asarray(mesh.vertices, np.float64)
     if len(vertices) == 0:
+        with open(path, "rb") as f:
+            if f.read(len(_EMPTY_PLY)).decode("ascii", "replace") == _EMPTY_PLY:
+                return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
         raise InputError(f"{path} holds no mesh vertices (not a mesh, or unreadable)")
     return vertices, np.asarray(mesh.triangles, np.int64)

@@ -42,3 +42,15 @@ def test_comments_and_blank_lines(tmp_path):
     (tmp_path / "t.tum").write_text("# time tx ty tz qx qy qz qw\n\n1 0 0 0 0 0 0 1\n")
     t, poses = read_tum(tmp_path / "t.tum")
     assert t.tolist() == [1.0] and np.allclose(poses[0], np.eye(4))
+
+
+def test_empty_mesh_round_trip(tmp_path):
+    """A run that never saw its target still writes a valid (empty) mesh.ply."""
+    from echofusion.io.mesh import read_mesh, write_mesh
+
+    write_mesh(tmp_path / "m.ply", np.zeros((0, 3)), np.zeros((0, 3), int))
+    vertices, triangles = read_mesh(tmp_path / "m.ply")
+    assert vertices.shape == (0, 3) and triangles.shape == (0, 3)
+    (tmp_path / "bad.ply").write_text("not a mesh")
+    with pytest.raises(InputError):
+        read_mesh(tmp_path / "bad.ply")
