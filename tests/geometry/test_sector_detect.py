@@ -108,16 +108,12 @@ def test_no_sector_raises(kind, rng):
 
 @pytest.mark.parametrize("name", ["resect/Case3_US.nii.gz", "resect/Case4_US.nii.gz",
                                   "plus/SpinePhantomFreehandReconstructed.mha"])
-def test_real_freehand_reconstructions_have_no_sector(name):
+def test_real_freehand_reconstructions_have_no_sector(name, real_data):
     """RESECT brain US and the PLUS spine-phantom reconstruction: compounded freehand sweeps with no
     fan apex; the right answer is a clear SectorNotFoundError (the CLI's exit 2)."""
-    from pathlib import Path
-
     from echofusion.io.volume import read_volume
 
-    path = Path("/work/shared/data/real") / name
-    if not path.exists():
-        pytest.skip(f"real data not on this machine: {path}")
+    path = real_data / name
     with pytest.raises(SectorNotFoundError, match="no ultrasound sector"):
         detect_sector(read_volume(path))
 
