@@ -14,6 +14,7 @@ import dataclasses
 import numpy as np
 
 from echofusion.geometry import se3
+from echofusion.evaluate.segmentation import dice  # noqa: F401  (one Dice for the project)
 
 
 @dataclasses.dataclass
@@ -24,13 +25,6 @@ class FrameAccuracy:
     dice: float | None
     surface_mm: float | None          # mean distance of the predicted probe-facing surface to the truth
     foreground_fraction: float
-
-
-def dice(pred: np.ndarray, truth: np.ndarray) -> float:
-    """Dice of two (Z, Y, X) masks; 1.0 when both are empty."""
-    pred, truth = np.asarray(pred) > 0, np.asarray(truth) > 0
-    total = int(pred.sum()) + int(truth.sum())
-    return 1.0 if total == 0 else float(2.0 * np.count_nonzero(pred & truth) / total)
 
 
 class SurfaceDistance:
