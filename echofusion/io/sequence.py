@@ -239,8 +239,17 @@ class SequenceWriter:
 
 def write_sequence(sequence: Sequence, out: str | Path, overwrite: bool = False) -> None:
     """Write any :class:`Sequence` (e.g. one read from a 4D file) as an ``echofusion-sequence`` folder."""
-    with SequenceWriter(out, target=sequence.target, probe=sequence.probe, meta=sequence.meta,
+    meta = dict(sequence.meta)
+    files = {key: value for key, value in meta.items() if isinstance(value, str) and sequence.root is not None
+             and value != "groundtruth.tum" and (sequence.root / value).is_file()}
+    with SequenceWriter(out, target=sequence.target, probe=sequence.probe,
+                        meta={k: v for k, v in meta.items() if k not in files and k != "groundtruth"},
                         overwrite=overwrite) as writer:
         for i, frame in enumerate(sequence.frames):
+            volume_keys = [k for k, v in frame.extra.items() if isinstance(v, str) and v.lower().endswith(VOLUME_SUFFIXES)]
             writer.add_frame(sequence.volume(i), frame.time_s, label=sequence.label(i),
-                             T_target_from_volume=sequence.groundtruth_pose(i))
+                             T_target_from_volume=sequence.groundtruth_pose(i),
+                             extra_volumes={k: sequence.extra_volume(i, k) for k in volume_keys},
+                             extra={k: v for k, v in frame.extra.items() if k not in volume_keys})
+        for key, relative in files.items():  # sequence-level files, e.g. the true target surface
+            writer.add_file(relative, lambda path, src=sequence.root / relative: shutil.copyfile(src, path), key=key)

@@ -167,3 +167,17 @@ def test_bad_sequences(tmp_path, rng, case):
             (path / "groundtruth.tum").write_text("9.5 0 0 0 0 0 0 1\n")
     with pytest.raises(InputError):
         read_sequence(path)
+
+
+def test_write_sequence_keeps_weak_labels_extras_and_files(tmp_path, rng):
+    out, vols, labels, poses, probe = _write(tmp_path, rng, visible=[True, False, True])
+    (out / "surface.ply").write_text("ply placeholder")
+    doc = json.loads((out / "sequence.json").read_text())
+    doc["target_surface"] = "surface.ply"
+    (out / "sequence.json").write_text(json.dumps(doc))
+    write_sequence(read_sequence(out), tmp_path / "copy")
+    copy = read_sequence(tmp_path / "copy")
+    np.testing.assert_array_equal(copy.extra_volume(2, "weak_label").array, labels[2].array)
+    assert copy.frames[1].extra["target_visible"] is False
+    assert copy.file(copy.meta["target_surface"]).read_text() == "ply placeholder"
+    assert sorted(copy.groundtruth) == [0, 2] and copy.probe == probe
