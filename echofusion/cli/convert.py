@@ -23,7 +23,9 @@ def run(args) -> int:
     out = Path(args.output)
     if out.exists() and not args.overwrite:
         raise InputError(f"{out} exists already (use --overwrite)")
-    if out.name.lower().endswith((".nrrd", ".nii", ".nii.gz", ".mha", ".mhd")):
+    if out.name.lower().endswith((".mhd", ".nhdr")):
+        raise InputError("detached-header formats (.mhd, .nhdr) are not written; use .mha or .nrrd")
+    if out.name.lower().endswith((".nrrd", ".nii", ".nii.gz", ".mha")):
         write_4d([seq.volume(i) for i in range(len(seq))], seq.times_s, out)
     else:
         write_sequence(seq, out, overwrite=args.overwrite)

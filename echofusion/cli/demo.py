@@ -35,6 +35,8 @@ def run(args) -> int:
     if out.exists():
         if not args.overwrite:
             raise InputError(f"{out} exists already (use --overwrite, or name another folder)")
+        if not out.is_dir():
+            raise InputError(f"{out} is a file, not an output folder")
         shutil.rmtree(out)
     started = time.perf_counter()
 

@@ -34,6 +34,8 @@ def run(args) -> int:
     seeds = list(range(args.first_seed, args.first_seed + args.sequences))
     configs = [config_from_args(args, s) for s in seeds]     # validate everything before writing
     if out.exists():
+        if not out.is_dir():
+            raise InputError(f"{out} is a file, not an output folder")
         shutil.rmtree(out)
     out.mkdir(parents=True)
     entries = []

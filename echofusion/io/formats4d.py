@@ -39,7 +39,7 @@ def read_4d(path: str | Path) -> tuple[list[Volume], np.ndarray]:
     volumes = [_checked(Volume(array[t], tuple(reversed(spacing[:3])), origin[:3], direction), path, t)
                for t in range(array.shape[0])]
     dt = spacing[3] if spacing[3] > 0 else 1.0
-    return volumes, np.arange(array.shape[0]) * dt
+    return volumes, origin[3] + np.arange(array.shape[0]) * dt
 
 
 def _checked(volume: Volume, path: Path, t: int) -> Volume:
@@ -64,7 +64,12 @@ def _read_nrrd(path: Path) -> tuple[list[Volume], np.ndarray]:
     list_axis = list_axes[0] if list_axes else 3
     spatial = [a for a in range(4) if a != list_axis]
     n = data.shape[list_axis]
-    directions = np.asarray(header.get("space directions"), dtype=float)
+    try:
+        directions = np.asarray(header.get("space directions"), dtype=float)
+    except (TypeError, ValueError):
+        directions = np.zeros(0)
+    if directions.ndim != 2 or directions.shape[1] != 3 or directions.shape[0] not in (3, 4):
+        raise InputError(f"{path}: a 4D NRRD needs 'space directions' for its three spatial axes")
     if directions.shape[0] == 4:
         directions = directions[spatial]
     spacing_xyz = np.linalg.norm(directions, axis=1)
@@ -101,7 +106,11 @@ def write_4d(volumes: list[Volume], times_s, path: str | Path) -> None:
     if is_nrrd(path):
         _write_seq_nrrd(volumes, times_s, path)
         return
-    dt = float(np.mean(np.diff(times_s))) if len(times_s) > 1 else 1.0
+    steps = np.diff(times_s)
+    if len(steps) and np.ptp(steps) > 1e-6 * max(1.0, float(np.abs(steps).max())):
+        raise InputError("a 4D NIfTI/MHA keeps only one time step and these frames are unevenly spaced: "
+                         "write a .seq.nrrd (per-frame times) or a sequence folder")
+    dt = float(steps[0]) if len(steps) else 1.0
     image = sitk.JoinSeries([v.to_sitk() for v in volumes], 0.0, dt if dt > 0 else 1.0)
     direction = np.eye(4)
     direction[:3, :3] = first.direction

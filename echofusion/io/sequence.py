@@ -121,6 +121,13 @@ def read_sequence(path: str | Path) -> Sequence:
 
 def _read_sequence_json(root: Path) -> Sequence:
     try:
+        return _parse_sequence_json(root)
+    except (ValueError, TypeError, KeyError, AttributeError) as exc:
+        raise InputError(f"{root / 'sequence.json'}: malformed entry ({type(exc).__name__}: {exc})") from None
+
+
+def _parse_sequence_json(root: Path) -> Sequence:
+    try:
         doc = json.loads((root / "sequence.json").read_text())
     except (ValueError, UnicodeDecodeError) as exc:
         raise InputError(f"{root / 'sequence.json'} is not valid JSON: {exc}") from None
@@ -220,6 +227,13 @@ class SequenceWriter:
             self.meta[key] = relative
 
     def close(self) -> None:
+        try:
+            self._finish()
+        except BaseException:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            raise
+
+    def _finish(self) -> None:
         if not self.frames:
             shutil.rmtree(self.tmp, ignore_errors=True)
             raise InputError("refusing to write an empty sequence")
@@ -233,7 +247,10 @@ class SequenceWriter:
         doc.update(self.meta)
         (self.tmp / "sequence.json").write_text(json.dumps(doc, indent=1))
         if self.out.exists() and self.overwrite:
-            shutil.rmtree(self.out)
+            if self.out.is_dir():
+                shutil.rmtree(self.out)
+            else:
+                self.out.unlink()
         os.replace(self.tmp, self.out)
 
 

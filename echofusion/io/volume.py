@@ -126,10 +126,15 @@ def _check_nifti_complete(path: Path) -> None:
             inflater = zlib.decompressobj(16 + zlib.MAX_WBITS)
             with open(path, "rb") as f:
                 while chunk := f.read(1 << 20):
-                    out = inflater.decompress(chunk)
-                    if len(header) < 352:
-                        header += out[: 352 - len(header)]
-                    length += len(out)
+                    while chunk:
+                        out = inflater.decompress(chunk)
+                        if len(header) < 352:
+                            header += out[: 352 - len(header)]
+                        length += len(out)
+                        # concatenated gzip members (bgzip): go on with the next member
+                        chunk = inflater.unused_data if inflater.eof else b""
+                        if chunk:
+                            inflater = zlib.decompressobj(16 + zlib.MAX_WBITS)
             if not inflater.eof:
                 raise InputError(f"cannot read image {path}: the compressed file is truncated")
         else:

@@ -69,6 +69,8 @@ class SimulationConfig:
             raise InputError(f"unknown preset '{self.preset}' (choose {' or '.join(PRESETS)})")
         if self.probe not in PROBES:
             raise InputError(f"unknown probe '{self.probe}' (choose {' or '.join(PROBES)})")
+        if isinstance(self.seed, bool) or int(self.seed) != self.seed or self.seed < 0:
+            raise InputError(f"seed must be a non-negative integer, got {self.seed!r}")
         if int(self.frames) != self.frames or self.frames < 1:
             raise InputError(f"frames must be a positive integer, got {self.frames}")
         if int(self.size) != self.size or not 16 <= self.size <= 512:

@@ -181,3 +181,32 @@ def test_write_sequence_keeps_weak_labels_extras_and_files(tmp_path, rng):
     assert copy.frames[1].extra["target_visible"] is False
     assert copy.file(copy.meta["target_surface"]).read_text() == "ply placeholder"
     assert sorted(copy.groundtruth) == [0, 2] and copy.probe == probe
+
+
+@pytest.mark.parametrize("change", [{"version": "1a"}, {"frames": [{"volume": "volumes/0000.nii.gz", "time_s": "zero"}]},
+                                    {"probe": {"apex_mm": 5}}, {"frames": ["not an object"]}])
+def test_malformed_sequence_json_is_an_input_error(tmp_path, rng, change):
+    out, *_ = _write(tmp_path, rng)
+    doc = json.loads((out / "sequence.json").read_text())
+    doc.update(change)
+    (out / "sequence.json").write_text(json.dumps(doc))
+    with pytest.raises(InputError):
+        read_sequence(out)
+
+
+def test_4d_nifti_keeps_start_time_and_refuses_uneven_times(tmp_path, oblique_volume):
+    write_4d([oblique_volume] * 3, [5.0, 5.5, 6.0], tmp_path / "s.nii.gz")
+    _, times = read_4d(tmp_path / "s.nii.gz")
+    np.testing.assert_allclose(times, [5.0, 5.5, 6.0], atol=1e-6)
+    with pytest.raises(InputError, match="unevenly"):
+        write_4d([oblique_volume] * 3, [0.0, 0.5, 2.0], tmp_path / "u.nii.gz")
+    write_4d([oblique_volume] * 3, [0.0, 0.5, 2.0], tmp_path / "u.seq.nrrd")  # per-frame times are fine there
+    np.testing.assert_allclose(read_4d(tmp_path / "u.seq.nrrd")[1], [0.0, 0.5, 2.0])
+
+
+def test_nrrd_without_space_directions(tmp_path):
+    import nrrd
+
+    nrrd.write(str(tmp_path / "x.nrrd"), np.zeros((3, 4, 5, 2), np.uint8), {"kinds": ["domain", "domain", "domain", "list"]})
+    with pytest.raises(InputError, match="space directions"):
+        read_4d(tmp_path / "x.nrrd")

@@ -114,3 +114,13 @@ def test_dicom_series_folder(tmp_path, rng):
 def test_volume_rejects_2d_array():
     with pytest.raises(InputError):
         Volume(np.zeros((3, 4)))
+
+
+def test_multi_member_gzip_nifti_is_not_truncated(tmp_path, oblique_volume):
+    """bgzip-style .nii.gz files are several concatenated gzip members; they are complete."""
+    import gzip
+
+    write_volume(oblique_volume, tmp_path / "v.nii")
+    raw = (tmp_path / "v.nii").read_bytes()
+    (tmp_path / "m.nii.gz").write_bytes(gzip.compress(raw[:1000]) + gzip.compress(raw[1000:]))
+    np.testing.assert_array_equal(read_volume(tmp_path / "m.nii.gz").array, oblique_volume.array)
