@@ -96,8 +96,12 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
         raise InputError("the sequence has no frames")
     if int(config.image_size_px) < 16:
         raise ConfigError(f"image_size_px must be at least 16, got {config.image_size_px}")
+    from echofusion.compound.compounder import _check_config as check_compound_config
+
+    check_compound_config(config.compound)  # a bad setting fails now, not after tracking
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    _clear_previous_run(out)
     seconds = {s: 0.0 for s in STAGES}
     t_start = time.perf_counter()
 
@@ -131,7 +135,7 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
 
     times = sequence.times_s
     t = time.perf_counter()
-    fragments_doc = _fragments_doc(tracker, times, config.tracking.on_loss)
+    fragments_doc = _fragments_doc(tracker, times, config.tracking.on_loss, [f.index for f in sequence.frames])
     T_model_from_volume = {}
     for fragment in tracker.fragments:
         indices = sorted(fragment.poses)
@@ -187,10 +191,25 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
     return metrics
 
 
-def _fragments_doc(tracker, times: np.ndarray, policy: str) -> dict:
-    frames = [{"index": r.index, "time_s": float(times[r.index]), "status": r.status, "fragment": r.fragment,
-               **({"reason": r.reason} if r.reason else {})} for r in tracker.records]
-    fragments = [{"id": f.id, "first": f.first, "last": f.last, "frames": len(f.poses),
+RUN_OUTPUTS = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz", "metrics.json", "report.html",
+               "evaluation.json")
+
+
+def _clear_previous_run(out: Path) -> None:
+    """Remove the outputs of an earlier run in ``out`` so that old and new files never mix."""
+    import shutil
+
+    for name in RUN_OUTPUTS:
+        (out / name).unlink(missing_ok=True)
+    shutil.rmtree(out / "fragments", ignore_errors=True)
+
+
+def _fragments_doc(tracker, times: np.ndarray, policy: str, frame_index: list[int]) -> dict:
+    """``fragments.json``; ``index``, ``first`` and ``last`` are the sequence's frame indices
+    (``sequence.json``), ``frame_index[k]`` being that of the k-th frame given to the tracker."""
+    frames = [{"index": frame_index[r.index], "time_s": float(times[r.index]), "status": r.status,
+               "fragment": r.fragment, **({"reason": r.reason} if r.reason else {})} for r in tracker.records]
+    fragments = [{"id": f.id, "first": frame_index[f.first], "last": frame_index[f.last], "frames": len(f.poses),
                   "trajectory": "trajectory.tum" if f.id == 0 else f"fragments/fragment_{f.id}.tum"}
                  for f in tracker.fragments]
     return {"policy": policy, "main_fragment": 0, "frames": frames, "fragments": fragments}

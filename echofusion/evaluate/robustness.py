@@ -27,6 +27,8 @@ def _frames(fragments: dict) -> list[dict]:
     for f in frames:
         if not isinstance(f, dict) or f.get("status") not in STATUSES:
             raise InputError(f"fragments.json: frame {f!r} has no valid status ({', '.join(STATUSES)})")
+        if isinstance(f.get("index"), bool) or not isinstance(f.get("index"), int):
+            raise InputError(f"fragments.json: frame {f!r} has no integer 'index'")
     return sorted(frames, key=lambda f: int(f["index"]))
 
 

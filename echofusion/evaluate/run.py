@@ -158,7 +158,11 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
             s = surface_error(mesh_v, ref_v, ref_t, T_target_from_model)
             out.update({"surface_error_mm": s["median_mm"], "surface_error_p95_mm": s["p95_mm"],
                         "surface_error_mean_mm": s["mean_mm"], "mesh_vertices": s["vertices"]})
-        out["compounding_coverage"] = coverage(read_volume(run_dir / "compounded.nii.gz"), ref_v, ref_t,
-                                               T_target_from_model)
+        try:
+            out["compounding_coverage"] = coverage(read_volume(run_dir / "compounded.nii.gz"), ref_v, ref_t,
+                                                   T_target_from_model)
+        except InputError as exc:  # e.g. an open true surface: keep the other figures, say why
+            out["compounding_coverage"] = None
+            out["coverage_note"] = str(exc)
     out.update(_dice_of_run(sequence, run_dir))
     return _finite(out)

@@ -58,8 +58,7 @@ class SectorGeometry:
             raise InputError("sector fields of view must lie in (0, 180) degrees")
         if self.radius_max_mm <= self.radius_min_mm:
             raise InputError("sector radius_max_mm must exceed radius_min_mm")
-        if min(self.azimuth_offset_mm, self.elevation_offset_mm) != 0.0 or min(
-            self.azimuth_offset_mm, self.elevation_offset_mm) < 0:
+        if min(self.azimuth_offset_mm, self.elevation_offset_mm) != 0.0:
             raise InputError("one sector apex offset must be 0 and neither negative (apex_mm is the nearer apex)")
         sector_axes(self.beam_axis)
 
@@ -86,12 +85,26 @@ class SectorGeometry:
 
     @classmethod
     def from_json(cls, d: dict) -> "SectorGeometry":
-        fields = {f.name for f in dataclasses.fields(cls)}
-        unknown = set(d) - fields
-        kwargs = {k: v for k, v in d.items() if k in fields}
-        if "apex_mm" in kwargs:
-            kwargs["apex_mm"] = tuple(float(c) for c in kwargs["apex_mm"])
-        del unknown  # extra keys (e.g. camera) are allowed and ignored
+        """From a ``probe`` entry; extra keys (e.g. ``camera``) are ignored, bad values are an InputError."""
+        if not isinstance(d, dict):
+            raise InputError(f"a sector (probe) entry must be an object, got {d!r}")
+        kwargs = {}
+        try:
+            for f in dataclasses.fields(cls):
+                if f.name not in d:
+                    continue
+                value = d[f.name]
+                if f.name == "apex_mm":
+                    value = tuple(float(c) for c in value)
+                    if len(value) != 3:
+                        raise ValueError("apex_mm needs 3 coordinates")
+                elif f.name != "beam_axis":
+                    value = float(value)
+                if not np.all(np.isfinite(value if f.name != "beam_axis" else 0.0)):
+                    raise ValueError(f"{f.name} is not finite")
+                kwargs[f.name] = value
+        except (TypeError, ValueError) as exc:
+            raise InputError(f"bad sector (probe) entry: {exc}") from None
         return cls(**kwargs)
 
     # --- beam space <-> volume frame -------------------------------------------------------

@@ -219,14 +219,14 @@ def _detect(volume: Volume, mask3d: np.ndarray, points: np.ndarray, corners: np.
             break
         c_u, c_v = new_u, new_v
     w_apex = max(az.apex_w_mm, el.apex_w_mm)
-    if abs(az.apex_w_mm - el.apex_w_mm) <= config.pyramid_tolerance_mm:
-        w_apex = 0.5 * (az.apex_w_mm + el.apex_w_mm)
+    pyramid = abs(az.apex_w_mm - el.apex_w_mm) <= config.pyramid_tolerance_mm
     apex = w_apex * b + az.apex_l_mm * u + el.apex_l_mm * v
+    # the fans as fitted (each at its own apex) are what the overlap test below measures
     sector = SectorGeometry(apex_mm=tuple(float(c) for c in apex), beam_axis=beam_axis,
                             azimuth_fov_deg=az.fov_deg, elevation_fov_deg=el.fov_deg,
                             radius_min_mm=0.0, radius_max_mm=1e9,
-                            azimuth_offset_mm=float(w_apex - min(w_apex, az.apex_w_mm)),
-                            elevation_offset_mm=float(w_apex - min(w_apex, el.apex_w_mm)))
+                            azimuth_offset_mm=float(w_apex - az.apex_w_mm),
+                            elevation_offset_mm=float(w_apex - el.apex_w_mm))
     _, _, radius = sector.beam_coordinates(points)
     r_min, r_max = np.quantile(radius, [0.0005, 0.9995])
     sector = dataclasses.replace(sector, radius_min_mm=float(max(r_min - step, 0.0)),
@@ -236,6 +236,10 @@ def _detect(volume: Volume, mask3d: np.ndarray, points: np.ndarray, corners: np.
         if overlap < config.min_overlap:
             raise SectorNotFoundError(f"no ultrasound sector: the best {name} fan covers the non-zero region "
                                       f"with an overlap of only {overlap:.2f} (need {config.min_overlap:.2f})")
+    if pyramid:  # two apexes closer than the tolerance are one apex: their mean, no offset on either fan
+        w_mean = 0.5 * (az.apex_w_mm + el.apex_w_mm)
+        sector = dataclasses.replace(sector, apex_mm=tuple(float(c) for c in apex + (w_mean - w_apex) * b),
+                                     azimuth_offset_mm=0.0, elevation_offset_mm=0.0)
     return sector
 
 

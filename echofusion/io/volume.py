@@ -165,6 +165,9 @@ def read_volume(path: str | Path) -> Volume:
 
 
 def write_volume(volume: Volume, path: str | Path, compress: bool = True) -> None:
-    """Write ``volume`` to ``path`` (format from the extension) atomically."""
+    """Write ``volume`` to ``path`` (format from the extension) atomically. Detached-header formats
+    (.mhd, .nhdr) are refused: their data file would keep the temporary name; use .mha or .nrrd."""
+    if str(path).lower().endswith((".mhd", ".nhdr")):
+        raise InputError(f"{path}: detached-header formats are not written; use .mha or .nrrd")
     with atomic_path(path) as tmp:
         sitk.WriteImage(volume.to_sitk(), str(tmp), compress)

@@ -76,3 +76,12 @@ def test_sector_json_round_trip():
     d = s.to_json()
     d["camera"] = {"focal_px": 300}  # extra keys are tolerated
     assert SectorGeometry.from_json(d) == s
+
+
+@pytest.mark.parametrize("bad", [{"azimuth_fov_deg": "wide"}, {"apex_mm": [0, 1]}, {"apex_mm": 5},
+                                 {"elevation_fov_deg": float("nan")}, "not an object"])
+def test_sector_from_json_rejects_bad_values(bad):
+    d = SectorGeometry().to_json()
+    d = bad if isinstance(bad, str) else {**d, **bad}
+    with pytest.raises(InputError):
+        SectorGeometry.from_json(d)

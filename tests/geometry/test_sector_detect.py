@@ -187,3 +187,10 @@ def test_annotation_outside_and_noise_floor(make_sector_volume, rng):
     outside = noisy == 0
     noisy[outside] = rng.integers(0, 4, int(outside.sum()))
     assert_sector_close(detect_sector(volume.with_array(noisy), config=SectorDetectConfig(threshold=4)), truth)
+
+
+def test_pyramid_is_detected_as_one_apex(make_sector_volume):
+    """Two apexes within the pyramid tolerance are one apex: no offset on either fan."""
+    found = detect_sector(make_sector_volume(CASES["pyramid"]))
+    assert found.is_pyramid
+    assert found.azimuth_offset_mm == 0.0 and found.elevation_offset_mm == 0.0
