@@ -216,16 +216,13 @@ def _fragments_doc(tracker, times: np.ndarray, policy: str, frame_index: list[in
 
 
 def _compound(sequence: Sequence, T_model_from_volume: dict, vertices: np.ndarray, sector, config, out: Path) -> None:
-    from echofusion.compound import Compounder, grid_around
+    from echofusion.compound.sources import FrameSource, compound_frames
     from echofusion.io.volume import Volume, write_volume
 
-    cfg = config.compound
     if T_model_from_volume and len(vertices):
-        grid = grid_around(vertices, cfg.spacing_mm, cfg.margin_mm, cfg.max_voxels)
-        compounder = Compounder(grid, cfg)
-        for i, T in sorted(T_model_from_volume.items()):
-            compounder.add(sequence.volume(i), T, sector)
-        result = compounder.result()
+        frames = [FrameSource(i, (lambda i=i: sequence.volume(i)), T, sector)
+                  for i, T in sorted(T_model_from_volume.items())]
+        result = compound_frames(frames, config.compound, grid_points_model_mm=vertices).result()
     else:  # nothing localised: an empty volume on the first frame's grid, so every output exists
         first = sequence.volume(0)
         result = Volume(np.zeros(first.shape, np.float32), first.spacing_zyx_mm, first.origin_xyz_mm, first.direction)
