@@ -21,6 +21,10 @@ def add_arguments(p) -> None:
     p.add_argument("--batch-size", type=int, default=None, help="patches per step (default 2)")
     p.add_argument("--patch-size", type=int, default=None, help="patch edge in voxels (default 64)")
     p.add_argument("--lr", type=float, default=None, help="Adam learning rate (default 1e-3)")
+    p.add_argument("--lr-schedule", choices=["constant", "cosine"], default=None,
+                   help="constant (the paper, default) or cosine decay over --max-steps/--max-minutes")
+    p.add_argument("--init", default=None, metavar="WEIGHTS",
+                   help="start from these weights (.safetensors with its JSON) instead of random ones: fine-tuning")
     p.add_argument("--weight-decay", type=float, default=None, help="L2 regularisation (default 1e-5)")
     p.add_argument("--val-every", type=int, default=None, help="validate every N steps (default 250)")
     p.add_argument("--val-fraction", type=float, default=None, help="fraction of sequences for validation (0.2)")
@@ -41,6 +45,7 @@ def run(args) -> int:
     config = load_config(TrainConfig(), args.config)
     flags = {"labels": args.labels, "max_steps": args.max_steps, "max_minutes": args.max_minutes,
              "batch_size": args.batch_size, "patch_size": args.patch_size, "learning_rate": args.lr,
+             "lr_schedule": args.lr_schedule, "init_weights": args.init,
              "weight_decay": args.weight_decay, "val_every": args.val_every, "val_fraction": args.val_fraction,
              "spacing_mm": args.spacing, "device": args.device, "seed": args.seed}
     config = overlay(config, {k: v for k, v in flags.items() if v is not None}, where="command line")

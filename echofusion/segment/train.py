@@ -39,6 +39,9 @@ class TrainConfig:
     patch_size: int = 64
     batch_size: int = 2
     learning_rate: float = 1e-3
+    lr_schedule: str = "constant"       # "constant" (the paper) or "cosine": decay to min_lr_fraction * lr
+    min_lr_fraction: float = 0.05       # over the run's budget (max_steps or max_minutes, whichever ends first)
+    init_weights: str | None = None     # start from these weights (.safetensors + JSON) instead of random ones
     weight_decay: float = 1e-5          # the paper's L2 regularisation (its value is not given)
     noise_std: float = 0.02
     flip_prob: float = 0.5
@@ -117,11 +120,12 @@ def evaluate_frames(net, frames, normalisation: Normalisation, device) -> dict:
     from echofusion.segment.inference import TorchRunner, foreground_probability, pad_to_multiple
 
     was_training = net.training
+    multiple = _size_multiple(net)
     runner = TorchRunner(net, str(device))
     dices, empty_fg = [], []
     for f in frames:
         truth = f.full_label if f.full_label is not None else f.label
-        x, crop = pad_to_multiple(normalisation.apply(f.image), 8)
+        x, crop = pad_to_multiple(normalisation.apply(f.image), multiple)
         mask = foreground_probability(runner(x[None, None]))[crop] >= 0.5
         if truth.any():
             dices.append(dice(mask, truth))
@@ -132,6 +136,49 @@ def evaluate_frames(net, frames, normalisation: Normalisation, device) -> dict:
             "dice_std": float(np.std(dices)) if dices else float("nan"),
             "frames": len(dices), "empty_frames": len(empty_fg),
             "empty_foreground_fraction": float(np.mean(empty_fg)) if empty_fg else 0.0}
+
+
+def _size_multiple(net) -> int:
+    """Total stride of a MONAI UNet (the product of its strides), 8 for the paper's network."""
+    strides = getattr(net, "strides", None) or (2, 2, 2)
+    return int(np.prod([s if isinstance(s, int) else max(s) for s in strides]))
+
+
+def learning_rate_at(config: TrainConfig, step: int, minutes: float) -> float:
+    """Learning rate after ``step`` steps and ``minutes`` of training: constant, or a cosine from
+    ``learning_rate`` down to ``min_lr_fraction * learning_rate`` over the run's budget (the fraction
+    done is the larger of steps / max_steps and minutes / max_minutes)."""
+    if config.lr_schedule == "constant":
+        return config.learning_rate
+    done = step / max(1, config.max_steps)
+    if config.max_minutes:
+        done = max(done, minutes / config.max_minutes)
+    done = min(1.0, max(0.0, done))
+    low = config.min_lr_fraction * config.learning_rate
+    return low + 0.5 * (config.learning_rate - low) * (1.0 + math.cos(math.pi * done))
+
+
+def _check_config(config: TrainConfig) -> None:
+    if config.labels not in ("weak", "full"):
+        raise InputError(f"labels must be 'weak' or 'full', got {config.labels!r}")
+    if config.lr_schedule not in ("constant", "cosine"):
+        raise InputError(f"lr_schedule must be 'constant' or 'cosine', got {config.lr_schedule!r}")
+    if not 0.0 <= config.min_lr_fraction <= 1.0:
+        raise InputError(f"min_lr_fraction must be in [0, 1], got {config.min_lr_fraction}")
+    if config.learning_rate <= 0 or config.batch_size < 1 or config.max_steps < 1:
+        raise InputError("learning_rate, batch_size and max_steps must be positive")
+
+
+def _load_init(net, config: TrainConfig):
+    """Copy the weights ``config.init_weights`` into ``net`` (the architectures must match)."""
+    from echofusion.segment.weights import load_network
+
+    init, info = load_network(config.init_weights)
+    if info.network.to_json() != config.network.to_json():
+        raise InputError(f"--init {config.init_weights}: its network {info.network.to_json()} is not the one "
+                         f"being trained {config.network.to_json()}")
+    net.load_state_dict(init.state_dict())
+    return info
 
 
 # ---------------------------------------------------------------- the loop
@@ -168,8 +215,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     from echofusion.segment.weights import WeightsInfo, git_commit, save_weights
 
     config = config or TrainConfig()
-    if config.labels not in ("weak", "full"):
-        raise InputError(f"labels must be 'weak' or 'full', got {config.labels!r}")
+    _check_config(config)
     out = Path(out)
     world = int(os.environ.get("WORLD_SIZE", "1"))
     rank = int(os.environ.get("RANK", "0"))
@@ -184,7 +230,6 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
         dist.init_process_group(backend="nccl" if device.type == "cuda" else "gloo")
     main_rank = rank == 0
     if main_rank:
-        out.mkdir(parents=True, exist_ok=True)
         if not resume and (out / "checkpoint.json").exists():
             raise InputError(f"{out} holds a checkpoint already: pass --resume to continue it, or choose another OUT")
 
@@ -197,6 +242,10 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     val_frames = [f for e in val_entries
                   for f in load_frames(e, "full", config.spacing_mm, config.max_frames_per_sequence)]
     spacing = train_frames[0].spacing_mm
+    spacings = sorted({round(f.spacing_mm, 4) for f in train_frames + val_frames})
+    if len(spacings) > 1:
+        raise InputError(f"the data mixes voxel spacings {spacings} mm: pass --spacing to resample every frame "
+                         "to one spacing")
     if progress and main_rank:
         print(f"train: {len(train_entries)} training sequences ({len(train_frames)} frames), {len(val_entries)} "
               f"validation sequences ({len(val_frames)} frames), spacing {spacing:g} mm, device {device}, "
@@ -207,11 +256,19 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     optimizer = torch.optim.Adam(net.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
     normalisation = Normalisation()
     step, best, history_seconds = 0, -1.0, 0.0
+    init_info = None
+    if config.init_weights and not resume:
+        init_info = _load_init(net, config)
+        if init_info.spacing_mm and abs(init_info.spacing_mm - spacing) > 1e-3:
+            raise InputError(f"--init {config.init_weights} was trained at {init_info.spacing_mm:g} mm, the data "
+                             f"is at {spacing:g} mm: pass --spacing {init_info.spacing_mm:g}")
     if resume:
         meta = load_checkpoint(out, net, optimizer)
         step, best, history_seconds = int(meta["step"]), float(meta["best_val_dice"]), float(meta.get("seconds", 0.0))
         if progress and main_rank:
             print(f"train: resumed at step {step} (best validation Dice {best:.4f})", file=sys.stderr, flush=True)
+    if main_rank:
+        out.mkdir(parents=True, exist_ok=True)   # only once data and weights loaded: a failed start leaves no OUT
     model = net
     if world > 1:
         from torch.nn.parallel import DistributedDataParallel
@@ -226,11 +283,13 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                            flip_prob=config.flip_prob, pos=config.pos, neg=config.neg)
     loss_fn = torch.nn.CrossEntropyLoss()
     info_training = {
-        "data": str(Path(data).resolve()), "labels": config.labels,
+        "data": Path(data).resolve().name, "labels": config.labels,
         "train_sequences": [e.name for e in train_entries], "val_sequences": [e.name for e in val_entries],
         "seeds": sorted({e.seed for e in train_entries + val_entries if e.seed is not None}),
         "recipe": to_dict(config), "git_commit": git_commit(),
     }
+    if config.init_weights:
+        info_training["init_weights"] = Path(config.init_weights).name
     target = config.target or _sequence_target(train_entries[0].path)
 
     def save_best(val: dict) -> None:
@@ -251,6 +310,9 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     while step < config.max_steps and (deadline is None or time.perf_counter() < deadline):
         images, labels = sampler.batch(config.batch_size)
         images, labels = images.to(device), labels.to(device)
+        lr = learning_rate_at(config, step, (history_seconds + time.perf_counter() - t0) / 60.0)
+        for group in optimizer.param_groups:
+            group["lr"] = lr
         optimizer.zero_grad(set_to_none=True)
         loss = loss_fn(model(images), labels)
         loss.backward()
@@ -266,7 +328,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
             mean = float(np.mean(losses))
             first_loss = mean if first_loss is None else first_loss
             last_loss = mean
-            _log({"event": "step", "step": step, "loss": mean, "patches_per_s": patches_window / (now - t_window),
+            _log({"event": "step", "step": step, "loss": mean, "patches_per_s": patches_window / (now - t_window), "lr": lr,
                   "minutes": (history_seconds + now - t0) / 60.0}, out, progress)
             t_window, patches_window, losses = now, 0, []
         if main_rank and val_frames and step % config.val_every == 0:

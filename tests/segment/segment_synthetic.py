@@ -27,8 +27,8 @@ def ellipsoid_frame(rng, n=48, absent=False):
     return np.clip(grey, 0, 255).astype(np.uint8), label.astype(np.uint8)
 
 
-def write_synthetic_dataset(root: Path, sequences=3, frames=3, n=48, seed=0, absent_every=3) -> Path:
-    """``root`` with ``sequences`` sequence folders (full and weak labels)."""
+def write_synthetic_dataset(root: Path, sequences=3, frames=3, n=48, seed=0, absent_every=3, spacing=1.0) -> Path:
+    """``root`` with ``sequences`` sequence folders (full and weak labels), isotropic ``spacing`` mm."""
     rng = np.random.default_rng(seed)
     root.mkdir(parents=True, exist_ok=True)
     for s in range(sequences):
@@ -37,6 +37,8 @@ def write_synthetic_dataset(root: Path, sequences=3, frames=3, n=48, seed=0, abs
                 absent = absent_every and (i % absent_every == absent_every - 1)
                 image, label = ellipsoid_frame(rng, n, absent)
                 weak = weak_label_from_full(label, 5).astype(np.uint8) if label.any() else label
-                w.add_frame(Volume(image), i * 0.1, label=Volume(label), extra_volumes={"weak_label": Volume(weak)},
+                sp = (spacing,) * 3
+                w.add_frame(Volume(image, spacing_zyx_mm=sp), i * 0.1, label=Volume(label, spacing_zyx_mm=sp),
+                            extra_volumes={"weak_label": Volume(weak, spacing_zyx_mm=sp)},
                             extra={"target_visible": bool(label.any())})
     return root

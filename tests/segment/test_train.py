@@ -120,3 +120,51 @@ def test_smoke_training_loss_decreases_and_resumes(dataset, tmp_path):
     assert [r["step"] for r in log if r["event"] == "step"][-1] == 50
     assert {"loss", "patches_per_s"} <= set(log[0])
     assert any("val_dice" in r for r in log)
+
+
+def test_cosine_schedule_runs_from_lr_to_floor_over_the_budget():
+    from echofusion.segment.train import learning_rate_at
+
+    cfg = TrainConfig(learning_rate=1e-3, lr_schedule="cosine", min_lr_fraction=0.1, max_steps=100)
+    assert learning_rate_at(cfg, 0, 0.0) == pytest.approx(1e-3)
+    assert learning_rate_at(cfg, 50, 0.0) == pytest.approx(0.55e-3)
+    assert learning_rate_at(cfg, 100, 0.0) == pytest.approx(1e-4)
+    timed = TrainConfig(**{**cfg.__dict__, "max_steps": 10_000, "max_minutes": 10.0})
+    assert learning_rate_at(timed, 10, 5.0) == pytest.approx(0.55e-3)   # minutes end first
+    assert learning_rate_at(TrainConfig(), 5000, 60.0) == 1e-3           # the paper: constant
+    with pytest.raises(InputError, match="lr_schedule"):
+        train("unused", "unused", TrainConfig(lr_schedule="step"), progress=False)
+
+
+def test_fine_tuning_starts_from_the_given_weights(dataset, tmp_path):
+    from echofusion.segment.weights import load_tensors
+
+    cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=20, log_every=10, val_every=20, checkpoint_every=20,
+                      val_fraction=0.34, device="cpu")
+    train(dataset, tmp_path / "a", cfg, progress=False)
+    first = load_tensors(tmp_path / "a" / "model.safetensors")
+    zero = TrainConfig(**{**cfg.__dict__, "max_steps": 1, "learning_rate": 1e-12, "lr_schedule": "cosine",
+                          "init_weights": str(tmp_path / "a" / "model.safetensors"), "seed": 5})
+    train(dataset, tmp_path / "b", zero, progress=False)
+    tuned = load_tensors(tmp_path / "b" / "model.safetensors")
+    conv = [k for k in first if k.endswith("conv.weight")][0]
+    # a step at a vanishing learning rate leaves the initial weights (a random init would differ entirely)
+    assert np.allclose(tuned[conv].numpy(), first[conv].numpy(), atol=1e-6)
+    assert json.loads((tmp_path / "b" / "model.json").read_text())["training"]["init_weights"] == "model.safetensors"
+    other = TrainConfig(**{**zero.__dict__, "network": type(cfg.network)(channels=(8, 16, 32, 64))})
+    with pytest.raises(InputError, match="is not the one"):
+        train(dataset, tmp_path / "c", other, progress=False)
+    assert not (tmp_path / "c").exists()        # a failed start leaves no empty OUT behind
+
+
+def test_mixed_spacings_need_an_explicit_spacing(tmp_path):
+    a = write_synthetic_dataset(tmp_path / "a", sequences=2, frames=1, n=32)
+    b = write_synthetic_dataset(tmp_path / "b", sequences=1, frames=1, n=32, spacing=1.5)
+    mixed = tmp_path / "mixed"
+    mixed.mkdir()
+    for root in (a, b):
+        for seq in sorted(p for p in root.iterdir() if (p / "sequence.json").is_file()):
+            (mixed / f"{root.name}_{seq.name}").symlink_to(seq.resolve())
+    with pytest.raises(InputError, match="mixes voxel spacings"):
+        train(mixed, tmp_path / "run", TrainConfig(patch_size=16, max_steps=1, val_fraction=0.34, device="cpu"),
+              progress=False)
