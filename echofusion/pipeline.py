@@ -49,7 +49,8 @@ class PipelineConfig:
     progress: bool = True
 
 
-STAGES = ("segment", "geometry", "depth", "track", "integrate", "raycast", "relocalise", "compound", "output")
+STAGES = ("segment", "geometry", "depth", "label", "track", "integrate", "raycast", "relocalise", "volumetric",
+          "compound", "output")
 
 
 def _sector(sequence: Sequence, config: PipelineConfig):
@@ -112,8 +113,10 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
     T_volume_from_camera = camera.T_volume_from_camera
     T_camera_from_volume = se3.invert(T_volume_from_camera)
     # The model frame of each fragment is the volume frame of its first frame.
-    tracker = Tracker(camera.K(), camera.width_px, camera.height_px, config.tracking, T_volume_from_camera)
+    tracker = Tracker(camera.K(), camera.width_px, camera.height_px, config.tracking, T_volume_from_camera,
+                      T_volume_from_camera=T_volume_from_camera)
     seconds["geometry"] += time.perf_counter() - t
+    labels = _LabelObserver(sector, config.tracking.volumetric) if config.tracking.volumetric.enabled else None
 
     n = len(sequence)
     for i in range(n):
@@ -125,8 +128,11 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
         depth = renderer.render(segmentation, volume)
         seconds["depth"] += time.perf_counter() - t
         depth_mm = np.zeros_like(depth.depth_mm) if depth.empty else depth.depth_mm
-        record = tracker.track(depth_mm)
-        for stage in ("raycast", "track", "integrate", "relocalise"):
+        t = time.perf_counter()
+        label = labels(segmentation.mask, volume) if labels is not None and not depth.empty else None
+        seconds["label"] += time.perf_counter() - t
+        record = tracker.track(depth_mm, label)
+        for stage in ("raycast", "track", "integrate", "relocalise", "volumetric"):
             seconds[stage] += tracker.timings.get(stage, 0.0)
         if config.progress and (i + 1 == n or (i + 1) % 5 == 0):
             rate = (i + 1) / max(time.perf_counter() - t_start, 1e-9)
@@ -189,6 +195,27 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
 
         write_run_report(out, sequence if sequence.root is not None else None)
     return metrics
+
+
+class _LabelObserver:
+    """Per frame: the label's boundary points and signed distance for the volumetric alignment; the
+    sector's edge distance is computed once per volume grid."""
+
+    def __init__(self, sector, config):
+        self.sector, self.config = sector, config
+        self._edge = None
+        self._grid = None
+
+    def __call__(self, mask: np.ndarray, volume):
+        from echofusion.compound.weights import sector_mask
+        from echofusion.slam.volumetric import observe_label, sector_edge_distance_mm
+
+        grid = (volume.shape, volume.spacing_zyx_mm, tuple(volume.origin_xyz_mm), volume.direction.tobytes())
+        if grid != self._grid:
+            self._edge = sector_edge_distance_mm(sector_mask(volume, self.sector) > 0, volume.spacing_zyx_mm)
+            self._grid = grid
+        return observe_label(np.asarray(mask) > 0, self._edge, volume.T_volume_from_index(), volume.spacing_zyx_mm,
+                             self.config)
 
 
 RUN_OUTPUTS = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz", "metrics.json", "report.html",

@@ -1,4 +1,5 @@
-"""Tracking settings (:class:`TrackingConfig`): TSDF, ICP, loss gates and relocalisation.
+"""Tracking settings (:class:`TrackingConfig`): TSDF, ICP, loss gates, relocalisation and the
+volumetric label alignment (:class:`~echofusion.slam.volumetric.VolumetricConfig`).
 
 Lengths in mm and angles in degrees, as everywhere at the project's interfaces; the engine adapter
 (:mod:`echofusion.slam.engine`) converts them to Open3D's scene units. Defaults were measured on
@@ -8,6 +9,8 @@ the simulator (``benchmarks/tracking.py``, ``docs/tracking.md``).
 from __future__ import annotations
 
 import dataclasses
+
+from echofusion.slam.volumetric import VolumetricConfig
 
 
 @dataclasses.dataclass
@@ -70,4 +73,5 @@ class TrackingConfig:
     icp: ICPConfig = dataclasses.field(default_factory=ICPConfig)
     loss: LossConfig = dataclasses.field(default_factory=LossConfig)
     relocalise: RelocaliseConfig = dataclasses.field(default_factory=RelocaliseConfig)
+    volumetric: VolumetricConfig = dataclasses.field(default_factory=VolumetricConfig)
     on_loss: str = "relocalise"

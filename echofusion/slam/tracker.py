@@ -5,6 +5,12 @@ tracker estimates ``T_model_from_camera``; the model frame of a fragment is the 
 camera pose it was started with (``T_model_from_camera_initial``, e.g. the camera's
 ``T_volume_from_camera`` so that the model frame is the first volume's frame).
 
+With the frame's label (:class:`~echofusion.slam.volumetric.LabelObservation`) and the camera's
+``T_volume_from_camera``, the ICP estimate is refined by aligning the label against a fused signed-
+distance model of the target (:mod:`echofusion.slam.volumetric`), the loss gates judge that
+alignment, and relocalisation searches with it; without a label the tracker is the paper's
+depth-only KinectFusion.
+
 Statuses (``fragments.json``): ``initial`` (first frame of fragment 0), ``tracked``,
 ``relocalised`` (found again in the kept model), ``lost`` (not localised, not integrated) and
 ``reset`` (first frame of a new fragment, ``on_loss="reset"``).
@@ -22,7 +28,8 @@ from echofusion.geometry import se3
 from echofusion.slam.config import TrackingConfig
 from echofusion.slam.engine import OdometryFailed, TSDFEngine
 from echofusion.slam.loss import AlignmentCheck, alignment_residual, jump_ok, residual_ok, valid_depth_ok
-from echofusion.slam.relocalise import relocalise
+from echofusion.slam.relocalise import candidate_poses, relocalise
+from echofusion.slam.volumetric import LabelObservation, SDFModel, VolumetricCheck, volumetric_ok
 
 LOCALISED = ("initial", "tracked", "relocalised", "reset")
 
@@ -37,6 +44,7 @@ class FrameRecord:
     T_model_from_camera: np.ndarray | None
     reason: str = ""
     check: AlignmentCheck | None = None
+    volumetric: VolumetricCheck | None = None
 
     @property
     def localised(self) -> bool:
@@ -82,7 +90,7 @@ class Tracker:
     """
 
     def __init__(self, K: np.ndarray, width_px: int, height_px: int, config: TrackingConfig | None = None,
-                 T_model_from_camera_initial: np.ndarray | None = None):
+                 T_model_from_camera_initial: np.ndarray | None = None, T_volume_from_camera: np.ndarray | None = None):
         self.config = config or TrackingConfig()
         if self.config.on_loss not in ("relocalise", "reset"):
             raise ConfigError(f"on_loss must be 'relocalise' or 'reset', got '{self.config.on_loss}'")
@@ -98,6 +106,10 @@ class Tracker:
         self.timings: dict[str, float] = {}
         self._previous_depth: np.ndarray | None = None
         self._tracking = False                            # was the previous frame localised?
+        # volumetric label alignment (needs the camera's place in the volume)
+        self.T_volume_from_camera = None if T_volume_from_camera is None else np.asarray(T_volume_from_camera, float)
+        self.sdf: SDFModel | None = None                  # the current fragment's label model
+        self._label: LabelObservation | None = None       # this frame's label, when it is used
 
     # --- public ----------------------------------------------------------------------------
 
@@ -113,12 +125,16 @@ class Tracker:
         poses = self.fragments[-1].poses
         return [poses[i] for i in sorted(poses)]
 
-    def track(self, depth_mm: np.ndarray) -> FrameRecord:
-        """Localise and fuse one (H, W) z-depth image (mm, 0 = none)."""
+    def track(self, depth_mm: np.ndarray, label: LabelObservation | None = None) -> FrameRecord:
+        """Localise and fuse one (H, W) z-depth image (mm, 0 = none) and, when given (and
+        ``volumetric.enabled``), the frame's label observation (its volume frame)."""
         depth = np.ascontiguousarray(np.asarray(depth_mm, np.float32))
         if depth.shape != (self.height_px, self.width_px):
             raise ValueError(f"depth image {depth.shape} does not match the camera {(self.height_px, self.width_px)}")
-        self.timings = {"raycast": 0.0, "track": 0.0, "integrate": 0.0, "relocalise": 0.0}
+        self.timings = {"raycast": 0.0, "track": 0.0, "integrate": 0.0, "relocalise": 0.0, "volumetric": 0.0}
+        use = (label is not None and not label.empty and self.config.volumetric.enabled
+               and self.T_volume_from_camera is not None)
+        self._label = label if use else None
         index = len(self.records)
         if not valid_depth_ok(depth, self.config.loss):
             record = FrameRecord(index, "lost", None, None, "target not seen")
@@ -140,6 +156,57 @@ class Tracker:
         t = time.perf_counter()
         self.engine.integrate(depth, T)
         self.timings["integrate"] += time.perf_counter() - t
+        if self._label is not None:
+            t = time.perf_counter()
+            T_mv = self._model_from_volume(T)
+            if self.sdf is None:
+                self.sdf = SDFModel.around(self._label, self._label.sdf_mm.shape, T_mv, self.config.volumetric)
+            self.sdf.integrate(self._label, T_mv)
+            self.timings["volumetric"] += time.perf_counter() - t
+
+    # --- volumetric label alignment ----------------------------------------------------------
+
+    def _model_from_volume(self, T_model_from_camera: np.ndarray) -> np.ndarray:
+        return T_model_from_camera @ se3.invert(self.T_volume_from_camera)
+
+    def _align_label(self, T_model_from_camera_init: np.ndarray) -> tuple[np.ndarray, VolumetricCheck, bool, str]:
+        """Refine a camera pose by aligning this frame's label against the fragment's label model."""
+        t = time.perf_counter()
+        T_mv, check = self.sdf.align(self._label, self._model_from_volume(T_model_from_camera_init))
+        self.timings["volumetric"] += time.perf_counter() - t
+        ok, reason = volumetric_ok(check, self.config.volumetric)
+        return T_mv @ self.T_volume_from_camera, check, ok, reason
+
+    def _predicted(self) -> np.ndarray:
+        """Constant-velocity prediction of the next ``T_model_from_camera`` in the current fragment."""
+        poses = self.good_poses()
+        if len(poses) < 2:
+            return poses[-1]
+        return poses[-1] @ se3.invert(poses[-2]) @ poses[-1]
+
+    def _track_label(self, index: int, depth: np.ndarray, T_previous: np.ndarray, T_init: np.ndarray,
+                     check: AlignmentCheck | None) -> FrameRecord:
+        T, vcheck, ok, reason = self._align_label(T_init)
+        if ok:
+            ok, reason = jump_ok(se3.invert(T_previous) @ T, self.config.loss)
+        if not ok:
+            return self._recover(index, depth, reason, check)
+        self._integrate(depth, T)
+        self.fragments[-1].poses[index] = T
+        return FrameRecord(index, "tracked", self.fragments[-1].id, T, check=check, volumetric=vcheck)
+
+    def _relocalise_label(self) -> tuple[np.ndarray | None, VolumetricCheck | None]:
+        """Search the pose of this frame's label in the fragment's label model from the candidates
+        of :func:`~echofusion.slam.relocalise.candidate_poses`; the passing one with the smallest
+        median residual, else None."""
+        good = self.good_poses()
+        centre = se3.apply(self._model_from_volume(good[-1]), self._label.points_volume_mm).mean(axis=0)
+        best, best_check = None, None
+        for T0 in [self._predicted()] + candidate_poses(good, centre, self.config.relocalise):
+            T, check, ok, _ = self._align_label(T0)
+            if ok and (best_check is None or check.median_abs_mm < best_check.median_abs_mm):
+                best, best_check = T, check
+        return best, best_check
 
     def _start_fragment(self, index: int, depth: np.ndarray, status: str) -> FrameRecord:
         if self.fragments:
@@ -148,6 +215,7 @@ class Tracker:
                 self.engine = TSDFEngine(self.K, self.width_px, self.height_px, self.config.tsdf, self.config.icp)
             else:
                 self.engine.reset()
+            self.sdf = None                                # a new fragment starts a new label model
         fragment = Fragment(len(self.fragments))
         self.fragments.append(fragment)
         T = self.T_initial.copy()
@@ -169,9 +237,13 @@ class Tracker:
             odo = self.engine.odometry(depth, reference)
         except OdometryFailed as exc:
             self.timings["track"] += time.perf_counter() - t
+            if self._label is not None and self.sdf is not None:
+                return self._track_label(index, depth, T_previous, self._predicted(), None)
             return self._recover(index, depth, f"ICP failed: {exc}")
         check = alignment_residual(depth, reference, self.K, odo.T_reference_from_live, cfg.loss.inlier_mm)
         self.timings["track"] += time.perf_counter() - t
+        if self._label is not None and self.sdf is not None:
+            return self._track_label(index, depth, T_previous, T_previous @ odo.T_reference_from_live, check)
         ok, reason = residual_ok(check, cfg.loss)
         if ok:
             ok, reason = jump_ok(odo.T_reference_from_live, cfg.loss)
@@ -189,6 +261,14 @@ class Tracker:
             record.reason = reason or "lost before"
             return record
         t = time.perf_counter()
+        if self._label is not None and self.sdf is not None and self.good_poses():
+            T, vcheck = self._relocalise_label()
+            self.timings["relocalise"] += time.perf_counter() - t
+            if T is None:
+                return FrameRecord(index, "lost", None, None, reason or "not relocalised", check)
+            self._integrate(depth, T)
+            self.fragments[-1].poses[index] = T
+            return FrameRecord(index, "relocalised", self.fragments[-1].id, T, reason, check, vcheck)
         found = relocalise(self.engine, depth, self.good_poses(), self.config.loss, self.config.relocalise)
         self.timings["relocalise"] += time.perf_counter() - t
         if found.T_model_from_camera is None:

@@ -1,0 +1,308 @@
+"""Volumetric alignment of the segmentation against a fused signed-distance model of the target.
+
+Depth-only ICP (the paper's KinectFusion) sees the surface nearest to the probe, a cap of the head
+that is close to a sphere: a rotation about the head's centre barely changes it. A 3D ultrasound
+volume shows more: its segmentation holds the target within the whole sector (flanks, far side,
+face). This module fuses the signed distance of each localised frame's label into a grid in the
+model frame (a TSDF built from volumes rather than depth images) and aligns each new label against
+it: the label's boundary points (voxel-face midpoints, mm) moved by ``T_model_from_volume`` should
+land on the model's zero level; Gauss-Newton on the point-to-SDF residuals with Huber weights.
+
+The sector cuts the label: boundary faces on the sector's edge are not the target's surface, and a
+voxel's signed distance is trusted only when it is smaller than its distance to the sector's edge
+(then the nearest label boundary lies inside the sector and is a real surface point).
+
+Frames: ``volume`` (a frame's own volume frame, mm), ``model`` (the fragment's model frame).
+Arrays are (Z, Y, X); points are (N, 3) x, y, z in mm.
+
+Measured on the simulator (docs/tracking.md): against a one-frame model the label of a frame 5 deg /
+5 mm off comes back to 0.03-0.08 deg of the truth. The shape still leaves a near-symmetry (the head
+is close to a spheroid): from some views a rotation of about 1 deg changes the residuals by less
+than their noise. An intensity term (normalised, smoothed intensities inside the head against a
+fused intensity model) was tried and dropped: ultrasound intensities depend on the view (shadowing,
+incidence), and on its own it moved the truth by 5-15 deg.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from scipy import ndimage
+
+from echofusion.geometry import se3
+
+
+@dataclasses.dataclass
+class VolumetricConfig:
+    """Label-to-model alignment (:mod:`echofusion.slam.volumetric`). Lengths in mm."""
+
+    enabled: bool = True
+    spacing_mm: float = 1.0              # model grid spacing
+    truncation_mm: float = 8.0           # signed distances beyond this are not stored
+    smoothing_vox: float = 1.0           # Gaussian sigma on the label before its 0.5 iso-surface (sub-voxel)
+    near_band_mm: float = 2.5            # within this of the surface the distance is sub-voxel (point to plane)
+    edge_margin_mm: float = 1.5          # label faces closer than this to the sector's edge are cut faces
+    grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
+    max_points: int = 8000               # boundary points used per alignment (an even subsample)
+    iterations: int = 100
+    huber_mm: float = 1.0
+    min_points: int = 200                # fewer boundary points: the target is not seen well enough
+    inlier_mm: float = 1.0               # |signed distance| below this after alignment: inlier
+    min_overlap: float = 0.5             # points with model distance behind them / points
+    min_inlier_ratio: float = 0.9        # inliers / overlapping points
+    max_median_mm: float = 0.35          # median |signed distance| after alignment
+    max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
+    sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
+
+
+@dataclasses.dataclass
+class LabelObservation:
+    """What one frame's label gives the aligner: boundary points (N, 3) mm in the volume frame and
+    the signed distance (Z, Y, X) float32 mm (negative inside) with its validity mask, on the grid
+    ``T_volume_from_index``."""
+
+    points_volume_mm: np.ndarray
+    sdf_mm: np.ndarray
+    valid: np.ndarray
+    T_volume_from_index: np.ndarray
+
+    @property
+    def empty(self) -> bool:
+        return len(self.points_volume_mm) == 0
+
+
+@dataclasses.dataclass
+class VolumetricCheck:
+    """Residuals of an alignment: ``points`` used, ``overlap`` (fraction with model distance),
+    ``inlier_ratio`` (|d| < inlier_mm among those), ``median_abs_mm`` and ``rms_mm``."""
+
+    points: int
+    overlap: float
+    inlier_ratio: float
+    median_abs_mm: float
+    rms_mm: float
+
+
+def sector_edge_distance_mm(inside: np.ndarray, spacing_zyx_mm) -> np.ndarray:
+    """(Z, Y, X) float32: distance (mm) from each voxel centre to the nearest voxel outside the
+    sector (0 outside). ``inside`` (Z, Y, X) bool; the volume's faces count as the sector's edge."""
+    padded = np.pad(np.asarray(inside, bool), 1, constant_values=False)
+    d = ndimage.distance_transform_edt(padded, sampling=spacing_zyx_mm)[1:-1, 1:-1, 1:-1]
+    return d.astype(np.float32)
+
+
+def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np.ndarray, spacing_zyx_mm,
+                  config: VolumetricConfig) -> LabelObservation:
+    """Boundary points and truncated signed distance of a (Z, Y, X) label ``mask`` (bool, inside the
+    sector); ``edge_mm`` from :func:`sector_edge_distance_mm` on the same grid."""
+    mask = np.asarray(mask, bool)
+    spacing = np.asarray(spacing_zyx_mm, float)
+    if not mask.any():
+        return LabelObservation(np.zeros((0, 3)), np.zeros(mask.shape, np.float32), np.zeros(mask.shape, bool),
+                                T_volume_from_index)
+    # signed distance on the bounding box of the mask grown by the truncation (the rest is invalid)
+    grow = np.ceil(config.truncation_mm / spacing).astype(int) + 3
+    nz = np.nonzero(mask)
+    lo = np.maximum([int(a.min()) for a in nz] - grow, 0)
+    hi = np.minimum([int(a.max()) + 1 for a in nz] + grow, mask.shape)
+    box = tuple(slice(a, b) for a, b in zip(lo, hi))
+    sdf_box, valid_box, verts_zyx = _subvoxel_sdf(mask[box], edge_mm[box], spacing, config)
+    sdf = np.zeros(mask.shape, np.float32)
+    valid = np.zeros(mask.shape, bool)
+    sdf[box], valid[box] = sdf_box, valid_box
+    points = verts_zyx[:, ::-1] + lo[::-1]
+    return LabelObservation(_to_physical(points, T_volume_from_index), sdf, valid, T_volume_from_index)
+
+
+def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, config: VolumetricConfig):
+    """Signed distance (mm, negative inside) to the label's smoothed boundary: the 0.5 iso-surface of
+    the mask blurred by ``smoothing_vox`` (marching cubes, sub-voxel). Near the surface it is the
+    point-to-plane distance to the nearest surface vertex, farther out the binary mask's Euclidean
+    distance. Returns it, its validity and the vertices (continuous z, y, x indices) farther than
+    ``edge_margin_mm`` from the sector's edge."""
+    from scipy.spatial import cKDTree
+    from skimage.measure import marching_cubes
+
+    soft = ndimage.gaussian_filter(mask.astype(np.float32), config.smoothing_vox)
+    if soft.max() <= 0.5 or soft.min() >= 0.5:
+        return np.zeros(mask.shape, np.float32), np.zeros(mask.shape, bool), np.zeros((0, 3))
+    verts, _, normals, _ = marching_cubes(soft, 0.5, spacing=tuple(spacing))     # mm (z, y, x)
+    half = 0.5 * float(spacing.min())
+    outside = soft < 0.5
+    far = np.where(outside, ndimage.distance_transform_edt(outside, sampling=spacing),
+                   -ndimage.distance_transform_edt(~outside, sampling=spacing)).astype(np.float32)
+    far -= np.sign(far) * half
+    near = np.argwhere(np.abs(far) < config.near_band_mm)
+    zyx = near * spacing
+    dist, nearest = cKDTree(verts).query(zyx, workers=-1)
+    # skimage's normals point towards decreasing values of ``soft``: outwards
+    plane = np.einsum("ni,ni->n", zyx - verts[nearest], normals[nearest])
+    plane = np.sign(far[tuple(near.T)]) * np.minimum(np.abs(plane), dist)
+    sdf = far.copy()
+    sdf[tuple(near.T)] = plane
+    valid = (np.abs(sdf) <= config.truncation_mm) & (edge_mm > np.abs(sdf) + half + 1.0)
+    keep = ndimage.map_coordinates(edge_mm, (verts / spacing).T, order=1) > config.edge_margin_mm
+    return sdf, valid, (verts / spacing)[keep]
+
+
+def _to_physical(index_xyz: np.ndarray, T_volume_from_index: np.ndarray) -> np.ndarray:
+    return index_xyz @ T_volume_from_index[:3, :3].T + T_volume_from_index[:3, 3]
+
+
+def _skew(v: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) cross-product matrices of (N, 3) vectors."""
+    z = np.zeros(len(v))
+    return np.stack([np.stack([z, -v[:, 2], v[:, 1]], -1), np.stack([v[:, 2], z, -v[:, 0]], -1),
+                     np.stack([-v[:, 1], v[:, 0], z], -1)], axis=1)
+
+
+class SDFModel:
+    """Fused truncated signed distance of the target on an axis-aligned grid in the model frame.
+
+    ``origin_model_mm`` (3,) x, y, z of voxel (0, 0, 0); ``shape`` (Z, Y, X); isotropic
+    ``spacing_mm``. :meth:`integrate` adds a frame, :meth:`align` finds ``T_model_from_volume``.
+    """
+
+    def __init__(self, origin_model_mm: np.ndarray, shape_zyx: tuple[int, int, int], config: VolumetricConfig):
+        self.config = config
+        self.spacing_mm = float(config.spacing_mm)
+        self.origin_model_mm = np.asarray(origin_model_mm, float)
+        self.shape = tuple(int(s) for s in shape_zyx)
+        self.sdf_mm = np.zeros(self.shape, np.float32)     # weighted mean
+        self.weight = np.zeros(self.shape, np.float32)
+        self.frames_integrated = 0
+
+    @classmethod
+    def around(cls, observation: LabelObservation, volume_shape_zyx, T_model_from_volume: np.ndarray,
+               config: VolumetricConfig) -> "SDFModel":
+        """A grid centred on ``observation``'s boundary points (model frame), wide enough for the
+        whole target however the first view cut it: the volume's largest extent plus the margin."""
+        centre = se3.apply(T_model_from_volume, observation.points_volume_mm).mean(axis=0)
+        extent = np.linalg.norm(observation.T_volume_from_index[:3, :3], axis=0) * np.asarray(volume_shape_zyx)[::-1]
+        half = 0.5 * float(extent.max()) + config.grid_margin_mm
+        n = int(np.ceil(2 * half / config.spacing_mm)) + 1
+        return cls(centre - half, (n, n, n), config)
+
+    # --- grid <-> model frame ----------------------------------------------------------------
+
+    def _index_xyz(self, points_model_mm: np.ndarray) -> np.ndarray:
+        return (np.asarray(points_model_mm, float) - self.origin_model_mm) / self.spacing_mm
+
+    def _sample(self, field: np.ndarray, index_xyz: np.ndarray, order: int = 1, cval: float = 0.0) -> np.ndarray:
+        return ndimage.map_coordinates(field, index_xyz[:, ::-1].T, order=order, mode="constant", cval=cval)
+
+    # --- fusion ------------------------------------------------------------------------------
+
+    def integrate(self, observation: LabelObservation, T_model_from_volume: np.ndarray) -> int:
+        """Fuse ``observation`` placed with ``T_model_from_volume``; returns the voxels updated."""
+        if observation.empty:
+            return 0
+        n = self._fuse(observation.sdf_mm, observation.valid, observation.T_volume_from_index, T_model_from_volume,
+                       self.sdf_mm, self.weight)
+        self.frames_integrated += 1
+        return n
+
+    def _fuse(self, values: np.ndarray, valid: np.ndarray, T_volume_from_index: np.ndarray,
+              T_model_from_volume: np.ndarray, mean: np.ndarray, weight: np.ndarray) -> int:
+        """Running mean of ``values`` (where ``valid``) into ``mean``/``weight``, sampled at the
+        model voxels that the valid voxels land near (backward, trilinear)."""
+        src = np.argwhere(valid)[:, ::-1].astype(np.float64)                   # (N, 3) x, y, z index
+        src_model = se3.apply(T_model_from_volume, _to_physical(src, T_volume_from_index))
+        idx = np.round(self._index_xyz(src_model)).astype(np.int64)
+        inside = np.all((idx >= 0) & (idx < np.asarray(self.shape)[::-1]), axis=1)
+        flat = np.unique(np.ravel_multi_index(idx[inside][:, ::-1].T, self.shape))
+        if not len(flat):
+            return 0
+        zyx = np.stack(np.unravel_index(flat, self.shape), axis=-1).astype(np.float64)
+        centres_model = self.origin_model_mm + zyx[:, ::-1] * self.spacing_mm
+        T_index_from_model = se3.invert(T_model_from_volume @ T_volume_from_index)
+        at = se3.apply(T_index_from_model, centres_model)[:, ::-1].T                       # (3, N) z, y, x
+        ok = ndimage.map_coordinates(valid.astype(np.float32), at, order=1, cval=0.0) > 0.999
+        v = ndimage.map_coordinates(values, at, order=1, cval=0.0)
+        flat, v = flat[ok], v[ok]
+        w_new = np.minimum(weight.flat[flat] + 1.0, self.config.max_weight)
+        mean.flat[flat] += (v - mean.flat[flat]) / w_new        # running mean; capped: a moving average
+        weight.flat[flat] = w_new
+        return int(len(flat))
+
+    # --- alignment ---------------------------------------------------------------------------
+
+    def residuals(self, points_model_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Model signed distance (mm) at (N, 3) model points and whether the model knows it there."""
+        idx = self._index_xyz(points_model_mm)
+        known = self._sample((self.weight > 0).astype(np.float32), idx) > 0.999
+        return self._sample(self.sdf_mm, idx), known
+
+    def _gradient(self, field: np.ndarray, points_model_mm: np.ndarray) -> np.ndarray:
+        idx = self._index_xyz(points_model_mm)
+        g = np.empty((len(idx), 3))
+        for axis in range(3):
+            step = np.zeros(3)
+            step[axis] = 0.5
+            g[:, axis] = (self._sample(field, idx + step) - self._sample(field, idx - step)) / self.spacing_mm
+        return g
+
+    def check(self, points_volume_mm: np.ndarray, T_model_from_volume: np.ndarray) -> VolumetricCheck:
+        """Residual statistics of ``points_volume_mm`` placed with ``T_model_from_volume``."""
+        d, known = self.residuals(se3.apply(T_model_from_volume, points_volume_mm))
+        n = len(d)
+        if n == 0 or not known.any():
+            return VolumetricCheck(n, 0.0, 0.0, float("inf"), float("inf"))
+        a = np.abs(d[known])
+        return VolumetricCheck(n, float(known.mean()), float(np.mean(a < self.config.inlier_mm)),
+                               float(np.median(a)), float(np.sqrt(np.mean(a ** 2))))
+
+    def _term(self, field, q, r, known, sigma, huber, centre, weight):
+        """Normal equations (H, b) of one term: residuals ``r`` (known ones) at model points ``q``."""
+        qk, rk = q[known], r[known]
+        if len(qk) < 6:
+            return np.zeros((6, 6)), np.zeros(6)
+        g = self._gradient(field, qk)
+        J = np.concatenate([np.einsum("ni,nij->nj", g, -_skew(qk - centre)), g], axis=1) / sigma
+        e = rk / sigma
+        a = np.abs(e)
+        w = np.where(a <= huber, 1.0, huber / np.maximum(a, 1e-12)) * (weight / len(qk))
+        return (J * w[:, None]).T @ J, (J * w[:, None]).T @ e
+
+    def align(self, observation: LabelObservation, T_model_from_volume_init: np.ndarray,
+              iterations: int | None = None) -> tuple[np.ndarray, VolumetricCheck]:
+        """Refine ``T_model_from_volume`` so that the label's boundary points (volume frame) land on the
+        model's zero level: Gauss-Newton with Huber weights, rotation about the points' centroid.
+        Returns the pose and its :class:`VolumetricCheck`."""
+        cfg = self.config
+        pts = _even_subsample(np.asarray(observation.points_volume_mm, float), cfg.max_points)
+        T = np.asarray(T_model_from_volume_init, float).copy()
+        huber_d = cfg.huber_mm / cfg.sdf_sigma_mm
+        for _ in range(cfg.iterations if iterations is None else iterations):
+            q = se3.apply(T, pts)
+            d, known = self.residuals(q)
+            if known.sum() < 6:
+                break
+            centre = q[known].mean(axis=0)
+            H, b = self._term(self.sdf_mm, q, d, known, cfg.sdf_sigma_mm, huber_d, centre, 1.0)
+            xi = -np.linalg.solve(H + 1e-9 * np.trace(H) * np.eye(6), b)
+            R = se3.from_rotvec_deg(np.degrees(xi[:3]))[:3, :3]
+            T = se3.make_pose(R, centre + xi[3:] - R @ centre) @ T
+            if np.linalg.norm(xi[:3]) < 1e-6 and np.linalg.norm(xi[3:]) < 1e-5:
+                break
+        return T, self.check(pts, T)
+
+
+def volumetric_ok(check: VolumetricCheck, config: VolumetricConfig) -> tuple[bool, str]:
+    """The residual gate of a volumetric alignment: enough points, overlap, inliers, median."""
+    if check.points < config.min_points:
+        return False, f"too few label boundary points ({check.points})"
+    if check.overlap < config.min_overlap:
+        return False, f"label overlap with the model {check.overlap:.2f} < {config.min_overlap}"
+    if check.inlier_ratio < config.min_inlier_ratio:
+        return False, f"label inliers {check.inlier_ratio:.2f} < {config.min_inlier_ratio}"
+    if check.median_abs_mm > config.max_median_mm:
+        return False, f"label median residual {check.median_abs_mm:.2f} mm > {config.max_median_mm} mm"
+    return True, ""
+
+
+def _even_subsample(points: np.ndarray, n: int) -> np.ndarray:
+    if len(points) <= n:
+        return points
+    return points[np.linspace(0, len(points) - 1, n).round().astype(int)]
