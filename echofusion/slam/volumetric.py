@@ -41,11 +41,11 @@ class VolumetricConfig:
     spacing_mm: float = 1.0              # model grid spacing
     truncation_mm: float = 8.0           # signed distances beyond this are not stored
     smoothing_vox: float = 1.0           # Gaussian sigma on the label before its 0.5 iso-surface (sub-voxel)
-    near_band_mm: float = 2.5            # within this of the surface the distance is sub-voxel (point to plane)
+    near_band_mm: float = 3.0            # within this of the surface the distance is sub-voxel (point to plane)
     edge_margin_mm: float = 1.5          # label faces closer than this to the sector's edge are cut faces
     grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
-    max_points: int = 8000               # boundary points used per alignment (an even subsample)
-    iterations: int = 100
+    max_points: int = 5000               # boundary points used per alignment (an even subsample)
+    iterations: int = 30
     huber_mm: float = 1.0
     min_points: int = 200                # fewer boundary points: the target is not seen well enough
     inlier_mm: float = 1.0               # |signed distance| below this after alignment: inlier
@@ -130,20 +130,34 @@ def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, co
     verts, _, normals, _ = marching_cubes(soft, 0.5, spacing=tuple(spacing))     # mm (z, y, x)
     half = 0.5 * float(spacing.min())
     outside = soft < 0.5
-    far = np.where(outside, ndimage.distance_transform_edt(outside, sampling=spacing),
-                   -ndimage.distance_transform_edt(~outside, sampling=spacing)).astype(np.float32)
-    far -= np.sign(far) * half
-    near = np.argwhere(np.abs(far) < config.near_band_mm)
+    far = _coarse_signed_distance(outside, spacing)
+    near = np.argwhere(np.abs(far) < config.near_band_mm + 2.0 * float(spacing.max()))   # coarse error
     zyx = near * spacing
     dist, nearest = cKDTree(verts).query(zyx, workers=-1)
     # skimage's normals point towards decreasing values of ``soft``: outwards
     plane = np.einsum("ni,ni->n", zyx - verts[nearest], normals[nearest])
-    plane = np.sign(far[tuple(near.T)]) * np.minimum(np.abs(plane), dist)
+    plane = np.where(outside[tuple(near.T)], 1.0, -1.0) * np.minimum(np.abs(plane), dist)
     sdf = far.copy()
     sdf[tuple(near.T)] = plane
-    valid = (np.abs(sdf) <= config.truncation_mm) & (edge_mm > np.abs(sdf) + half + 1.0)
-    keep = ndimage.map_coordinates(edge_mm, (verts / spacing).T, order=1) > config.edge_margin_mm
+    # the blur bends the iso-surface within about 3 sigma of a cut: that far from the edge is not trusted
+    blur_mm = 3.0 * config.smoothing_vox * float(spacing.max())
+    valid = (np.abs(sdf) <= config.truncation_mm) & (edge_mm > np.abs(sdf) + half + blur_mm)
+    keep = ndimage.map_coordinates(edge_mm, (verts / spacing).T, order=1) > config.edge_margin_mm + blur_mm
     return sdf, valid, (verts / spacing)[keep]
+
+
+def _coarse_signed_distance(outside: np.ndarray, spacing: np.ndarray, factor: int = 2) -> np.ndarray:
+    """(Z, Y, X) float32 signed distance (mm, negative inside) of a boolean ``outside`` mask from
+    Euclidean distance transforms on a grid ``factor`` times coarser (within about a coarse voxel;
+    the band near the surface is replaced by exact point-to-plane distances)."""
+    coarse = outside[::factor, ::factor, ::factor]
+    step = spacing * factor
+    d = np.where(coarse, ndimage.distance_transform_edt(coarse, sampling=step),
+                 -ndimage.distance_transform_edt(~coarse, sampling=step)).astype(np.float32)
+    d -= np.sign(d) * 0.5 * float(step.min())
+    for axis in range(3):
+        d = np.repeat(d, factor, axis=axis)
+    return np.ascontiguousarray(d[:outside.shape[0], :outside.shape[1], :outside.shape[2]])
 
 
 def _to_physical(index_xyz: np.ndarray, T_volume_from_index: np.ndarray) -> np.ndarray:
@@ -211,12 +225,21 @@ class SDFModel:
         src_model = se3.apply(T_model_from_volume, _to_physical(src, T_volume_from_index))
         idx = np.round(self._index_xyz(src_model)).astype(np.int64)
         inside = np.all((idx >= 0) & (idx < np.asarray(self.shape)[::-1]), axis=1)
-        flat = np.unique(np.ravel_multi_index(idx[inside][:, ::-1].T, self.shape))
-        if not len(flat):
+        zyx = idx[inside][:, ::-1]
+        if not len(zyx):
             return 0
-        zyx = np.stack(np.unravel_index(flat, self.shape), axis=-1).astype(np.float64)
+        # mark the model voxels near the landed ones (a coarser or rotated source leaves gaps), on
+        # the bounding box of the hits only
+        grow = int(np.ceil(np.linalg.norm(T_volume_from_index[:3, :3], axis=0).max() / self.spacing_mm))
+        lo = np.maximum(zyx.min(axis=0) - grow, 0)
+        hi = np.minimum(zyx.max(axis=0) + grow + 1, self.shape)
+        hit = np.zeros(tuple(hi - lo), bool)
+        hit[tuple((zyx - lo).T)] = True
+        hit = ndimage.binary_dilation(hit, iterations=grow)
+        zyx = (np.argwhere(hit) + lo).astype(np.float64)
+        flat = np.ravel_multi_index(tuple(zyx.T.astype(np.int64)), self.shape)
         centres_model = self.origin_model_mm + zyx[:, ::-1] * self.spacing_mm
-        T_index_from_model = se3.invert(T_model_from_volume @ T_volume_from_index)
+        T_index_from_model = np.linalg.inv(T_model_from_volume @ T_volume_from_index)   # scaled: not rigid
         at = se3.apply(T_index_from_model, centres_model)[:, ::-1].T                       # (3, N) z, y, x
         ok = ndimage.map_coordinates(valid.astype(np.float32), at, order=1, cval=0.0) > 0.999
         v = ndimage.map_coordinates(values, at, order=1, cval=0.0)

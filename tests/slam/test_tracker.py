@@ -119,3 +119,50 @@ def test_reset_policy_starts_new_fragment(mesh):
     assert deg < 2.0 and mm < 3.0  # measured 1.2 deg against a one-frame model at 120 px
     # the main model (fragment 0) is kept for the mesh
     assert tracker.model_engine is not tracker.engine and tracker.model_engine.frames_integrated == 6
+
+
+# --- with the frame's label: volumetric alignment against the fused label model -------------
+
+VOL_N, VOL_SPACING = 72, 2.0
+# the camera sits above the volume looking along +y (the beam axis): camera z -> volume y
+T_VOLUME_FROM_CAMERA = se3.make_pose(np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]),
+                                     [72.0, -40.0, 72.0])
+
+
+def _label_observation(mesh, T_world_from_camera, edge):
+    """The label of ``mesh`` in the volume seen by the camera at ``T_world_from_camera``."""
+    import open3d as o3d
+    import open3d.core as o3c
+
+    from echofusion.slam.volumetric import VolumetricConfig, observe_label
+
+    k, j, i = np.meshgrid(*(np.arange(VOL_N),) * 3, indexing="ij")
+    p_volume = np.stack([i, j, k], -1).reshape(-1, 3) * VOL_SPACING
+    p_world = se3.apply(T_world_from_camera @ se3.invert(T_VOLUME_FROM_CAMERA), p_volume)
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(mesh)
+    inside = scene.compute_occupancy(o3c.Tensor(p_world.astype(np.float32))).numpy() > 0
+    T_index = np.diag([VOL_SPACING] * 3 + [1.0])
+    return observe_label(inside.reshape((VOL_N,) * 3), edge, T_index, (VOL_SPACING,) * 3, VolumetricConfig())
+
+
+def test_label_alignment_tracks_and_relocalises_a_30_degree_jump(mesh):
+    """With labels the tracker follows the orbit and finds the frame after a 30-degree jump again,
+    to within a degree (depth-only: within 4.5 degrees, above). Measured 0.3-0.8 deg and 0.6-1.6 mm
+    at the camera, 120 mm from the head (2 mm label voxels, a faceted mesh)."""
+    from echofusion.slam.volumetric import sector_edge_distance_mm
+
+    edge = sector_edge_distance_mm(np.ones((VOL_N,) * 3, bool), (VOL_SPACING,) * 3)
+    poses = _jump_poses()
+    tracker = Tracker(K, W, W, TrackingConfig(), T_model_from_camera_initial=poses[0],
+                      T_volume_from_camera=T_VOLUME_FROM_CAMERA)
+    for T in poses:
+        tracker.track(render_depth(mesh, K, W, W, T), _label_observation(mesh, T, edge))
+    statuses = [r.status for r in tracker.records]
+    assert statuses[:6] == ["initial"] + ["tracked"] * 5
+    assert statuses[6] == "relocalised" and len(tracker.fragments) == 1
+    assert all(r.volumetric is not None for r in tracker.records[1:])
+    for r in tracker.records:
+        deg, mm = _errors(r.T_model_from_camera, poses[r.index])
+        assert deg < 1.0 and mm < 2.2, (r.index, deg, mm)
+    assert tracker.sdf.frames_integrated == len(poses)

@@ -1,0 +1,102 @@
+"""Volumetric label alignment (echofusion.slam.volumetric) on analytic labels with known poses."""
+
+import numpy as np
+import pytest
+
+from echofusion.geometry import se3
+from echofusion.slam.volumetric import (SDFModel, VolumetricCheck, VolumetricConfig, observe_label,
+                                        sector_edge_distance_mm, volumetric_ok)
+
+N, SPACING = 64, 1.5
+T_INDEX = np.diag([SPACING, SPACING, SPACING, 1.0])        # volume frame: origin at voxel 0, axes = index axes
+CENTRE = np.array([48.0, 48.0, 48.0])                      # mm
+
+
+def _points_zyx():
+    k, j, i = np.meshgrid(*(np.arange(N),) * 3, indexing="ij")
+    return np.stack([i, j, k], -1).reshape(-1, 3) * SPACING   # (N^3, 3) x, y, z mm
+
+
+def head_label(T_head_from_volume=np.eye(4)):
+    """(Z, Y, X) bool: a triaxial ellipsoid with a 'face' bump, placed by ``T_head_from_volume``."""
+    p = se3.apply(T_head_from_volume, _points_zyx()) - CENTRE
+    q = (p[:, 0] / 30.0) ** 2 + (p[:, 1] / 36.0) ** 2 + (p[:, 2] / 27.0) ** 2
+    bump = np.sum(((p - [0.0, 30.0, -10.0]) / [9.0, 9.0, 7.0]) ** 2, axis=1)
+    return ((q <= 1.0) | (bump <= 1.0)).reshape(N, N, N)
+
+
+def _err(T, T_true):
+    E = se3.invert(T_true) @ T
+    return se3.rotation_angle_deg(E), se3.translation_norm_mm(E)
+
+
+@pytest.fixture(scope="module")
+def edge():
+    return sector_edge_distance_mm(np.ones((N, N, N), bool), (SPACING,) * 3)
+
+
+@pytest.fixture(scope="module")
+def model(edge):
+    cfg = VolumetricConfig(spacing_mm=1.5)
+    obs = observe_label(head_label(), edge, T_INDEX, (SPACING,) * 3, cfg)
+    m = SDFModel.around(obs, (N, N, N), np.eye(4), cfg)
+    assert m.integrate(obs, np.eye(4)) > 1000
+    return m
+
+
+def test_sdf_is_signed_distance_to_the_surface(edge):
+    """Inside negative, outside positive; on a sphere the distance is exact to a fraction of a voxel."""
+    r = np.linalg.norm(_points_zyx() - CENTRE, axis=1).reshape(N, N, N)
+    obs = observe_label(r <= 25.0, edge, T_INDEX, (SPACING,) * 3, VolumetricConfig())
+    near = obs.valid & (np.abs(r - 25.0) < 2.5)
+    assert near.sum() > 1000
+    assert np.max(np.abs(obs.sdf_mm[near] - (r[near] - 25.0))) < 0.35 * SPACING
+    assert np.allclose(np.linalg.norm(obs.points_volume_mm - CENTRE, axis=1), 25.0, atol=0.3 * SPACING)
+
+
+@pytest.mark.parametrize("rotvec_deg, t_mm", [((4.0, -3.0, 5.0), (3.0, -2.0, 2.5)), ((0.0, 0.0, 8.0), (0.0, 0.0, 0.0))])
+def test_alignment_recovers_a_known_pose(model, edge, rotvec_deg, t_mm):
+    # the head as seen from a moved volume: T_model_from_volume = T_true
+    T_true = se3.make_pose(None, CENTRE) @ se3.from_rotvec_deg(rotvec_deg, t_mm) @ se3.make_pose(None, -CENTRE)
+    obs = observe_label(head_label(T_true), edge, T_INDEX, (SPACING,) * 3, model.config)
+    T, check = model.align(obs, np.eye(4))
+    deg, mm = _err(T, T_true)
+    assert deg < 0.3 and mm < 0.3, (deg, mm)
+    assert volumetric_ok(check, model.config)[0]
+    before = model.check(obs.points_volume_mm, np.eye(4))
+    assert before.median_abs_mm > 3 * check.median_abs_mm
+    if np.linalg.norm(t_mm) > 2.0:   # a few mm off: the gate refuses the unaligned pose
+        assert not volumetric_ok(before, model.config)[0]
+
+
+def test_sector_edge_cuts_are_not_surface(edge):
+    """A label cut by the sector's edge: no boundary point lies on the cut, no signed distance is
+    trusted across it, and the cut view still aligns."""
+    inside = np.ones((N, N, N), bool)
+    inside[:, :, 34:] = False                                  # the sector ends at x = 51 mm
+    edge_cut = sector_edge_distance_mm(inside, (SPACING,) * 3)
+    cfg = VolumetricConfig(spacing_mm=1.5)
+    label = head_label() & inside
+    obs = observe_label(label, edge_cut, T_INDEX, (SPACING,) * 3, cfg)
+    assert obs.points_volume_mm[:, 0].max() < 34 * SPACING - cfg.edge_margin_mm - 3 * SPACING * cfg.smoothing_vox + SPACING
+    assert not obs.valid[:, :, 33:].any()
+    full = SDFModel.around(obs, (N, N, N), np.eye(4), cfg)
+    full.integrate(observe_label(head_label(), sector_edge_distance_mm(np.ones((N, N, N), bool), (SPACING,) * 3),
+                                 T_INDEX, (SPACING,) * 3, cfg), np.eye(4))
+    T_true = se3.make_pose(None, CENTRE) @ se3.from_rotvec_deg((3.0, 2.0, -3.0), (2.0, 1.0, -2.0)) @ \
+        se3.make_pose(None, -CENTRE)
+    moved = observe_label(head_label(T_true) & inside, edge_cut, T_INDEX, (SPACING,) * 3, cfg)
+    T, _ = full.align(moved, np.eye(4))
+    deg, mm = _err(T, T_true)
+    assert deg < 0.5 and mm < 0.5, (deg, mm)
+
+
+def test_gate_refuses_empty_and_poor_alignments():
+    cfg = VolumetricConfig()
+    assert not volumetric_ok(VolumetricCheck(10, 1.0, 1.0, 0.0, 0.0), cfg)[0]
+    assert not volumetric_ok(VolumetricCheck(5000, 0.2, 1.0, 0.0, 0.0), cfg)[0]
+    assert not volumetric_ok(VolumetricCheck(5000, 1.0, 0.5, 0.0, 0.0), cfg)[0]
+    assert not volumetric_ok(VolumetricCheck(5000, 1.0, 1.0, 1.0, 1.0), cfg)[0]
+    assert volumetric_ok(VolumetricCheck(5000, 0.95, 0.99, 0.05, 0.08), cfg)[0]
+    empty = observe_label(np.zeros((8, 8, 8), bool), np.ones((8, 8, 8), np.float32), np.eye(4), (1.0,) * 3, cfg)
+    assert empty.empty
