@@ -208,11 +208,12 @@ class _LabelObserver:
 
     def __call__(self, mask: np.ndarray, volume):
         from echofusion.compound.weights import sector_mask
-        from echofusion.slam.volumetric import observe_label, sector_edge_distance_mm
+        from echofusion.slam.volumetric import coarse_edge, label_factor, observe_label, sector_edge_distance_mm
 
         grid = (volume.shape, volume.spacing_zyx_mm, tuple(volume.origin_xyz_mm), volume.direction.tobytes())
         if grid != self._grid:
-            self._edge = sector_edge_distance_mm(sector_mask(volume, self.sector) > 0, volume.spacing_zyx_mm)
+            edge = sector_edge_distance_mm(sector_mask(volume, self.sector) > 0, volume.spacing_zyx_mm)
+            self._edge = coarse_edge(edge, label_factor(volume.spacing_zyx_mm, volume.shape, self.config))
             self._grid = grid
         return observe_label(np.asarray(mask) > 0, self._edge, volume.T_volume_from_index(), volume.spacing_zyx_mm,
                              self.config)

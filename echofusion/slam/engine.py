@@ -230,7 +230,10 @@ class TSDFEngine:
         if self.frames_integrated == 0:
             return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
         w = self.tsdf.mesh_weight_threshold if weight_threshold is None else weight_threshold
-        mesh = self.grid.extract_triangle_mesh(w)
+        try:
+            mesh = self.grid.extract_triangle_mesh(w)
+        except RuntimeError:   # Open3D raises on a model with no surface above the weight threshold
+            return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
         vertices = mesh.vertex.positions.numpy().astype(np.float64) / TSDF_UNITS_PER_MM
         triangles = mesh.triangle.indices.numpy().astype(np.int64) if "indices" in mesh.triangle else np.zeros((0, 3), np.int64)
         return vertices.reshape(-1, 3), triangles.reshape(-1, 3)

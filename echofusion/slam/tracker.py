@@ -26,7 +26,7 @@ import numpy as np
 from echofusion.errors import ConfigError
 from echofusion.geometry import se3
 from echofusion.slam.config import TrackingConfig
-from echofusion.slam.engine import OdometryFailed, TSDFEngine
+from echofusion.slam.engine import OdometryFailed, TSDFEngine, downsample_depth, scaled_intrinsics
 from echofusion.slam.loss import AlignmentCheck, alignment_residual, jump_ok, residual_ok, valid_depth_ok
 from echofusion.slam.relocalise import candidate_poses, relocalise
 from echofusion.slam.volumetric import LabelObservation, SDFModel, VolumetricCheck, volumetric_ok
@@ -189,6 +189,16 @@ class Tracker:
         T, vcheck, ok, reason = self._align_label(T_init)
         if ok:
             ok, reason = jump_ok(se3.invert(T_previous) @ T, self.config.loss)
+        if not ok and check is not None:
+            # the label refinement was refused (e.g. a network's label that misses the far side): the
+            # depth ICP estimate stands when it passes the paper's tests; the label is not fused
+            depth_ok, _ = residual_ok(check, self.config.loss)
+            if depth_ok and jump_ok(se3.invert(T_previous) @ T_init, self.config.loss)[0]:
+                self._label = None
+                self._integrate(depth, T_init)
+                self.fragments[-1].poses[index] = T_init
+                return FrameRecord(index, "tracked", self.fragments[-1].id, T_init, f"depth only: {reason}", check,
+                                   vcheck)
         if not ok:
             return self._recover(index, depth, reason, check)
         self._integrate(depth, T)
@@ -227,20 +237,24 @@ class Tracker:
         cfg = self.config
         T_previous = self.good_poses()[-1]
         t = time.perf_counter()
+        # with the label refinement to follow, ICP only gives the initial estimate: smaller images do
+        f = max(1, int(cfg.volumetric.icp_downsample)) if self._label is not None and self.sdf is not None else 1
+        K, live = (self.K, depth) if f == 1 else (scaled_intrinsics(self.K, f), downsample_depth(depth, f))
         if cfg.icp.reference == "model":
-            reference = smooth_depth(self.engine.render(T_previous), cfg.icp.model_smoothing_px)
+            h, w = live.shape
+            reference = smooth_depth(self.engine.render(T_previous, K, w, h), cfg.icp.model_smoothing_px / f)
         else:
-            reference = self._previous_depth
+            reference = self._previous_depth if f == 1 else downsample_depth(self._previous_depth, f)
         self.timings["raycast"] += time.perf_counter() - t
         t = time.perf_counter()
         try:
-            odo = self.engine.odometry(depth, reference)
+            odo = self.engine.odometry(live, reference, K=K)
         except OdometryFailed as exc:
             self.timings["track"] += time.perf_counter() - t
             if self._label is not None and self.sdf is not None:
                 return self._track_label(index, depth, T_previous, self._predicted(), None)
             return self._recover(index, depth, f"ICP failed: {exc}")
-        check = alignment_residual(depth, reference, self.K, odo.T_reference_from_live, cfg.loss.inlier_mm)
+        check = alignment_residual(live, reference, K, odo.T_reference_from_live, cfg.loss.inlier_mm)
         self.timings["track"] += time.perf_counter() - t
         if self._label is not None and self.sdf is not None:
             return self._track_label(index, depth, T_previous, T_previous @ odo.T_reference_from_live, check)
@@ -264,11 +278,12 @@ class Tracker:
         if self._label is not None and self.sdf is not None and self.good_poses():
             T, vcheck = self._relocalise_label()
             self.timings["relocalise"] += time.perf_counter() - t
-            if T is None:
-                return FrameRecord(index, "lost", None, None, reason or "not relocalised", check)
-            self._integrate(depth, T)
-            self.fragments[-1].poses[index] = T
-            return FrameRecord(index, "relocalised", self.fragments[-1].id, T, reason, check, vcheck)
+            if T is not None:
+                self._integrate(depth, T)
+                self.fragments[-1].poses[index] = T
+                return FrameRecord(index, "relocalised", self.fragments[-1].id, T, reason, check, vcheck)
+            self._label = None     # not found with the label: try the depth model, without fusing the label
+            t = time.perf_counter()
         found = relocalise(self.engine, depth, self.good_poses(), self.config.loss, self.config.relocalise)
         self.timings["relocalise"] += time.perf_counter() - t
         if found.T_model_from_camera is None:

@@ -38,20 +38,23 @@ class VolumetricConfig:
     """Label-to-model alignment (:mod:`echofusion.slam.volumetric`). Lengths in mm."""
 
     enabled: bool = True
-    spacing_mm: float = 1.0              # model grid spacing
+    spacing_mm: float = 2.0              # model grid spacing
+    label_spacing_mm: float = 2.0        # labels are observed on a grid this coarse (block mean; 0: as given)
     truncation_mm: float = 8.0           # signed distances beyond this are not stored
     smoothing_vox: float = 1.0           # Gaussian sigma on the label before its 0.5 iso-surface (sub-voxel)
     near_band_mm: float = 3.0            # within this of the surface the distance is sub-voxel (point to plane)
     edge_margin_mm: float = 1.5          # label faces closer than this to the sector's edge are cut faces
     grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
-    max_points: int = 5000               # boundary points used per alignment (an even subsample)
+    max_points: int = 3000               # boundary points used per alignment (an even subsample)
     iterations: int = 30
     huber_mm: float = 1.0
     min_points: int = 200                # fewer boundary points: the target is not seen well enough
     inlier_mm: float = 1.0               # |signed distance| below this after alignment: inlier
-    min_overlap: float = 0.5             # points with model distance behind them / points
-    min_inlier_ratio: float = 0.9        # inliers / overlapping points
-    max_median_mm: float = 0.35          # median |signed distance| after alignment
+    min_overlap: float = 0.3             # points with model distance behind them / points
+    min_inlier_ratio: float = 0.8        # inliers / overlapping points
+    max_median_mm: float = 0.6           # median |signed distance| after alignment (U-Net labels: ~0.5 mm)
+    icp_downsample: int = 2              # with labels, the depth ICP (the initial estimate) runs on images
+                                         # this many times smaller, its raycast too
     max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
     sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
 
@@ -95,15 +98,25 @@ def sector_edge_distance_mm(inside: np.ndarray, spacing_zyx_mm) -> np.ndarray:
 def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np.ndarray, spacing_zyx_mm,
                   config: VolumetricConfig) -> LabelObservation:
     """Boundary points and truncated signed distance of a (Z, Y, X) label ``mask`` (bool, inside the
-    sector); ``edge_mm`` from :func:`sector_edge_distance_mm` on the same grid."""
+    sector); ``edge_mm`` from :func:`sector_edge_distance_mm` on the same grid, or already reduced
+    with :func:`coarse_edge` when ``label_spacing_mm`` coarsens the grid (computed once per sequence)."""
     mask = np.asarray(mask, bool)
     spacing = np.asarray(spacing_zyx_mm, float)
-    if not mask.any():
+    T_volume_from_index = np.asarray(T_volume_from_index, float)
+    factor = label_factor(spacing, mask.shape, config)
+    if factor > 1:
+        # a coarser grid: the label's occupancy (block mean keeps sub-voxel information), the edge's minimum
+        mask = _block_reduce(mask.astype(np.float32), factor, np.mean)
+        if edge_mm.shape != mask.shape:
+            edge_mm = coarse_edge(edge_mm, factor)
+        spacing = spacing * factor
+        T_volume_from_index = coarse_index_transform(T_volume_from_index, factor)
+    if not (mask > 0.5).any():
         return LabelObservation(np.zeros((0, 3)), np.zeros(mask.shape, np.float32), np.zeros(mask.shape, bool),
                                 T_volume_from_index)
     # signed distance on the bounding box of the mask grown by the truncation (the rest is invalid)
     grow = np.ceil(config.truncation_mm / spacing).astype(int) + 3
-    nz = np.nonzero(mask)
+    nz = np.nonzero(mask > 0)
     lo = np.maximum([int(a.min()) for a in nz] - grow, 0)
     hi = np.minimum([int(a.max()) + 1 for a in nz] + grow, mask.shape)
     box = tuple(slice(a, b) for a, b in zip(lo, hi))
@@ -124,14 +137,15 @@ def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, co
     from scipy.spatial import cKDTree
     from skimage.measure import marching_cubes
 
-    soft = ndimage.gaussian_filter(mask.astype(np.float32), config.smoothing_vox)
+    soft = ndimage.gaussian_filter(np.asarray(mask, np.float32), config.smoothing_vox)
     if soft.max() <= 0.5 or soft.min() >= 0.5:
         return np.zeros(mask.shape, np.float32), np.zeros(mask.shape, bool), np.zeros((0, 3))
     verts, _, normals, _ = marching_cubes(soft, 0.5, spacing=tuple(spacing))     # mm (z, y, x)
     half = 0.5 * float(spacing.min())
     outside = soft < 0.5
-    far = _coarse_signed_distance(outside, spacing)
-    near = np.argwhere(np.abs(far) < config.near_band_mm + 2.0 * float(spacing.max()))   # coarse error
+    factor = 2 if float(spacing.max()) < 1.5 else 1          # fine grids: the far field on a coarser one
+    far = _coarse_signed_distance(outside, spacing, factor)
+    near = np.argwhere(np.abs(far) < config.near_band_mm + factor * float(spacing.max()))   # coarse error
     zyx = near * spacing
     dist, nearest = cKDTree(verts).query(zyx, workers=-1)
     # skimage's normals point towards decreasing values of ``soft``: outwards
@@ -146,10 +160,41 @@ def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, co
     return sdf, valid, (verts / spacing)[keep]
 
 
+def label_factor(spacing_zyx_mm, shape_zyx, config: VolumetricConfig) -> int:
+    """How many voxels a side one observation voxel spans (``label_spacing_mm`` over the spacing)."""
+    if not config.label_spacing_mm:
+        return 1
+    factor = max(1, int(round(config.label_spacing_mm / float(np.min(spacing_zyx_mm)))))
+    return factor if min(shape_zyx) >= 4 * factor else 1
+
+
+def coarse_edge(edge_mm: np.ndarray, factor: int) -> np.ndarray:
+    """The sector-edge distance on the observation grid (minimum over each block)."""
+    return _block_reduce(edge_mm, factor, np.min) if factor > 1 else edge_mm
+
+
+def coarse_index_transform(T_volume_from_index: np.ndarray, factor: int) -> np.ndarray:
+    """``T_volume_from_index`` of the grid ``factor`` times coarser (block centres)."""
+    T = np.asarray(T_volume_from_index, float) @ np.diag([factor, factor, factor, 1.0])
+    T[:3, 3] += T[:3, :3] @ np.full(3, 0.5 * (factor - 1) / factor)
+    return T
+
+
+def _block_reduce(array: np.ndarray, factor: int, reduce) -> np.ndarray:
+    """(Z, Y, X) array reduced over ``factor``^3 blocks (the remainder at the far faces is dropped)."""
+    z, y, x = (n // factor for n in array.shape)
+    a = np.asarray(array)[:z * factor, :y * factor, :x * factor].reshape(z, factor, y, factor, x, factor)
+    return reduce(a, axis=(1, 3, 5)).astype(np.float32)
+
+
 def _coarse_signed_distance(outside: np.ndarray, spacing: np.ndarray, factor: int = 2) -> np.ndarray:
     """(Z, Y, X) float32 signed distance (mm, negative inside) of a boolean ``outside`` mask from
     Euclidean distance transforms on a grid ``factor`` times coarser (within about a coarse voxel;
     the band near the surface is replaced by exact point-to-plane distances)."""
+    if factor == 1:
+        d = np.where(outside, ndimage.distance_transform_edt(outside, sampling=spacing),
+                     -ndimage.distance_transform_edt(~outside, sampling=spacing)).astype(np.float32)
+        return d - np.sign(d) * 0.5 * float(spacing.min())
     coarse = outside[::factor, ::factor, ::factor]
     step = spacing * factor
     d = np.where(coarse, ndimage.distance_transform_edt(coarse, sampling=step),
@@ -186,6 +231,7 @@ class SDFModel:
         self.sdf_mm = np.zeros(self.shape, np.float32)     # weighted mean
         self.weight = np.zeros(self.shape, np.float32)
         self.frames_integrated = 0
+        self._known: np.ndarray | None = None               # (weight > 0) as float32, rebuilt after fusion
 
     @classmethod
     def around(cls, observation: LabelObservation, volume_shape_zyx, T_model_from_volume: np.ndarray,
@@ -215,6 +261,7 @@ class SDFModel:
         n = self._fuse(observation.sdf_mm, observation.valid, observation.T_volume_from_index, T_model_from_volume,
                        self.sdf_mm, self.weight)
         self.frames_integrated += 1
+        self._known = None
         return n
 
     def _fuse(self, values: np.ndarray, valid: np.ndarray, T_volume_from_index: np.ndarray,
@@ -254,7 +301,9 @@ class SDFModel:
     def residuals(self, points_model_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Model signed distance (mm) at (N, 3) model points and whether the model knows it there."""
         idx = self._index_xyz(points_model_mm)
-        known = self._sample((self.weight > 0).astype(np.float32), idx) > 0.999
+        if self._known is None:
+            self._known = (self.weight > 0).astype(np.float32)
+        known = self._sample(self._known, idx) > 0.999
         return self._sample(self.sdf_mm, idx), known
 
     def _gradient(self, field: np.ndarray, points_model_mm: np.ndarray) -> np.ndarray:
@@ -307,7 +356,7 @@ class SDFModel:
             xi = -np.linalg.solve(H + 1e-9 * np.trace(H) * np.eye(6), b)
             R = se3.from_rotvec_deg(np.degrees(xi[:3]))[:3, :3]
             T = se3.make_pose(R, centre + xi[3:] - R @ centre) @ T
-            if np.linalg.norm(xi[:3]) < 1e-6 and np.linalg.norm(xi[3:]) < 1e-5:
+            if np.linalg.norm(xi[:3]) < 2e-5 and np.linalg.norm(xi[3:]) < 2e-4:   # 0.001 deg, 0.2 um
                 break
         return T, self.check(pts, T)
 

@@ -109,3 +109,12 @@ def test_odometry_on_empty_depth_raises():
     empty = np.zeros((W, W), np.float32)
     with pytest.raises(OdometryFailed):
         engine.odometry(empty, empty)
+
+
+def test_mesh_of_a_model_without_surface_is_empty_not_an_error():
+    """One frame at weight 1 under a mesh threshold of 2: Open3D raises on the empty mesh."""
+    engine = TSDFEngine(K, W, W, TSDFConfig(mesh_weight_threshold=2.0))
+    engine.integrate(render_depth(sphere_mesh(), K, W, W, orbit_pose(0.0, 0.0, 100.0)), orbit_pose(0.0, 0.0, 100.0))
+    vertices, triangles = engine.extract_mesh()
+    assert vertices.shape == (0, 3) and triangles.shape == (0, 3)
+    assert len(engine.extract_mesh(weight_threshold=0.5)[0]) > 100
