@@ -52,6 +52,8 @@ class TrainConfig:
     max_steps: int = 20000
     max_minutes: float | None = None
     val_every: int = 250
+    max_empty_foreground: float = 0.01  # a validation whose frames without the target show more predicted
+                                        # foreground (fraction of the volume) is not kept as the best weights
     log_every: int = 20
     checkpoint_every: int = 100
     seed: int = 0
@@ -304,7 +306,8 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
 
     t0 = time.perf_counter()
     t_window, patches_window, losses = time.perf_counter(), 0, []
-    deadline = None if config.max_minutes is None else t0 + 60.0 * config.max_minutes
+    # max_minutes bounds the whole run, a resumed one included
+    deadline = None if config.max_minutes is None else t0 + 60.0 * config.max_minutes - history_seconds
     first_loss = last_loss = None
     net.train()
     while step < config.max_steps and (deadline is None or time.perf_counter() < deadline):
@@ -333,7 +336,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
             t_window, patches_window, losses = now, 0, []
         if main_rank and val_frames and step % config.val_every == 0:
             val = evaluate_frames(net, val_frames, normalisation, device)
-            improved = val["dice_mean"] > best
+            improved = val["dice_mean"] > best and val["empty_foreground_fraction"] <= config.max_empty_foreground
             if improved:
                 best = val["dice_mean"]
                 save_best(val)
@@ -346,7 +349,9 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
             last_loss = float(np.mean(losses))
             first_loss = last_loss if first_loss is None else first_loss
         val = evaluate_frames(net, val_frames, normalisation, device) if val_frames else None
-        if val is None or val["dice_mean"] > best or not (out / "model.safetensors").exists():
+        keep = val is not None and val["dice_mean"] > best and \
+            val["empty_foreground_fraction"] <= config.max_empty_foreground
+        if val is None or keep or not (out / "model.safetensors").exists():
             best = val["dice_mean"] if val else best
             save_best(val or {})
         checkpoint()

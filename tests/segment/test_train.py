@@ -168,3 +168,26 @@ def test_mixed_spacings_need_an_explicit_spacing(tmp_path):
     with pytest.raises(InputError, match="mixes voxel spacings"):
         train(mixed, tmp_path / "run", TrainConfig(patch_size=16, max_steps=1, val_fraction=0.34, device="cpu"),
               progress=False)
+
+
+def test_validation_with_foreground_on_empty_frames_is_not_kept_as_best(dataset, tmp_path):
+    """No validation can pass a negative bound: nothing is kept as best during the run, and the
+    final weights are written only because there are none (step = the last step)."""
+    cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=20, log_every=10, val_every=10, checkpoint_every=20,
+                      val_fraction=0.34, device="cpu", max_empty_foreground=-1.0)
+    train(dataset, tmp_path / "run", cfg, progress=False)
+    log = [json.loads(line) for line in (tmp_path / "run" / "train_log.jsonl").read_text().splitlines()]
+    assert [r["best"] for r in log if r["event"] == "val"] == [-1.0, -1.0]
+    assert json.loads((tmp_path / "run" / "model.json").read_text())["training"]["step"] == 20
+
+
+def test_resumed_run_keeps_the_total_time_budget(dataset, tmp_path):
+    cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=10, log_every=10, val_every=100, checkpoint_every=10,
+                      val_fraction=0.34, device="cpu")
+    train(dataset, tmp_path / "run", cfg, progress=False)
+    ck = json.loads((tmp_path / "run" / "checkpoint.json").read_text())
+    # the first part already used more than the whole budget: the resumed run stops at once
+    s = train(dataset, tmp_path / "run", TrainConfig(**{**cfg.__dict__, "max_steps": 1000,
+                                                         "max_minutes": ck["seconds"] / 60.0 / 2}),
+              resume=True, progress=False)
+    assert s["steps"] == 10
