@@ -1,4 +1,5 @@
-"""Tracking benchmark: ours (relocalise and reset policies) vs chained SimpleITK registration.
+"""Tracking benchmark: ours (relocalise and reset policies; the paper's depth-only KinectFusion)
+vs chained SimpleITK registration.
 
 Simulated fetal-head sequences (oracle segmentation, fetal motion, probe sweep >= 90 degrees),
 several seeds. Prints a table and writes ``benchmarks/results/tracking.json``.
@@ -8,8 +9,13 @@ several seeds. Prints a table and writes ``benchmarks/results/tracking.json``.
     .venv/bin/python benchmarks/tracking.py --memory-frames 300   # also the 300-frame peak memory
 
 Figures: ATE (mm, deg; Umeyama-aligned, as evo), losses per 100 frames, % of target-visible frames
-localised in the main model, longest run, surface median error (mm), ms per frame of tracking +
-integration (+ raycast) at the depth image size, and peak memory (MB).
+localised in the main model, longest run, surface median error (mm), ms per frame of tracking and
+integration (label observation, raycast, ICP, label alignment, TSDF and label-model fusion; the
+rare relocalisations apart) at the depth image size, and peak memory (MB).
+
+Rows: ``relocalise`` and ``reset`` (the default tracker: depth ICP refined by the volumetric label
+alignment), ``depth_only`` (relocalise policy, volumetric alignment off: the paper's method) and
+``sitk`` (the baseline).
 """
 
 from __future__ import annotations
@@ -42,7 +48,7 @@ def _simulate(seed: int, frames: int, size: int, folder: Path) -> Path:
     return out
 
 
-def _ours(seq_path: Path, policy: str, image_px: int, folder: Path) -> dict:
+def _ours(seq_path: Path, policy: str, image_px: int, folder: Path, volumetric: bool = True, name: str = "") -> dict:
     from echofusion.evaluate.run import evaluate_run
     from echofusion.io.sequence import read_sequence
     from echofusion.pipeline import PipelineConfig, run_pipeline
@@ -50,9 +56,10 @@ def _ours(seq_path: Path, policy: str, image_px: int, folder: Path) -> dict:
     from echofusion.slam.config import TrackingConfig
 
     sequence = read_sequence(seq_path)
-    config = PipelineConfig(tracking=TrackingConfig(on_loss=policy), image_size_px=image_px, report=False,
-                            progress=False)
-    out = folder / f"run_{seq_path.name}_{policy}"
+    tracking = TrackingConfig(on_loss=policy)
+    tracking.volumetric.enabled = volumetric
+    config = PipelineConfig(tracking=tracking, image_size_px=image_px, report=False, progress=False)
+    out = folder / f"run_{seq_path.name}_{name or policy}"
     metrics = run_pipeline(sequence, out, config, OracleSegmenter(sequence))
     ev = evaluate_run(sequence, out)
     spf = metrics["seconds_per_frame"]
@@ -63,7 +70,7 @@ def _ours(seq_path: Path, policy: str, image_px: int, folder: Path) -> dict:
         "visible_in_main_pct": 100.0 * ev["fraction_localised_in_main_model"],
         "longest_run": ev["longest_tracked_run"], "relocalisations": ev["relocalisations"],
         "fragments": ev["fragments"], "surface_median_mm": ev["surface_error_mm"],
-        "ms_track_integrate": 1000.0 * (spf["track"] + spf["integrate"] + spf["raycast"]),
+        "ms_track_integrate": 1000.0 * sum(spf[k] for k in ("label", "track", "integrate", "raycast", "volumetric")),
         "ms_relocalise": 1000.0 * spf["relocalise"], "ms_total": 1000.0 * spf["total"],
         "peak_memory_mb": metrics["peak_memory_mb"], "frames": metrics["frames"],
     }
@@ -112,21 +119,23 @@ def main(argv=None) -> int:
     p.add_argument("--size", type=int, default=128, help="simulated volume size (voxels a side; 128 mm field)")
     p.add_argument("--image-size", type=int, default=480)
     p.add_argument("--no-baseline", action="store_true")
+    p.add_argument("--output", default=None, help="result file (default benchmarks/results/tracking.json)")
     p.add_argument("--memory-frames", type=int, default=0, help="also measure peak memory on this many frames")
     p.add_argument("--work", default=None, help="folder for sequences and runs (default: a temporary one)")
     args = p.parse_args(argv)
 
     work = Path(args.work) if args.work else Path(tempfile.mkdtemp(prefix="echofusion-bench-"))
     work.mkdir(parents=True, exist_ok=True)
-    rows = {"relocalise": [], "reset": [], "sitk": []}
+    rows = {"relocalise": [], "reset": [], "depth_only": [], "sitk": []}
     start = time.perf_counter()
     for seed in args.seeds:
         seq = _simulate(seed, args.frames, args.size, work)
-        for policy in ("relocalise", "reset"):
-            r = _ours(seq, policy, args.image_size, work)
+        for name, policy, volumetric in (("relocalise", "relocalise", True), ("reset", "reset", True),
+                                         ("depth_only", "relocalise", False)):
+            r = _ours(seq, policy, args.image_size, work, volumetric, name)
             r["seed"] = seed
-            rows[policy].append(r)
-            print(f"seed {seed} {policy}: {json.dumps({k: round(v, 3) if isinstance(v, float) else v for k, v in r.items()})}",
+            rows[name].append(r)
+            print(f"seed {seed} {name}: {json.dumps({k: round(v, 3) if isinstance(v, float) else v for k, v in r.items()})}",
                   file=sys.stderr, flush=True)
         if not args.no_baseline:
             b = _baseline(seq)
@@ -154,7 +163,7 @@ def main(argv=None) -> int:
                           "cpus": __import__("os").cpu_count()},
               "settings": vars(args), "summary": summary, "per_seed": rows, "paper": PAPER,
               "peak_memory_mb_long_sequence": memory}
-    out = ROOT / "benchmarks" / "results" / "tracking.json"
+    out = Path(args.output) if args.output else ROOT / "benchmarks" / "results" / "tracking.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1, default=float))
     print(f"wrote {out}")

@@ -70,3 +70,17 @@ def test_2d_image_and_nan_via_cli(tmp_path):
     sitk.WriteImage(sitk.GetImageFromArray(np.zeros((10, 12), np.uint8)), str(tmp_path / "flat.nrrd"))
     result = _run("info", str(tmp_path / "flat.nrrd"))
     assert result.returncode == 2 and "Traceback" not in result.stderr
+
+
+def test_compound_refuses_zero_spacing(tmp_path, capsys):
+    """--spacing-mm 0 is an error (it once fell back silently to the 0.75 mm default)."""
+    from echofusion.io.trajectory import write_tum
+
+    folder = tmp_path / "plain"
+    for i in range(2):
+        write_volume(Volume(np.full((8, 8, 8), 50 * i, np.uint8)), folder / f"{i}.nii.gz")
+    write_tum(tmp_path / "poses.tum", [0.0, 1.0], [np.eye(4), np.eye(4)])
+    assert main(["compound", str(folder), str(tmp_path / "c.nii.gz"), "--poses", str(tmp_path / "poses.tum"),
+                 "--spacing-mm", "0", "--sector", "none"]) == 2
+    assert "spacing" in capsys.readouterr().err
+    assert not (tmp_path / "c.nii.gz").exists()

@@ -77,7 +77,7 @@ def run(args) -> int:
         if not args.plus_config:
             raise InputError("a PLUS sequence needs --plus-config XML (the Image-to-Probe calibration)")
         frames, plus_spacing = plus_frames(args.sequence, args.plus_config, args.spacing_mm)
-        spacing = args.spacing_mm or plus_spacing or defaults.spacing_mm
+        spacing = args.spacing_mm if args.spacing_mm is not None else (plus_spacing or defaults.spacing_mm)
         mode = args.mode or "mean"
         target_pts = None
     else:
@@ -85,7 +85,7 @@ def run(args) -> int:
             raise InputError("--poses TRAJECTORY.tum is required for a sequence")
         frames, sequence = sequence_frames(args.sequence, args.poses, args.max_diff_s)
         _choose_sector(frames, sequence, args.sector)
-        spacing = args.spacing_mm or defaults.spacing_mm
+        spacing = args.spacing_mm if args.spacing_mm is not None else defaults.spacing_mm
         mode = args.mode or defaults.mode
         target_pts = target_points_model(sequence, frames)
     if not spacing > 0:

@@ -87,7 +87,12 @@ def evaluate_sequence(segmenter, sequence, name: str = "", max_frames: int | Non
     count = len(sequence) if max_frames is None else min(max_frames, len(sequence))
     for i in range(count):
         volume = sequence.volume(i)
-        truth = np.asarray(sequence.label(i).array) > 0
+        label = sequence.label(i)
+        if label is None:
+            from echofusion.errors import InputError
+
+            raise InputError(f"frame {i} of {name or 'the sequence'} has no label to measure the segmentation against")
+        truth = np.asarray(label.array) > 0
         pred = segmenter.segment(volume, frame_index=i).mask > 0
         visible = int(truth.sum()) >= min_visible_voxels
         surface = None
