@@ -6,6 +6,8 @@ For each target (fetal-head, phantom) with shipped weights: Dice mean (std) on t
 validation sequences the weights' JSON lists (when their data folder is given or found under
 runs/data/), and on a held-out TEST set of simulated sequences from seeds never used in training
 (``--test``; default runs/data/<target>_test, simulated on the fly from seeds 9000.. if missing).
+The fetal-head test set is the union of the folders given (default: runs/data/fetal-head_test and
+runs/data2/fh_test, two simulator versions); each folder is also reported alone.
 On the test set also: mean distance (mm) of the probe-facing surface of the prediction to the true
 target surface, and the predicted foreground on frames without the target (fraction of the volume).
 Prints the table and writes benchmarks/results/segment_accuracy.json.
@@ -14,6 +16,7 @@ Prints the table and writes benchmarks/results/segment_accuracy.json.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import tempfile
@@ -57,8 +60,11 @@ def evaluate_entries(segmenter, paths, max_frames=None) -> list:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--test", default=None, help="held-out test folder for the fetal head")
+    ap.add_argument("--test", nargs="+", default=None, help="held-out test folder(s) for the fetal head "
+                    "(default runs/data/fetal-head_test, plus runs/data2/fh_test when present)")
     ap.add_argument("--phantom-test", default=None, help="held-out test folder for the phantom")
+    ap.add_argument("--fetal-weights", default=None, help="fetal-head weights to measure (default: the shipped ones)")
+    ap.add_argument("--phantom-weights", default=None, help="phantom weights to measure (default: the shipped ones)")
     ap.add_argument("--train-data", default=str(ROOT / "runs" / "data" / "fetal-head"))
     ap.add_argument("--phantom-data", default=str(ROOT / "runs" / "data" / "phantom"))
     ap.add_argument("--max-frames", type=int, default=None, help="frames per sequence (default: all)")
@@ -72,16 +78,19 @@ def main(argv=None) -> int:
 
     results = {}
     tmp = Path(tempfile.mkdtemp(prefix="echofusion-acc-"))
-    for target, data_dir, test_arg in (("fetal-head", args.train_data, args.test),
-                                       ("phantom", args.phantom_data, args.phantom_test)):
+    fetal_tests = args.test or [str(d) for d in (ROOT / "runs" / "data" / "fetal-head_test", ROOT / "runs" / "data2" / "fh_test")
+                                if d.is_dir()] or [None]
+    for target, data_dir, test_arg, given in (("fetal-head", args.train_data, fetal_tests, args.fetal_weights),
+                                              ("phantom", args.phantom_data, [args.phantom_test], args.phantom_weights)):
         try:
-            weights = shipped_weights(target)
+            weights = Path(given).resolve() if given else shipped_weights(target)
         except Exception as exc:  # noqa: BLE001 - a target without shipped weights is reported, not fatal
             print(f"segment_accuracy: {target}: {exc}", file=sys.stderr)
             continue
         seg = load_segmenter(weights)
         info = read_info(weights)
-        res = {"weights": str(weights.relative_to(ROOT)), "backend": seg.backend}
+        res = {"weights": str(weights.relative_to(ROOT)) if weights.is_relative_to(ROOT) else str(weights),
+               "backend": seg.backend}
         data = Path(data_dir)
         if not args.no_train_val and data.is_dir():
             by_name = {e.name: e.path for e in find_sequences(data)}
@@ -89,19 +98,27 @@ def main(argv=None) -> int:
                 names = [n for n in info.training.get(key, []) if n in by_name]
                 if names:
                     res[split] = summarise(evaluate_entries(seg, [by_name[n] for n in names], args.max_frames))
-        test_dir = Path(test_arg) if test_arg else ROOT / "runs" / "data" / f"{target}_test"
-        if not test_dir.is_dir():
-            n_seq, n_frames, size = args.generate
-            print(f"segment_accuracy: {test_dir} missing: simulating {n_seq} {target} test sequences", file=sys.stderr)
-            test_dir = simulate_test_set(target, tmp / target, n_seq, n_frames, size)
-        test_entries = find_sequences(test_dir)
-        used = set(info.training.get("seeds", []))
-        test_seeds = {e.seed for e in test_entries if e.seed is not None}
-        if used & test_seeds:
-            print(f"segment_accuracy: WARNING: test seeds {sorted(used & test_seeds)} were used in training",
-                  file=sys.stderr)
-        res["test"] = summarise(evaluate_entries(seg, [e.path for e in test_entries], args.max_frames))
-        res["test"]["folder"] = str(test_dir)
+        rows, folders = [], []
+        for one in test_arg:
+            test_dir = Path(one) if one else ROOT / "runs" / "data" / f"{target}_test"
+            if not test_dir.is_dir():
+                n_seq, n_frames, size = args.generate
+                print(f"segment_accuracy: {test_dir} missing: simulating {n_seq} {target} test sequences",
+                      file=sys.stderr)
+                test_dir = simulate_test_set(target, tmp / target, n_seq, n_frames, size)
+            test_entries = find_sequences(test_dir)
+            used = set(info.training.get("seeds", []))
+            test_seeds = {e.seed for e in test_entries if e.seed is not None}
+            if used & test_seeds:
+                print(f"segment_accuracy: WARNING: test seeds {sorted(used & test_seeds)} were used in training",
+                      file=sys.stderr)
+            part = evaluate_entries(seg, [e.path for e in test_entries], args.max_frames)
+            res[f"test:{test_dir.name}"] = summarise(part)
+            rows += part
+            folders.append(str(test_dir))
+        res["test"] = summarise(rows)
+        res["test"]["folders"] = folders
+        res["test_frames"] = [dataclasses.asdict(r) for r in rows]
         results[target] = res
 
     def cell(target, split):

@@ -4,7 +4,8 @@
 ``run_pipeline(sequence, out, config, segmenter)`` writes into ``out`` (each file atomically):
 ``trajectory.tum`` (``T_model_from_volume`` of the frames localised in fragment 0, the main model),
 ``fragments/fragment_K.tum`` (other fragments, reset policy), ``fragments.json``, ``mesh.ply`` (mm,
-model frame), ``compounded.nii.gz``, ``metrics.json`` and ``report.html``.
+model frame), ``compounded.nii.gz``, ``segmentations/NNNN.nii.gz`` (the network's label of each
+frame; not with the oracle), ``metrics.json`` and ``report.html``.
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ class PipelineConfig:
     sector_frames: int = 3
     compound: object = dataclasses.field(default_factory=_compound_config)
     compound_enabled: bool = True
+    write_segmentations: bool = True    # the network's label of every frame into OUT/segmentations/ (not the oracle's)
     report: bool = True
     progress: bool = True
 
@@ -118,12 +120,19 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
     seconds["geometry"] += time.perf_counter() - t
     labels = _LabelObserver(sector, config.tracking.volumetric) if config.tracking.volumetric.enabled else None
 
+    from echofusion.segment.oracle import OracleSegmenter
+
+    write_labels = config.write_segmentations and not isinstance(segmenter, OracleSegmenter)
     n = len(sequence)
     for i in range(n):
         t = time.perf_counter()
         volume = sequence.volume(i)
         segmentation = segmenter.segment(volume, frame_index=i)
         seconds["segment"] += time.perf_counter() - t
+        if write_labels:
+            t = time.perf_counter()
+            _write_segmentation(out, sequence.frames[i].index, segmentation.mask, volume)
+            seconds["output"] += time.perf_counter() - t
         t = time.perf_counter()
         depth = renderer.render(segmentation, volume)
         seconds["depth"] += time.perf_counter() - t
@@ -219,6 +228,16 @@ class _LabelObserver:
                              self.config)
 
 
+def _write_segmentation(out: Path, frame_index: int, mask: np.ndarray, volume) -> None:
+    """OUT/segmentations/NNNN.nii.gz: the frame's label (uint8, the volume's grid), as ``evaluate``
+    reads it for the Dice."""
+    from echofusion.evaluate.run import SEGMENTATION_FOLDER
+    from echofusion.io.volume import write_volume
+
+    write_volume(volume.with_array((np.asarray(mask) > 0).astype(np.uint8)),
+                 out / SEGMENTATION_FOLDER / f"{frame_index:04d}.nii.gz")
+
+
 RUN_OUTPUTS = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz", "metrics.json", "report.html",
                "evaluation.json")
 
@@ -230,6 +249,7 @@ def _clear_previous_run(out: Path) -> None:
     for name in RUN_OUTPUTS:
         (out / name).unlink(missing_ok=True)
     shutil.rmtree(out / "fragments", ignore_errors=True)
+    shutil.rmtree(out / "segmentations", ignore_errors=True)
 
 
 def _fragments_doc(tracker, times: np.ndarray, policy: str, frame_index: list[int]) -> dict:

@@ -17,5 +17,8 @@ def test_demo_writes_every_output(tmp_path, capsys):
     assert metrics["frames"] == 4 and metrics["tracked_frames"] >= 1  # the shipped U-Net finds the head
     evaluation = json.loads((out / "run" / "evaluation.json").read_text())
     assert "ate_rmse_mm" in evaluation
+    # the network's labels are kept, and the evaluation scores them against the full labels
+    assert len(list((out / "run" / "segmentations").glob("*.nii.gz"))) == 4
+    assert evaluation["dice_mean"] is not None and evaluation["dice_mean"] > 0.8
     # a second run into the same folder is refused without --overwrite (exit 2)
     assert main(["demo", str(out), "--frames", "4", "--size", "96"]) == 2
