@@ -172,9 +172,24 @@ def _check_config(config: TrainConfig) -> None:
 
 
 def _load_init(net, config: TrainConfig):
-    """Copy the weights ``config.init_weights`` into ``net`` (the architectures must match)."""
-    from echofusion.segment.weights import load_network
+    """Copy the weights ``config.init_weights`` into ``net`` (the architectures must match): shipped-
+    format weights (``.safetensors`` + JSON) or another run's ``checkpoint.safetensors`` (its last
+    state). Returns the :class:`~echofusion.segment.weights.WeightsInfo` (for a checkpoint: its
+    network and spacing)."""
+    from echofusion.segment.weights import WeightsInfo, load_network, load_tensors
 
+    path = Path(config.init_weights)
+    if path.name == "checkpoint.safetensors" and (path.parent / "checkpoint.json").is_file():
+        meta = json.loads((path.parent / "checkpoint.json").read_text())
+        recipe = meta.get("config", {})
+        network = NetworkConfig.from_json(recipe.get("network", {}))
+        if network.to_json() != config.network.to_json():
+            raise InputError(f"--init {path}: its network {network.to_json()} is not the one being trained "
+                             f"{config.network.to_json()}")
+        tensors = load_tensors(path)
+        net.load_state_dict({k[6:]: v for k, v in tensors.items() if k.startswith("model.")})
+        return WeightsInfo(network=network, spacing_mm=recipe.get("spacing_mm"), normalisation=Normalisation(),
+                           target=recipe.get("target") or "target", training={})
     init, info = load_network(config.init_weights)
     if info.network.to_json() != config.network.to_json():
         raise InputError(f"--init {config.init_weights}: its network {info.network.to_json()} is not the one "

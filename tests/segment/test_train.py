@@ -151,6 +151,11 @@ def test_fine_tuning_starts_from_the_given_weights(dataset, tmp_path):
     # a step at a vanishing learning rate leaves the initial weights (a random init would differ entirely)
     assert np.allclose(tuned[conv].numpy(), first[conv].numpy(), atol=1e-6)
     assert json.loads((tmp_path / "b" / "model.json").read_text())["training"]["init_weights"] == "model.safetensors"
+    # or from another run's last state (its checkpoint)
+    last = {k[6:]: v for k, v in load_tensors(tmp_path / "a" / "checkpoint.safetensors").items() if k.startswith("model.")}
+    train(dataset, tmp_path / "d", TrainConfig(**{**zero.__dict__, "init_weights": str(tmp_path / "a" / "checkpoint.safetensors")}),
+          progress=False)
+    assert np.allclose(load_tensors(tmp_path / "d" / "model.safetensors")[conv].numpy(), last[conv].numpy(), atol=1e-6)
     other = TrainConfig(**{**zero.__dict__, "network": type(cfg.network)(channels=(8, 16, 32, 64))})
     with pytest.raises(InputError, match="is not the one"):
         train(dataset, tmp_path / "c", other, progress=False)
