@@ -4,7 +4,8 @@
 ``run_pipeline(sequence, out, config, segmenter)`` writes into ``out`` (each file atomically):
 ``trajectory.tum`` (``T_model_from_volume`` of the frames localised in fragment 0, the main model),
 ``fragments/fragment_K.tum`` (other fragments, reset policy), ``fragments.json``, ``mesh.ply`` (mm,
-model frame), ``compounded.nii.gz``, ``segmentations/NNNN.nii.gz`` (the network's label of each
+model frame), ``compounded.nii.gz`` with ``compounded_covered.nii.gz`` (uint8, 1 where a volume
+reached), ``segmentations/NNNN.nii.gz`` (the network's label of each
 frame; not with the oracle), ``metrics.json`` and ``report.html``.
 """
 
@@ -238,8 +239,9 @@ def _write_segmentation(out: Path, frame_index: int, mask: np.ndarray, volume) -
                  out / SEGMENTATION_FOLDER / f"{frame_index:04d}.nii.gz")
 
 
-RUN_OUTPUTS = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz", "metrics.json", "report.html",
-               "evaluation.json")
+COVERED_FILE = "compounded_covered.nii.gz"
+RUN_OUTPUTS = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz", COVERED_FILE, "metrics.json",
+               "report.html", "evaluation.json")
 
 
 def _clear_previous_run(out: Path) -> None:
@@ -270,8 +272,12 @@ def _compound(sequence: Sequence, T_model_from_volume: dict, vertices: np.ndarra
     if T_model_from_volume and len(vertices):
         frames = [FrameSource(i, (lambda i=i: sequence.volume(i)), T, sector)
                   for i, T in sorted(T_model_from_volume.items())]
-        result = compound_frames(frames, config.compound, grid_points_model_mm=vertices).result()
+        comp = compound_frames(frames, config.compound, grid_points_model_mm=vertices)
+        result, covered = comp.result(), comp.covered()
     else:  # nothing localised: an empty volume on the first frame's grid, so every output exists
         first = sequence.volume(0)
         result = Volume(np.zeros(first.shape, np.float32), first.spacing_zyx_mm, first.origin_xyz_mm, first.direction)
+        covered = np.zeros(first.shape, bool)
     write_volume(result, out / "compounded.nii.gz")
+    # where a volume reached (a compounded value of 0 can be real, e.g. an anechoic voxel)
+    write_volume(result.with_array(covered.astype(np.uint8)), out / COVERED_FILE)

@@ -11,7 +11,8 @@ def test_demo_writes_every_output(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "EchoFusion demo" in text and "trajectory error" in text
     for name in ("sequence/sequence.json", "sequence/groundtruth.tum", "run/trajectory.tum", "run/fragments.json",
-                 "run/mesh.ply", "run/compounded.nii.gz", "run/metrics.json", "run/report.html", "run/evaluation.json"):
+                 "run/mesh.ply", "run/compounded.nii.gz", "run/compounded_covered.nii.gz", "run/metrics.json",
+                 "run/report.html", "run/evaluation.json"):
         assert (out / name).is_file(), name
     metrics = json.loads((out / "run" / "metrics.json").read_text())
     assert metrics["frames"] == 4 and metrics["tracked_frames"] >= 1  # the shipped U-Net finds the head

@@ -159,8 +159,10 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
             out.update({"surface_error_mm": s["median_mm"], "surface_error_p95_mm": s["p95_mm"],
                         "surface_error_mean_mm": s["mean_mm"], "mesh_vertices": s["vertices"]})
         try:
+            covered_path = run_dir / "compounded_covered.nii.gz"     # runs before it existed: no mask
+            covered = read_volume(covered_path) if covered_path.is_file() else None
             out["compounding_coverage"] = coverage(read_volume(run_dir / "compounded.nii.gz"), ref_v, ref_t,
-                                                   T_target_from_model)
+                                                   T_target_from_model, covered=covered)
         except InputError as exc:  # e.g. an open true surface: keep the other figures, say why
             out["compounding_coverage"] = None
             out["coverage_note"] = str(exc)

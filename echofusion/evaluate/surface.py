@@ -65,10 +65,13 @@ def inside_points(vertices_mm: np.ndarray, triangles: np.ndarray, spacing_mm: fl
 
 
 def coverage(compounded: Volume, reference_vertices_mm: np.ndarray, reference_triangles: np.ndarray,
-             T_reference_from_model: np.ndarray | None = None, spacing_mm: float | None = None) -> float:
+             T_reference_from_model: np.ndarray | None = None, spacing_mm: float | None = None,
+             covered: Volume | None = None) -> float:
     """Fraction of the true target (inside its closed surface, target frame) covered by the
     compounded volume (model frame): points of the target mapped into the compounded grid that land
-    inside it on a non-zero voxel (the compounder writes 0 where no volume reached)."""
+    inside it on a covered voxel: ``covered`` (non-zero where a volume reached, same grid) when
+    given, else a non-zero compounded voxel (the compounder writes 0 where no volume reached, but an
+    anechoic voxel can be 0 too)."""
     spacing_mm = spacing_mm or float(min(compounded.spacing_zyx_mm))
     pts_target = inside_points(reference_vertices_mm, reference_triangles, spacing_mm)
     if len(pts_target) == 0:
@@ -78,7 +81,10 @@ def coverage(compounded: Volume, reference_vertices_mm: np.ndarray, reference_tr
     idx = np.rint(se3.apply(np.linalg.inv(compounded.T_volume_from_index()), pts_model)).astype(int)  # (x, y, z)
     size_xyz = np.array(compounded.shape[::-1])
     inside = np.all((idx >= 0) & (idx < size_xyz), axis=1)
-    covered = np.zeros(len(idx), bool)
+    hit = np.zeros(len(idx), bool)
     i = idx[inside]
-    covered[inside] = compounded.array[i[:, 2], i[:, 1], i[:, 0]] != 0
-    return float(covered.mean())
+    if covered is not None and not covered.same_grid(compounded):
+        raise InputError("the coverage mask is not on the compounded volume's grid")
+    mask = (covered if covered is not None else compounded).array
+    hit[inside] = mask[i[:, 2], i[:, 1], i[:, 0]] != 0
+    return float(hit.mean())

@@ -99,6 +99,11 @@ def test_coverage_of_half_a_sphere():
     assert c == pytest.approx(0.5, abs=0.03)
     full = coverage(vol.with_array(np.ones_like(grid)), ref_v, ref_t, se3.invert(T_model_from_target), 1.0)
     assert full == pytest.approx(1.0)
+    # an anechoic (0-valued) compounded region that volumes did reach counts with the coverage mask
+    dark = vol.with_array(np.where(np.arange(51) < 40, grid, 0.0).astype(np.float32))
+    assert coverage(dark, ref_v, ref_t, se3.invert(T_model_from_target), 1.0) < 0.45
+    reached = vol.with_array((grid > 0).astype(np.uint8))
+    assert coverage(dark, ref_v, ref_t, se3.invert(T_model_from_target), 1.0, covered=reached) == pytest.approx(c)
 
 
 def test_ncc_known_values():
