@@ -75,16 +75,10 @@ def _dice_of_run(sequence: Sequence, run_dir: Path) -> dict:
     return {"dice_mean": float(np.mean(list(scores.values()))), "dice_per_frame": {str(k): v for k, v in scores.items()}}
 
 
-def _groundtruth_arrays(sequence: Sequence) -> tuple[np.ndarray, np.ndarray]:
-    order = sorted(sequence.groundtruth)
-    by_index = {f.index: f.time_s for f in sequence.frames}
-    return np.array([by_index[i] for i in order]), np.stack([sequence.groundtruth[i] for i in order])
-
-
 def _ate_per_fragment(sequence: Sequence, run_dir: Path, fragments: dict) -> list[dict]:
     """ATE of every fragment's own trajectory, each with its own alignment (reset policy: one model
     frame per fragment)."""
-    times_ref, T_ref = _groundtruth_arrays(sequence)
+    times_ref, T_ref = sequence.groundtruth_trajectory()
     rows = []
     for frag in fragments.get("fragments") or []:
         rel = frag.get("trajectory")
@@ -133,7 +127,7 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
     out.update({"ate_rmse_mm": None, "ate_rmse_deg": None, "ate_per_frame": None, "rpe_trans_mm": None,
                 "rpe_rot_deg": None, "rpe_per_frame": None, "T_target_from_model": None})
     if sequence.groundtruth and len(times_est):
-        times_ref, T_ref = _groundtruth_arrays(sequence)
+        times_ref, T_ref = sequence.groundtruth_trajectory()
         a = ate(T_ref, T_est, times_ref, times_est)
         r = rpe(T_ref, T_est, times_ref, times_est)
         T_target_from_model = np.array(a["T_ref_from_est"])

@@ -87,6 +87,14 @@ class Sequence:
     def groundtruth_pose(self, i: int) -> np.ndarray | None:
         return self.groundtruth.get(self.frames[i].index)
 
+    def groundtruth_trajectory(self) -> tuple[np.ndarray, np.ndarray]:
+        """The ground truth in frame-index order: times (N,) s and ``T_target_from_volume`` (N, 4, 4)."""
+        order = sorted(self.groundtruth)
+        by_index = {f.index: f.time_s for f in self.frames}
+        if not order:
+            return np.zeros(0), np.zeros((0, 4, 4))
+        return np.array([by_index[i] for i in order]), np.stack([self.groundtruth[i] for i in order])
+
     def file(self, relative: str) -> Path:
         """Path of a file named in ``sequence.json`` (e.g. the true target surface)."""
         return self._path(relative)

@@ -95,10 +95,7 @@ def _figure_trajectory(run_dir: Path, sequence: Sequence | None, evaluation: dic
     times, poses = read_tum(path)
     gt_t = gt_T = align = None
     if sequence is not None and sequence.groundtruth:
-        order = sorted(sequence.groundtruth)
-        by_index = {f.index: f.time_s for f in sequence.frames}
-        gt_t = np.array([by_index[i] for i in order])
-        gt_T = np.stack([sequence.groundtruth[i] for i in order])
+        gt_t, gt_T = sequence.groundtruth_trajectory()
         if evaluation and evaluation.get("T_target_from_model"):
             align = np.array(evaluation["T_target_from_model"])
     out = _img(figure_png(trajectory_figure(times, poses, gt_t, gt_T, align)), "trajectory")
