@@ -62,23 +62,45 @@ def run(args) -> int:
     names = [p for p, _ in jobs]
     if len(set(names)) != len(names):
         raise InputError(f"the volumes of {src} do not have distinct names")
+    outputs = names + ([p.parent / "probability" / p.name for p in names] if args.probability else [])
     if not args.overwrite:
-        existing = [p for p in names if p.exists()]
+        existing = [p for p in outputs if p.exists()]
         if existing:
             raise InputError(f"{existing[0]} exists already (pass --overwrite to replace it)")
     segmenter = load_segmenter(args.weights, backend=args.backend, target=args.target, threshold=args.threshold,
                                largest_component=not args.all_components)
-    t0 = time.perf_counter()
-    for n, (path, load) in enumerate(jobs, 1):
-        volume = load()
-        result = segmenter.segment(volume)
-        write_volume(volume.with_array(result.mask), path)
-        if args.probability:
-            write_volume(volume.with_array(result.probability), path.parent / "probability" / path.name)
-        rate = n / (time.perf_counter() - t0)
-        print(f"segment: {n}/{len(jobs)} volumes, {rate:.2f} volumes/s, foreground {result.foreground_fraction:.1%} "
-              f"({segmenter.backend})", file=sys.stderr, flush=True)
+    # a sequence is written into a staging folder first and moved into OUT at the end, so that an
+    # interrupted run never leaves a partial set of labels that looks complete
+    staging = _staging_folder(out) if len(jobs) > 1 else None
+    try:
+        t0 = time.perf_counter()
+        for n, (path, load) in enumerate(jobs, 1):
+            volume = load()
+            result = segmenter.segment(volume)
+            where = path if staging is None else staging / path.relative_to(out)
+            write_volume(volume.with_array(result.mask), where)
+            if args.probability:
+                write_volume(volume.with_array(result.probability), where.parent / "probability" / where.name)
+            rate = n / (time.perf_counter() - t0)
+            print(f"segment: {n}/{len(jobs)} volumes, {rate:.2f} volumes/s, foreground "
+                  f"{result.foreground_fraction:.1%} ({segmenter.backend})", file=sys.stderr, flush=True)
+        if staging is not None:
+            for path in outputs:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                (staging / path.relative_to(out)).replace(path)
+    finally:
+        if staging is not None:
+            import shutil
+
+            shutil.rmtree(staging, ignore_errors=True)
     return 0
+
+
+def _staging_folder(out):
+    import tempfile
+
+    out.parent.mkdir(parents=True, exist_ok=True)
+    return type(out)(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.parent))
 
 
 def _is_single_volume(path) -> bool:

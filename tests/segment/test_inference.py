@@ -164,3 +164,37 @@ def test_largest_component_removes_small_false_detections():
     assert np.array_equal(p[8:27, 8:27, 8:27], prob[8:27, 8:27, 8:27])
     empty_p, empty_m = restrict_to_largest_component(np.zeros((8, 8, 8), np.float32))
     assert empty_m.sum() == 0
+
+
+def test_segment_cli_interrupted_sequence_leaves_no_partial_output(weights_file, tmp_path, monkeypatch):
+    """A failure on the second volume leaves OUT without labels (nor a staging folder), and a
+    probability file left from before counts as an existing output."""
+    import echofusion.segment.inference as inference
+
+    data = write_synthetic_dataset(tmp_path / "d", sequences=1, frames=3, n=40)
+    seq_dir, out = data / "seq_00", tmp_path / "labels"
+    calls = {"n": 0}
+    original = inference.load_segmenter
+
+    def failing_loader(*a, **k):
+        seg = original(*a, **k)
+        inner = seg.segment
+
+        def segment(volume, **kw):
+            calls["n"] += 1
+            if calls["n"] == 2:
+                raise KeyboardInterrupt   # as if the user stopped it
+            return inner(volume, **kw)
+
+        seg.segment = segment
+        return seg
+
+    monkeypatch.setattr(inference, "load_segmenter", failing_loader)
+    assert main(["segment", str(seq_dir), str(out), "--weights", str(weights_file), "--backend", "torch"]) == 130
+    assert not out.exists() or not any(out.rglob("*.nii.gz"))
+    assert not list(tmp_path.glob(".labels.partial-*"))
+    monkeypatch.setattr(inference, "load_segmenter", original)
+    (out / "probability").mkdir(parents=True, exist_ok=True)
+    name = read_sequence(seq_dir).frames[0].volume.split("/")[-1]
+    (out / "probability" / name).write_bytes(b"old")
+    assert main(["segment", str(seq_dir), str(out), "--weights", str(weights_file), "--probability"]) == 2
