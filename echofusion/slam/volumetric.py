@@ -30,6 +30,7 @@ import dataclasses
 import numpy as np
 from scipy import ndimage
 
+from echofusion.errors import ConfigError
 from echofusion.geometry import se3
 
 
@@ -42,6 +43,7 @@ class VolumetricConfig:
     label_spacing_mm: float = 2.0        # labels are observed on a grid this coarse (block mean; 0: as given)
     truncation_mm: float = 8.0           # signed distances beyond this are not stored
     smoothing_vox: float = 1.0           # Gaussian sigma on the label before its 0.5 iso-surface (sub-voxel)
+    near_field: str = "profile"          # sub-voxel distance near the surface: "profile" (closed form) or "plane"
     near_band_mm: float = 3.0            # within this of the surface the distance is sub-voxel (point to plane)
     edge_margin_mm: float = 1.5          # label faces closer than this to the sector's edge are cut faces
     grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
@@ -120,7 +122,9 @@ def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np
     lo = np.maximum([int(a.min()) for a in nz] - grow, 0)
     hi = np.minimum([int(a.max()) + 1 for a in nz] + grow, mask.shape)
     box = tuple(slice(a, b) for a, b in zip(lo, hi))
-    sdf_box, valid_box, verts_zyx = _subvoxel_sdf(mask[box], edge_mm[box], spacing, config)
+    # the voxels' own box blur: the label's voxels, and the block mean when coarsened
+    box_var = 1.0 / 12.0 + (1.0 / (12.0 * factor ** 2) if factor > 1 else 0.0)
+    sdf_box, valid_box, verts_zyx = _subvoxel_sdf(mask[box], edge_mm[box], spacing, config, box_var)
     sdf = np.zeros(mask.shape, np.float32)
     valid = np.zeros(mask.shape, bool)
     sdf[box], valid[box] = sdf_box, valid_box
@@ -128,13 +132,18 @@ def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np
     return LabelObservation(_to_physical(points, T_volume_from_index), sdf, valid, T_volume_from_index)
 
 
-def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, config: VolumetricConfig):
+def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, config: VolumetricConfig,
+                  box_var_vox2: float = 1.0 / 12.0):
     """Signed distance (mm, negative inside) to the label's smoothed boundary: the 0.5 iso-surface of
-    the mask blurred by ``smoothing_vox`` (marching cubes, sub-voxel). Near the surface it is the
-    point-to-plane distance to the nearest surface vertex, farther out the binary mask's Euclidean
-    distance. Returns it, its validity and the vertices (continuous z, y, x indices) farther than
-    ``edge_margin_mm`` from the sector's edge."""
-    from scipy.spatial import cKDTree
+    the mask (occupancy) blurred by ``smoothing_vox``. Near the surface (``near_field``):
+
+    * ``"profile"``: the blurred label across a locally flat boundary is a Gaussian step, so the
+      distance is ``-sigma_eff * ndtri(s)`` (``sigma_eff``: the blur and the voxels' own box blur,
+      ``box_var_vox2``); exact for a plane, closed form, no search;
+    * ``"plane"``: point-to-plane distance to the nearest marching-cubes vertex (a k-d tree search).
+
+    Farther out: chamfer/Euclidean distances of the mask. Returns the distance, its validity and the
+    surface vertices (continuous z, y, x indices) farther than ``edge_margin_mm`` from the sector's edge."""
     from skimage.measure import marching_cubes
 
     soft = ndimage.gaussian_filter(np.asarray(mask, np.float32), config.smoothing_vox)
@@ -144,20 +153,29 @@ def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, co
     half = 0.5 * float(spacing.min())
     outside = soft < 0.5
     factor = 2 if float(spacing.max()) < 1.5 else 1          # fine grids: the far field on a coarser one
-    far = _coarse_signed_distance(outside, spacing, factor)
-    near = np.argwhere(np.abs(far) < config.near_band_mm + factor * float(spacing.max()))   # coarse error
-    zyx = near * spacing
-    dist, nearest = cKDTree(verts).query(zyx, workers=-1)
-    # skimage's normals point towards decreasing values of ``soft``: outwards
-    plane = np.einsum("ni,ni->n", zyx - verts[nearest], normals[nearest])
-    plane = np.where(outside[tuple(near.T)], 1.0, -1.0) * np.minimum(np.abs(plane), dist)
-    sdf = far.copy()
-    sdf[tuple(near.T)] = plane
+    sdf = _coarse_signed_distance(outside, spacing, factor)
+    if config.near_field == "profile":
+        from scipy.special import ndtri
+
+        sigma_mm = float(np.mean(spacing)) * np.sqrt(config.smoothing_vox ** 2 + box_var_vox2)
+        band = (soft > 0.005) & (soft < 0.995)
+        sdf[band] = -sigma_mm * ndtri(soft[band])
+    elif config.near_field == "plane":
+        from scipy.spatial import cKDTree
+
+        near = np.argwhere(np.abs(sdf) < config.near_band_mm + factor * float(spacing.max()))   # coarse error
+        zyx = near * spacing
+        dist, nearest = cKDTree(verts).query(zyx, workers=-1)
+        # skimage's normals point towards decreasing values of ``soft``: outwards
+        plane = np.einsum("ni,ni->n", zyx - verts[nearest], normals[nearest])
+        sdf[tuple(near.T)] = np.where(outside[tuple(near.T)], 1.0, -1.0) * np.minimum(np.abs(plane), dist)
+    else:
+        raise ConfigError(f"volumetric near_field must be 'profile' or 'plane', got {config.near_field!r}")
     # the blur bends the iso-surface within about 3 sigma of a cut: that far from the edge is not trusted
     blur_mm = 3.0 * config.smoothing_vox * float(spacing.max())
     valid = (np.abs(sdf) <= config.truncation_mm) & (edge_mm > np.abs(sdf) + half + blur_mm)
     keep = ndimage.map_coordinates(edge_mm, (verts / spacing).T, order=1) > config.edge_margin_mm + blur_mm
-    return sdf, valid, (verts / spacing)[keep]
+    return sdf.astype(np.float32), valid, (verts / spacing)[keep]
 
 
 def label_factor(spacing_zyx_mm, shape_zyx, config: VolumetricConfig) -> int:
@@ -246,7 +264,7 @@ class SDFModel:
         self.sdf_mm = np.zeros(self.shape, np.float32)     # weighted mean
         self.weight = np.zeros(self.shape, np.float32)
         self.frames_integrated = 0
-        self._known: np.ndarray | None = None               # (weight > 0) as float32, rebuilt after fusion
+        self._known: np.ndarray | None = None               # sdf_mm, NaN where nothing was fused (rebuilt lazily)
 
     @classmethod
     def around(cls, observation: LabelObservation, volume_shape_zyx, T_model_from_volume: np.ndarray,
@@ -303,8 +321,9 @@ class SDFModel:
         centres_model = self.origin_model_mm + zyx[:, ::-1] * self.spacing_mm
         T_index_from_model = np.linalg.inv(T_model_from_volume @ T_volume_from_index)   # scaled: not rigid
         at = se3.apply(T_index_from_model, centres_model)[:, ::-1].T                       # (3, N) z, y, x
-        ok = ndimage.map_coordinates(valid.astype(np.float32), at, order=1, cval=0.0) > 0.999
-        v = ndimage.map_coordinates(values, at, order=1, cval=0.0)
+        # one trilinear sample of the values with NaN where invalid: NaN when any corner is invalid
+        v = ndimage.map_coordinates(np.where(valid, values, np.float32(np.nan)), at, order=1, cval=np.nan)
+        ok = np.isfinite(v)
         flat, v = flat[ok], v[ok]
         w_new = np.minimum(weight.flat[flat] + 1.0, self.config.max_weight)
         mean.flat[flat] += (v - mean.flat[flat]) / w_new        # running mean; capped: a moving average
@@ -315,11 +334,11 @@ class SDFModel:
 
     def residuals(self, points_model_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Model signed distance (mm) at (N, 3) model points and whether the model knows it there."""
-        idx = self._index_xyz(points_model_mm)
-        if self._known is None:
-            self._known = (self.weight > 0).astype(np.float32)
-        known = self._sample(self._known, idx) > 0.999
-        return self._sample(self.sdf_mm, idx), known
+        if self._known is None:   # the fused distance with NaN where nothing was fused
+            self._known = np.where(self.weight > 0, self.sdf_mm, np.float32(np.nan))
+        d = self._sample(self._known, self._index_xyz(points_model_mm), cval=np.nan)
+        known = np.isfinite(d)
+        return np.where(known, d, 0.0), known
 
     def _gradient(self, field: np.ndarray, points_model_mm: np.ndarray) -> np.ndarray:
         idx = self._index_xyz(points_model_mm)
