@@ -55,7 +55,7 @@ class VolumetricConfig:
     min_overlap: float = 0.3             # points with model distance behind them / points
     min_inlier_ratio: float = 0.8        # inliers / overlapping points
     max_median_mm: float = 0.6           # median |signed distance| after alignment (U-Net labels: ~0.5 mm)
-    icp_downsample: int = 2              # with labels, the depth ICP (the initial estimate) runs on images
+    icp_downsample: int = 4              # with labels, the depth ICP (the initial estimate) runs on images
                                          # this many times smaller, its raycast too
     max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
     sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
