@@ -23,7 +23,8 @@ def trajectory_figure(times_s: np.ndarray, T_model_from_volume: np.ndarray, gt_t
     """3D path of the volume origins and x/y/z against time.
 
     T_model_from_volume: (N, 4, 4) estimated poses; with ``T_target_from_model`` (the alignment)
-    they are drawn in the target frame beside the ground truth ``T_target_from_volume`` (M, 4, 4).
+    they are drawn in the target frame beside the ground truth ``T_target_from_volume`` (M, 4, 4);
+    without it the ground truth is drawn in the model frame, anchored at the first estimated frame.
     """
     from matplotlib.figure import Figure
 
@@ -34,7 +35,13 @@ def trajectory_figure(times_s: np.ndarray, T_model_from_volume: np.ndarray, gt_t
         frame = "target"
     p_est = est[:, :3, 3]
     has_gt = T_target_from_volume is not None and len(T_target_from_volume) > 0
-    p_gt = np.asarray(T_target_from_volume, float).reshape(-1, 4, 4)[:, :3, 3] if has_gt else None
+    gt = np.asarray(T_target_from_volume, float).reshape(-1, 4, 4) if has_gt else None
+    if has_gt and T_target_from_model is None and len(est) and gt_times_s is not None:
+        # no alignment: put the ground truth in the model frame, anchored at the first estimated frame
+        j = int(np.argmin(np.abs(np.asarray(gt_times_s, float) - float(np.asarray(times_s)[0]))))
+        gt = (est[0] @ np.linalg.inv(gt[j]))[None] @ gt
+        frame = "model frame, ground truth anchored at the first frame"
+    p_gt = gt[:, :3, 3] if has_gt else None
     fig = Figure(figsize=(11, 4.2))
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")
     if has_gt:
@@ -44,7 +51,7 @@ def trajectory_figure(times_s: np.ndarray, T_model_from_volume: np.ndarray, gt_t
     ax3.set_xlabel("x (mm)")
     ax3.set_ylabel("y (mm)")
     ax3.set_zlabel("z (mm)")
-    ax3.set_title(f"{title} ({frame} frame)")
+    ax3.set_title(f"{title} ({frame})" if " " in frame else f"{title} ({frame} frame)")
     ax3.legend(loc="upper left", fontsize=8)
     for k, name in enumerate(AXES):
         ax = fig.add_subplot(3, 2, 2 * (k + 1))

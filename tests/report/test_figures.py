@@ -26,6 +26,19 @@ def test_trajectory_figure_draws_aligned_estimate_beside_ground_truth():
     assert figure_png(fig)[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_trajectory_figure_without_alignment_puts_ground_truth_in_the_model_frame():
+    """No alignment: the ground truth (target frame) is anchored at the first estimated frame, so an
+    exact estimate in another frame lies on it (the two frames are not mixed)."""
+    t = np.arange(10) * 0.1
+    gt = poses()
+    T_model_from_target = se3.from_rotvec_deg([0, 90, 0], [10, 0, 0])
+    est = T_model_from_target[None] @ gt
+    fig = trajectory_figure(t, est, t, gt)
+    gt_line, est_line = fig.axes[0].lines[0], fig.axes[0].lines[1]
+    np.testing.assert_allclose(np.array(gt_line.get_data_3d()).T, np.array(est_line.get_data_3d()).T, atol=1e-9)
+    assert "model frame" in fig.axes[0].get_title()
+
+
 def test_trajectory_figure_without_ground_truth():
     fig = trajectory_figure(np.arange(3.0), poses(3))
     assert len(fig.axes[0].lines) == 1 and "model frame" in fig.axes[0].get_title()
