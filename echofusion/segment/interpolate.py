@@ -40,10 +40,14 @@ def _interpolate_pair(d0: np.ndarray, d1: np.ndarray, t: float) -> np.ndarray:
     """Mask where the linear interpolation (1 - t) d0 + t d1 of two signed distances is <= 0."""
     if np.isinf(d0).all() and np.isinf(d1).all():
         return (d0 if t < 0.5 else d1) < 0
-    # An empty slice next to a shape: treat it as "far outside" so the shape shrinks to nothing.
-    big = float(max(d0.shape)) * 4.0
-    a = np.clip(d0, -big, big)
-    b = np.clip(d1, -big, big)
+    # An empty slice next to a shape: the shape ends between them. The empty slice stands for the
+    # shape's own distances raised by its depth (the deepest interior distance), so that the shape
+    # erodes linearly and vanishes at the empty slice, whatever the unit (mm) and spacing.
+    a, b = d0, d1
+    if np.isinf(d0).all():
+        a = d1 + float(max(-d1.min(), 0.0)) + 1e-6
+    if np.isinf(d1).all():
+        b = d0 + float(max(-d0.min(), 0.0)) + 1e-6
     return (1.0 - t) * a + t * b <= 0.0
 
 
@@ -99,6 +103,9 @@ def choose_slices(label: np.ndarray, n: int, axis: int = 0) -> list[int]:
     last slice of the target included (what an annotator would pick to cover the shape)."""
     if n < 2:
         raise InputError(f"at least 2 slices are needed, got {n}")
+    if axis not in (0, 1, 2, -1, -2, -3):
+        raise InputError(f"axis must be 0, 1 or 2, got {axis}")
+    axis = axis % 3
     other = tuple(a for a in range(3) if a != axis)
     present = np.flatnonzero(np.asarray(label > 0).any(axis=other))
     if present.size == 0:

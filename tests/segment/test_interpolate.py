@@ -101,3 +101,21 @@ def test_bad_input_raises_input_error():
         interpolate_slices({9: np.ones((8, 8), bool)}, (8, 8, 8))
     with pytest.raises(InputError):
         weak_label_from_full(np.zeros((8, 8, 8), bool), 5)
+
+
+def test_negative_axis_is_the_same_axis():
+    e = ellipsoid()
+    assert choose_slices(e, 5, axis=-1) == choose_slices(e, 5, axis=2)
+    assert np.array_equal(weak_label_from_full(e, 5, axis=-1), weak_label_from_full(e, 5, axis=2))
+
+
+def test_shape_next_to_an_empty_slice_shrinks_the_same_at_any_spacing():
+    """The stand-in distance for an empty slice is in mm: a coarse spacing (distances far beyond
+    the slice's pixel count) shrinks the disk as a fine one does."""
+    n = 32
+    slices = {0: disk(n, 10.0), 4: np.zeros((n, n), bool)}
+    fine = interpolate_slices(slices, (5, n, n), axis=0, spacing_mm=(1.0, 1.0, 1.0))
+    coarse = interpolate_slices(slices, (5, n, n), axis=0, spacing_mm=(1.0, 50.0, 50.0))
+    assert np.array_equal(fine, coarse)
+    areas = fine.sum(axis=(1, 2))
+    assert areas[0] > areas[1] > areas[3] >= areas[4] == 0
