@@ -78,7 +78,10 @@ def read_plus_config(path: str | Path) -> PlusConfig:
         if node.get("From") == "Image" and node.get("To") == "Probe":
             T = _matrix(node.get("Matrix", ""), f"{path} Image-to-Probe")
         elif node.get("From") == "Probe" and node.get("To") == "Image" and T is None:
-            T = np.linalg.inv(_matrix(node.get("Matrix", ""), f"{path} Probe-to-Image"))
+            try:
+                T = np.linalg.inv(_matrix(node.get("Matrix", ""), f"{path} Probe-to-Image"))
+            except np.linalg.LinAlgError:
+                raise InputError(f"{path}: the Probe-to-Image transform is singular") from None
     if T is None:
         raise InputError(f"{path} has no Image-to-Probe transform in CoordinateDefinitions")
     rec = next(root.iter("VolumeReconstruction"), None)
@@ -86,7 +89,10 @@ def read_plus_config(path: str | Path) -> PlusConfig:
     def numbers(key, kind=float):
         if rec is None or rec.get(key) is None:
             return None
-        return tuple(kind(float(v)) for v in rec.get(key).split())
+        try:
+            return tuple(kind(float(v)) for v in rec.get(key).split())
+        except ValueError:
+            raise InputError(f"{path}: VolumeReconstruction {key}={rec.get(key)!r} is not a list of numbers") from None
 
     return PlusConfig(T_probe_from_image=T, output_spacing_mm=numbers("OutputSpacing"),
                       compounding_mode=rec.get("CompoundingMode") if rec is not None else None,
@@ -159,13 +165,19 @@ def read_plus_sequence(path: str | Path, T_probe_from_image: np.ndarray, slab_th
             if (_field(image, ref_key + "Status") or "OK") != "OK":
                 continue
             T_tracker_from_reference = _matrix(_field(image, ref_key), f"{path} {ref_key}")
-        T_reference_from_image = np.linalg.inv(T_tracker_from_reference) @ T_tracker_from_probe @ T_probe_from_image
+        try:
+            T_reference_from_image = np.linalg.inv(T_tracker_from_reference) @ T_tracker_from_probe @ T_probe_from_image
+        except np.linalg.LinAlgError:
+            raise InputError(f"{path}: frame {k}'s {ref_key} is singular") from None
         frame = array[k].astype(np.float32)
         if shrink > 1:
             frame = sitk.GetArrayFromImage(sitk.BinShrink(sitk.GetImageFromArray(frame), [shrink, shrink]))
         volumes.append(_thin_volume(frame, T_reference_from_image, scale_xyz, shrink, slab_thickness_mm))
         worst = max(worst, _orthogonality_error(T_reference_from_image[:3, :3] / scale_xyz))
-        times.append(float(_field(image, prefix + "Timestamp") or k))
+        try:
+            times.append(float(_field(image, prefix + "Timestamp") or k))
+        except ValueError:
+            raise InputError(f"{path}: frame {k} has a malformed Timestamp {_field(image, prefix + 'Timestamp')!r}") from None
         poses.append(np.eye(4))
         numbers.append(k)
     if not volumes:

@@ -109,3 +109,22 @@ def test_compound_cli_on_plus_sweep(real_data, tmp_path, capsys):
     # a PLUS file brings its own poses; without the calibration it cannot be placed
     assert main(["compound", str(plus / "SpinePhantomFreehand.igs.mha"), str(out)]) == 2
     assert "--plus-config" in capsys.readouterr().err
+
+
+def test_malformed_plus_values_are_input_errors(tmp_path):
+    """A timestamp, a reconstruction setting or a singular transform that cannot be used: one clear
+    InputError, not a ValueError or LinAlgError."""
+    (tmp_path / "c.xml").write_text(CONFIG_XML.format(m=_flat(np.eye(4))).replace('OutputSpacing="0.5 0.5 0.5"',
+                                                                                 'OutputSpacing="0.5 half 0.5"'))
+    with pytest.raises(InputError, match="OutputSpacing"):
+        read_plus_config(tmp_path / "c.xml")
+    frames = [np.zeros((4, 4), np.uint8)] * 2
+    write_igs(tmp_path / "t.igs.mha", frames, [np.eye(4)] * 2, [np.eye(4)] * 2)
+    image = sitk.ReadImage(str(tmp_path / "t.igs.mha"))
+    image.SetMetaData("Seq_Frame0001_Timestamp", "soon")
+    sitk.WriteImage(image, str(tmp_path / "t.igs.mha"))
+    with pytest.raises(InputError, match="Timestamp"):
+        read_plus_sequence(tmp_path / "t.igs.mha", np.eye(4))
+    write_igs(tmp_path / "s.igs.mha", frames, [np.eye(4)] * 2, [np.zeros((4, 4))] * 2)
+    with pytest.raises(InputError, match="singular"):
+        read_plus_sequence(tmp_path / "s.igs.mha", np.eye(4))
