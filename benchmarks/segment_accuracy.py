@@ -97,7 +97,11 @@ def main(argv=None) -> int:
             for split, key in (("train", "train_sequences"), ("val", "val_sequences")):
                 names = [n for n in info.training.get(key, []) if n in by_name]
                 if names:
-                    res[split] = summarise(evaluate_entries(seg, [by_name[n] for n in names], args.max_frames))
+                    part = evaluate_entries(seg, [by_name[n] for n in names], args.max_frames)
+                    res[split] = summarise(part)
+                    dices = np.array([r.dice for r in part if r.dice is not None])
+                    res[split]["dice_median"] = float(np.median(dices)) if len(dices) else None
+                    res[split]["frames_below_0.5"] = int(np.sum(dices < 0.5))
         rows, folders = [], []
         for one in test_arg:
             test_dir = Path(one) if one else ROOT / "runs" / "data" / f"{target}_test"
@@ -117,6 +121,9 @@ def main(argv=None) -> int:
             rows += part
             folders.append(str(test_dir))
         res["test"] = summarise(rows)
+        test_dices = np.array([r.dice for r in rows if r.dice is not None])
+        res["test"]["dice_median"] = float(np.median(test_dices)) if len(test_dices) else None
+        res["test"]["frames_below_0.5"] = int(np.sum(test_dices < 0.5))
         res["test"]["folders"] = folders
         res["test_frames"] = [dataclasses.asdict(r) for r in rows]
         results[target] = res
