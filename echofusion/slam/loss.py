@@ -78,15 +78,23 @@ def alignment_residual(live_depth_mm: np.ndarray, reference_depth_mm: np.ndarray
     return AlignmentCheck(n, m / n, float(np.mean(residual < inlier_mm)), float(np.median(residual)))
 
 
-def residual_ok(check: AlignmentCheck, config: LossConfig) -> tuple[bool, str]:
-    """The residual/inlier gate: ``(ok, reason)``."""
-    if check.overlap < config.min_overlap:
-        return False, f"overlap {check.overlap:.2f} < {config.min_overlap}"
-    if check.inlier_ratio < config.min_inlier_ratio:
-        return False, f"inliers {check.inlier_ratio:.2f} < {config.min_inlier_ratio}"
-    if check.median_residual_mm > config.max_median_residual_mm:
-        return False, f"median residual {check.median_residual_mm:.2f} mm > {config.max_median_residual_mm}"
+def threshold_gate(overlap: float, inlier_ratio: float, median_mm: float, min_overlap: float,
+                   min_inlier_ratio: float, max_median_mm: float, what: str = "") -> tuple[bool, str]:
+    """The residual gate shared by the depth and the label alignments: overlap, inlier ratio and
+    median residual (mm) against their bounds, ``(ok, reason)``; ``what`` prefixes the reason."""
+    if overlap < min_overlap:
+        return False, f"{what}overlap {overlap:.2f} < {min_overlap}"
+    if inlier_ratio < min_inlier_ratio:
+        return False, f"{what}inliers {inlier_ratio:.2f} < {min_inlier_ratio}"
+    if median_mm > max_median_mm:
+        return False, f"{what}median residual {median_mm:.2f} mm > {max_median_mm} mm"
     return True, ""
+
+
+def residual_ok(check: AlignmentCheck, config: LossConfig) -> tuple[bool, str]:
+    """The residual/inlier gate of a depth alignment: ``(ok, reason)``."""
+    return threshold_gate(check.overlap, check.inlier_ratio, check.median_residual_mm, config.min_overlap,
+                          config.min_inlier_ratio, config.max_median_residual_mm)
 
 
 def jump_ok(T_previous_from_current: np.ndarray, config: LossConfig) -> tuple[bool, str]:

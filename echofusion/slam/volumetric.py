@@ -5,7 +5,7 @@ that is close to a sphere: a rotation about the head's centre barely changes it.
 volume shows more: its segmentation holds the target within the whole sector (flanks, far side,
 face). This module fuses the signed distance of each localised frame's label into a grid in the
 model frame (a TSDF built from volumes rather than depth images) and aligns each new label against
-it: the label's boundary points (voxel-face midpoints, mm) moved by ``T_model_from_volume`` should
+it: the label's boundary points (iso-surface vertices, mm) moved by ``T_model_from_volume`` should
 land on the model's zero level; Gauss-Newton on the point-to-SDF residuals with Huber weights.
 
 The sector cuts the label: boundary faces on the sector's edge are not the target's surface, and a
@@ -44,7 +44,7 @@ class VolumetricConfig:
     truncation_mm: float = 8.0           # signed distances beyond this are not stored
     smoothing_vox: float = 1.0           # Gaussian sigma on the label before its 0.5 iso-surface (sub-voxel)
     near_field: str = "profile"          # sub-voxel distance near the surface: "profile" (closed form) or "plane"
-    near_band_mm: float = 3.0            # within this of the surface the distance is sub-voxel (point to plane)
+    near_band_mm: float = 3.0            # near_field="plane": the band (mm) given point-to-plane distances
     edge_margin_mm: float = 1.5          # label faces closer than this to the sector's edge are cut faces
     grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
     max_points: int = 3000               # boundary points used per alignment (an even subsample)
@@ -129,7 +129,7 @@ def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np
     valid = np.zeros(mask.shape, bool)
     sdf[box], valid[box] = sdf_box, valid_box
     points = verts_zyx[:, ::-1] + lo[::-1]
-    return LabelObservation(_to_physical(points, T_volume_from_index), sdf, valid, T_volume_from_index)
+    return LabelObservation(se3.apply(T_volume_from_index, points), sdf, valid, T_volume_from_index)
 
 
 def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, config: VolumetricConfig,
@@ -219,9 +219,10 @@ def _block_reduce(array: np.ndarray, factor: int, reduce) -> np.ndarray:
 
 
 def _coarse_signed_distance(outside: np.ndarray, spacing: np.ndarray, factor: int = 2) -> np.ndarray:
-    """(Z, Y, X) float32 signed distance (mm, negative inside) of a boolean ``outside`` mask from
-    Euclidean distance transforms on a grid ``factor`` times coarser (within about a coarse voxel;
-    the band near the surface is replaced by exact point-to-plane distances)."""
+    """(Z, Y, X) float32 signed distance (mm, negative inside) of a boolean ``outside`` mask: the far
+    field. ``factor`` 1: chamfer distances on the grid itself; else Euclidean distances on a grid
+    ``factor`` times coarser (within about a coarse voxel). The caller replaces the band near the
+    surface by sub-voxel distances."""
     if factor == 1:   # a coarse grid already: chamfer (chessboard) distances, ~9 times faster than exact ones;
         # the far field only guides the first iterations, the band near the surface is exact
         step = float(np.mean(spacing))
@@ -236,10 +237,6 @@ def _coarse_signed_distance(outside: np.ndarray, spacing: np.ndarray, factor: in
     for axis in range(3):
         d = np.repeat(d, factor, axis=axis)
     return np.ascontiguousarray(d[:outside.shape[0], :outside.shape[1], :outside.shape[2]])
-
-
-def _to_physical(index_xyz: np.ndarray, T_volume_from_index: np.ndarray) -> np.ndarray:
-    return index_xyz @ T_volume_from_index[:3, :3].T + T_volume_from_index[:3, 3]
 
 
 def _skew(v: np.ndarray) -> np.ndarray:
@@ -291,18 +288,17 @@ class SDFModel:
         """Fuse ``observation`` placed with ``T_model_from_volume``; returns the voxels updated."""
         if observation.empty:
             return 0
-        n = self._fuse(observation.sdf_mm, observation.valid, observation.T_volume_from_index, T_model_from_volume,
-                       self.sdf_mm, self.weight)
+        n = self._fuse(observation.sdf_mm, observation.valid, observation.T_volume_from_index, T_model_from_volume)
         self.frames_integrated += 1
         self._known = None
         return n
 
     def _fuse(self, values: np.ndarray, valid: np.ndarray, T_volume_from_index: np.ndarray,
-              T_model_from_volume: np.ndarray, mean: np.ndarray, weight: np.ndarray) -> int:
-        """Running mean of ``values`` (where ``valid``) into ``mean``/``weight``, sampled at the
+              T_model_from_volume: np.ndarray) -> int:
+        """Running mean of ``values`` (where ``valid``) into ``sdf_mm``/``weight``, sampled at the
         model voxels that the valid voxels land near (backward, trilinear)."""
         src = np.argwhere(valid)[:, ::-1].astype(np.float64)                   # (N, 3) x, y, z index
-        src_model = se3.apply(T_model_from_volume, _to_physical(src, T_volume_from_index))
+        src_model = se3.apply(T_model_from_volume, se3.apply(T_volume_from_index, src))
         idx = np.round(self._index_xyz(src_model)).astype(np.int64)
         inside = np.all((idx >= 0) & (idx < np.asarray(self.shape)[::-1]), axis=1)
         zyx = idx[inside][:, ::-1]
@@ -325,9 +321,9 @@ class SDFModel:
         v = ndimage.map_coordinates(np.where(valid, values, np.float32(np.nan)), at, order=1, cval=np.nan)
         ok = np.isfinite(v)
         flat, v = flat[ok], v[ok]
-        w_new = np.minimum(weight.flat[flat] + 1.0, self.config.max_weight)
-        mean.flat[flat] += (v - mean.flat[flat]) / w_new        # running mean; capped: a moving average
-        weight.flat[flat] = w_new
+        w_new = np.minimum(self.weight.flat[flat] + 1.0, self.config.max_weight)
+        self.sdf_mm.flat[flat] += (v - self.sdf_mm.flat[flat]) / w_new   # running mean; capped: a moving average
+        self.weight.flat[flat] = w_new
         return int(len(flat))
 
     # --- alignment ---------------------------------------------------------------------------
@@ -340,13 +336,14 @@ class SDFModel:
         known = np.isfinite(d)
         return np.where(known, d, 0.0), known
 
-    def _gradient(self, field: np.ndarray, points_model_mm: np.ndarray) -> np.ndarray:
+    def _gradient(self, points_model_mm: np.ndarray) -> np.ndarray:
+        """Central differences (half a voxel each way) of the fused distance at (N, 3) model points."""
         idx = self._index_xyz(points_model_mm)
         g = np.empty((len(idx), 3))
         for axis in range(3):
             step = np.zeros(3)
             step[axis] = 0.5
-            g[:, axis] = (self._sample(field, idx + step) - self._sample(field, idx - step)) / self.spacing_mm
+            g[:, axis] = (self._sample(self.sdf_mm, idx + step) - self._sample(self.sdf_mm, idx - step)) / self.spacing_mm
         return g
 
     def check(self, points_volume_mm: np.ndarray, T_model_from_volume: np.ndarray) -> VolumetricCheck:
@@ -359,16 +356,16 @@ class SDFModel:
         return VolumetricCheck(n, float(known.mean()), float(np.mean(a < self.config.inlier_mm)),
                                float(np.median(a)), float(np.sqrt(np.mean(a ** 2))))
 
-    def _term(self, field, q, r, known, sigma, huber, centre, weight):
-        """Normal equations (H, b) of one term: residuals ``r`` (known ones) at model points ``q``."""
-        qk, rk = q[known], r[known]
-        if len(qk) < 6:
-            return np.zeros((6, 6)), np.zeros(6)
-        g = self._gradient(field, qk)
-        J = np.concatenate([np.einsum("ni,nij->nj", g, -_skew(qk - centre)), g], axis=1) / sigma
-        e = rk / sigma
+    def _normal_equations(self, q: np.ndarray, d: np.ndarray, centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(H, b) of the point-to-SDF residuals ``d`` (N,) at model points ``q`` (N, 3), scaled by
+        ``sdf_sigma_mm``, Huber-weighted, averaged; rotation about ``centre``."""
+        cfg = self.config
+        g = self._gradient(q)
+        J = np.concatenate([np.einsum("ni,nij->nj", g, -_skew(q - centre)), g], axis=1) / cfg.sdf_sigma_mm
+        e = d / cfg.sdf_sigma_mm
         a = np.abs(e)
-        w = np.where(a <= huber, 1.0, huber / np.maximum(a, 1e-12)) * (weight / len(qk))
+        huber = cfg.huber_mm / cfg.sdf_sigma_mm
+        w = np.where(a <= huber, 1.0, huber / np.maximum(a, 1e-12)) / len(q)
         return (J * w[:, None]).T @ J, (J * w[:, None]).T @ e
 
     def align(self, observation: LabelObservation, T_model_from_volume_init: np.ndarray,
@@ -379,14 +376,13 @@ class SDFModel:
         cfg = self.config
         pts = _even_subsample(np.asarray(observation.points_volume_mm, float), cfg.max_points)
         T = np.asarray(T_model_from_volume_init, float).copy()
-        huber_d = cfg.huber_mm / cfg.sdf_sigma_mm
         for _ in range(cfg.iterations if iterations is None else iterations):
             q = se3.apply(T, pts)
             d, known = self.residuals(q)
             if known.sum() < 6:
                 break
             centre = q[known].mean(axis=0)
-            H, b = self._term(self.sdf_mm, q, d, known, cfg.sdf_sigma_mm, huber_d, centre, 1.0)
+            H, b = self._normal_equations(q[known], d[known], centre)
             xi = -np.linalg.solve(H + 1e-9 * np.trace(H) * np.eye(6), b)
             R = se3.from_rotvec_deg(np.degrees(xi[:3]))[:3, :3]
             T = se3.make_pose(R, centre + xi[3:] - R @ centre) @ T
@@ -397,15 +393,12 @@ class SDFModel:
 
 def volumetric_ok(check: VolumetricCheck, config: VolumetricConfig) -> tuple[bool, str]:
     """The residual gate of a volumetric alignment: enough points, overlap, inliers, median."""
+    from echofusion.slam.loss import threshold_gate
+
     if check.points < config.min_points:
         return False, f"too few label boundary points ({check.points})"
-    if check.overlap < config.min_overlap:
-        return False, f"label overlap with the model {check.overlap:.2f} < {config.min_overlap}"
-    if check.inlier_ratio < config.min_inlier_ratio:
-        return False, f"label inliers {check.inlier_ratio:.2f} < {config.min_inlier_ratio}"
-    if check.median_abs_mm > config.max_median_mm:
-        return False, f"label median residual {check.median_abs_mm:.2f} mm > {config.max_median_mm} mm"
-    return True, ""
+    return threshold_gate(check.overlap, check.inlier_ratio, check.median_abs_mm, config.min_overlap,
+                          config.min_inlier_ratio, config.max_median_mm, what="label ")
 
 
 def _even_subsample(points: np.ndarray, n: int) -> np.ndarray:
