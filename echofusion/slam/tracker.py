@@ -170,10 +170,9 @@ class Tracker:
         return T_model_from_camera @ se3.invert(self.T_volume_from_camera)
 
     def _align_label(self, T_model_from_camera_init: np.ndarray) -> tuple[np.ndarray, VolumetricCheck, bool, str]:
-        """Refine a camera pose by aligning this frame's label against the fragment's label model."""
-        t = time.perf_counter()
+        """Refine a camera pose by aligning this frame's label against the fragment's label model
+        (the caller times it: tracking or relocalisation)."""
         T_mv, check = self.sdf.align(self._label, self._model_from_volume(T_model_from_camera_init))
-        self.timings["volumetric"] += time.perf_counter() - t
         ok, reason = volumetric_ok(check, self.config.volumetric)
         return T_mv @ self.T_volume_from_camera, check, ok, reason
 
@@ -186,7 +185,9 @@ class Tracker:
 
     def _track_label(self, index: int, depth: np.ndarray, T_previous: np.ndarray, T_init: np.ndarray,
                      check: AlignmentCheck | None) -> FrameRecord:
+        t = time.perf_counter()
         T, vcheck, ok, reason = self._align_label(T_init)
+        self.timings["volumetric"] += time.perf_counter() - t
         if ok:
             ok, reason = jump_ok(se3.invert(T_previous) @ T, self.config.loss)
         if not ok and check is not None:
