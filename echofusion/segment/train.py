@@ -101,6 +101,11 @@ def save_checkpoint(out: Path, net, optimizer, meta: dict) -> None:
     write_text(out / "checkpoint.json", json.dumps({**meta, "optimizer": opt_rest}, indent=1))
 
 
+def checkpoint_model_tensors(tensors: dict) -> dict:
+    """The network's state dict inside a checkpoint's tensors (their ``model.`` entries)."""
+    return {k[len("model."):]: v for k, v in tensors.items() if k.startswith("model.")}
+
+
 def load_checkpoint(out: Path, net, optimizer) -> dict:
     from echofusion.segment.weights import load_tensors
 
@@ -109,25 +114,25 @@ def load_checkpoint(out: Path, net, optimizer) -> dict:
         raise InputError(f"nothing to resume: {meta_path} does not exist")
     meta = json.loads(meta_path.read_text())
     tensors = load_tensors(out / "checkpoint.safetensors")
-    net.load_state_dict({k[6:]: v for k, v in tensors.items() if k.startswith("model.")})
+    net.load_state_dict(checkpoint_model_tensors(tensors))
     optimizer_from_tensors(optimizer, tensors, meta["optimizer"])
     return meta
 
 
 # ---------------------------------------------------------------- validation
 
-def evaluate_frames(net, frames, normalisation: Normalisation, device) -> dict:
+def evaluate_frames(net, frames, normalisation: Normalisation, device, size_multiple: int) -> dict:
     """Whole-volume predictions of ``frames`` against their full labels: mean/std Dice over frames
-    showing the target, mean foreground fraction over frames without it."""
+    showing the target, mean foreground fraction over frames without it. Inputs are zero-padded to
+    ``size_multiple`` (the network's total stride, ``NetworkConfig.size_multiple``)."""
     from echofusion.segment.inference import TorchRunner, foreground_probability, pad_to_multiple
 
     was_training = net.training
-    multiple = _size_multiple(net)
     runner = TorchRunner(net, str(device))
     dices, empty_fg = [], []
     for f in frames:
         truth = f.full_label if f.full_label is not None else f.label
-        x, crop = pad_to_multiple(normalisation.apply(f.image), multiple)
+        x, crop = pad_to_multiple(normalisation.apply(f.image), size_multiple)
         mask = foreground_probability(runner(x[None, None]))[crop] >= 0.5
         if truth.any():
             dices.append(dice(mask, truth))
@@ -138,12 +143,6 @@ def evaluate_frames(net, frames, normalisation: Normalisation, device) -> dict:
             "dice_std": float(np.std(dices)) if dices else float("nan"),
             "frames": len(dices), "empty_frames": len(empty_fg),
             "empty_foreground_fraction": float(np.mean(empty_fg)) if empty_fg else 0.0}
-
-
-def _size_multiple(net) -> int:
-    """Total stride of a MONAI UNet (the product of its strides), 8 for the paper's network."""
-    strides = getattr(net, "strides", None) or (2, 2, 2)
-    return int(np.prod([s if isinstance(s, int) else max(s) for s in strides]))
 
 
 def learning_rate_at(config: TrainConfig, step: int, minutes: float) -> float:
@@ -187,7 +186,7 @@ def _load_init(net, config: TrainConfig):
             raise InputError(f"--init {path}: its network {network.to_json()} is not the one being trained "
                              f"{config.network.to_json()}")
         tensors = load_tensors(path)
-        net.load_state_dict({k[6:]: v for k, v in tensors.items() if k.startswith("model.")})
+        net.load_state_dict(checkpoint_model_tensors(tensors))
         return WeightsInfo(network=network, spacing_mm=recipe.get("spacing_mm"), normalisation=Normalisation(),
                            target=recipe.get("target") or "target", training={})
     init, info = load_network(config.init_weights)
@@ -350,7 +349,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                   "minutes": (history_seconds + now - t0) / 60.0}, out, progress)
             t_window, patches_window, losses = now, 0, []
         if main_rank and val_frames and step % config.val_every == 0:
-            val = evaluate_frames(net, val_frames, normalisation, device)
+            val = evaluate_frames(net, val_frames, normalisation, device, config.network.size_multiple)
             improved = val["dice_mean"] > best and val["empty_foreground_fraction"] <= config.max_empty_foreground
             if improved:
                 best = val["dice_mean"]
@@ -363,7 +362,8 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
         if losses:
             last_loss = float(np.mean(losses))
             first_loss = last_loss if first_loss is None else first_loss
-        val = evaluate_frames(net, val_frames, normalisation, device) if val_frames else None
+        val = (evaluate_frames(net, val_frames, normalisation, device, config.network.size_multiple)
+               if val_frames else None)
         keep = val is not None and val["dice_mean"] > best and \
             val["empty_foreground_fraction"] <= config.max_empty_foreground
         if val is None or keep or not (out / "model.safetensors").exists():

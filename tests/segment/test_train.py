@@ -10,7 +10,8 @@ import torch
 from echofusion.errors import InputError
 from echofusion.segment.data import (PatchSampler, SequenceEntry, find_sequences, load_frames, patch_transforms,
                                      split_by_sequence)
-from echofusion.segment.train import TrainConfig, optimizer_from_tensors, optimizer_to_tensors, train
+from echofusion.segment.train import (TrainConfig, checkpoint_model_tensors, optimizer_from_tensors,
+                                      optimizer_to_tensors, train)
 
 from segment_synthetic import write_synthetic_dataset
 
@@ -152,7 +153,7 @@ def test_fine_tuning_starts_from_the_given_weights(dataset, tmp_path):
     assert np.allclose(tuned[conv].numpy(), first[conv].numpy(), atol=1e-6)
     assert json.loads((tmp_path / "b" / "model.json").read_text())["training"]["init_weights"] == "model.safetensors"
     # or from another run's last state (its checkpoint)
-    last = {k[6:]: v for k, v in load_tensors(tmp_path / "a" / "checkpoint.safetensors").items() if k.startswith("model.")}
+    last = checkpoint_model_tensors(load_tensors(tmp_path / "a" / "checkpoint.safetensors"))
     train(dataset, tmp_path / "d", TrainConfig(**{**zero.__dict__, "init_weights": str(tmp_path / "a" / "checkpoint.safetensors")}),
           progress=False)
     assert np.allclose(load_tensors(tmp_path / "d" / "model.safetensors")[conv].numpy(), last[conv].numpy(), atol=1e-6)
