@@ -23,6 +23,10 @@ BEAM_AXES = {
 DEFAULT_BEAM_AXIS = "+y"
 
 SEQUENCE_FORMAT = "echofusion-sequence"
+
+# Run folder (``echofusion run OUT``): the network's labels and the compounding's coverage mask.
+SEGMENTATION_FOLDER = "segmentations"
+COVERED_FILE = "compounded_covered.nii.gz"
 SEQUENCE_VERSION = 1
 
 # Default virtual camera image size (the paper: 480 x 480).

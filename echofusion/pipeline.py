@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from echofusion.config import to_dict
+from echofusion.conventions import COVERED_FILE, SEGMENTATION_FOLDER
 from echofusion.errors import ConfigError, InputError
 from echofusion.geometry import se3
 from echofusion.io.atomic import write_text
@@ -63,9 +64,9 @@ def _sector(sequence: Sequence, config: PipelineConfig):
         raise InputError(f"pipeline sector must be 'auto' or 'detect', got '{config.sector}'")
     from echofusion.geometry.sector_detect import estimate_sequence_sector
 
-    n = min(len(sequence), max(1, config.sector_frames))
-    picks = np.unique(np.linspace(0, len(sequence) - 1, n).round().astype(int))
-    return estimate_sequence_sector(sequence.volume(int(i)) for i in picks)
+    from echofusion.geometry.sector_detect import spread_indices
+
+    return estimate_sequence_sector(sequence.volume(i) for i in spread_indices(len(sequence), config.sector_frames))
 
 
 def _peak_memory_mb() -> float:
@@ -232,14 +233,12 @@ class _LabelObserver:
 def _write_segmentation(out: Path, frame_index: int, mask: np.ndarray, volume) -> None:
     """OUT/segmentations/NNNN.nii.gz: the frame's label (uint8, the volume's grid), as ``evaluate``
     reads it for the Dice."""
-    from echofusion.evaluate.run import SEGMENTATION_FOLDER
     from echofusion.io.volume import write_volume
 
     write_volume(volume.with_array((np.asarray(mask) > 0).astype(np.uint8)),
                  out / SEGMENTATION_FOLDER / f"{frame_index:04d}.nii.gz")
 
 
-COVERED_FILE = "compounded_covered.nii.gz"
 RUN_OUTPUTS = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz", COVERED_FILE, "metrics.json",
                "report.html", "evaluation.json")
 
@@ -251,7 +250,7 @@ def _clear_previous_run(out: Path) -> None:
     for name in RUN_OUTPUTS:
         (out / name).unlink(missing_ok=True)
     shutil.rmtree(out / "fragments", ignore_errors=True)
-    shutil.rmtree(out / "segmentations", ignore_errors=True)
+    shutil.rmtree(out / SEGMENTATION_FOLDER, ignore_errors=True)
 
 
 def _fragments_doc(tracker, times: np.ndarray, policy: str, frame_index: list[int]) -> dict:

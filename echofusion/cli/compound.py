@@ -46,18 +46,15 @@ def _choose_sector(frames, sequence, policy: str) -> None:
     """Set every frame's sector by ``--sector`` (sequence.json's probe, detected, or none)."""
     import sys
 
-    import numpy as np
-
     from echofusion.errors import SectorNotFoundError
 
     sector = sequence.probe if policy == "auto" else None
     if policy == "detect" or (policy == "auto" and sector is None):
-        from echofusion.geometry.sector_detect import estimate_sequence_sector
+        from echofusion.geometry.sector_detect import estimate_sequence_sector, spread_indices
 
         try:
             # one sector per sequence: detected on a few frames spread over it (as `run` does)
-            picks = sorted({int(k) for k in np.linspace(0, len(frames) - 1, min(3, len(frames))).round()})
-            sector = estimate_sequence_sector(frames[k].volume() for k in picks)
+            sector = estimate_sequence_sector(frames[k].volume() for k in spread_indices(len(frames), 3))
         except SectorNotFoundError as exc:
             if policy == "detect":
                 raise

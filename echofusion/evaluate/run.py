@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from echofusion.conventions import COVERED_FILE, SEGMENTATION_FOLDER  # noqa: F401 (re-exported)
 from echofusion.errors import InputError
 from echofusion.evaluate.robustness import robustness
 from echofusion.evaluate.segmentation import dice
@@ -18,7 +19,6 @@ from echofusion.io.trajectory import read_tum
 from echofusion.io.volume import read_volume
 
 RUN_FILES = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz")
-SEGMENTATION_FOLDER = "segmentations"
 
 
 def require_run_files(run_dir: Path) -> None:
@@ -153,7 +153,7 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
             out.update({"surface_error_mm": s["median_mm"], "surface_error_p95_mm": s["p95_mm"],
                         "surface_error_mean_mm": s["mean_mm"], "mesh_vertices": s["vertices"]})
         try:
-            covered_path = run_dir / "compounded_covered.nii.gz"     # runs before it existed: no mask
+            covered_path = run_dir / COVERED_FILE     # runs before it existed: no mask
             covered = read_volume(covered_path) if covered_path.is_file() else None
             out["compounding_coverage"] = coverage(read_volume(run_dir / "compounded.nii.gz"), ref_v, ref_t,
                                                    T_target_from_model, covered=covered)

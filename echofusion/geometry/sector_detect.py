@@ -150,6 +150,13 @@ def infer_beam_axis(points_mm: np.ndarray, step_mm: float = 1.0) -> str:
     return ("+" if best_score > 0 else "-") + best
 
 
+def spread_indices(n_frames: int, count: int) -> list[int]:
+    """Up to ``count`` (at least 1) frame indices spread evenly over ``n_frames``, first and last
+    included: the frames the sector of a sequence is detected on."""
+    n = min(n_frames, max(1, int(count)))
+    return [int(i) for i in np.unique(np.linspace(0, n_frames - 1, n).round().astype(int))]
+
+
 def estimate_sequence_sector(volumes: Iterable[Volume], beam_axis: str = "auto", max_frames: int | None = None,
                              apex_tolerance_mm: float = 2.0, fov_tolerance_deg: float = 2.0,
                              config: SectorDetectConfig | None = None) -> SectorGeometry:

@@ -194,3 +194,11 @@ def test_pyramid_is_detected_as_one_apex(make_sector_volume):
     found = detect_sector(make_sector_volume(CASES["pyramid"]))
     assert found.is_pyramid
     assert found.azimuth_offset_mm == 0.0 and found.elevation_offset_mm == 0.0
+
+
+def test_spread_indices_cover_the_sequence():
+    from echofusion.geometry.sector_detect import spread_indices
+
+    assert spread_indices(60, 3) == [0, 30, 59]   # np.round: 29.5 -> 30
+    assert spread_indices(2, 3) == [0, 1]
+    assert spread_indices(5, 0) == [0]
