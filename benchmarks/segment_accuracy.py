@@ -58,6 +58,15 @@ def evaluate_entries(segmenter, paths, max_frames=None) -> list:
     return rows
 
 
+def _summary(rows: list) -> dict:
+    """``summarise`` plus the median Dice and the number of frames below Dice 0.5 (slivers)."""
+    out = summarise(rows)
+    dices = np.array([r.dice for r in rows if r.dice is not None])
+    out["dice_median"] = float(np.median(dices)) if len(dices) else None
+    out["frames_below_0.5"] = int(np.sum(dices < 0.5))
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--test", nargs="+", default=None, help="held-out test folder(s) for the fetal head "
@@ -97,11 +106,7 @@ def main(argv=None) -> int:
             for split, key in (("train", "train_sequences"), ("val", "val_sequences")):
                 names = [n for n in info.training.get(key, []) if n in by_name]
                 if names:
-                    part = evaluate_entries(seg, [by_name[n] for n in names], args.max_frames)
-                    res[split] = summarise(part)
-                    dices = np.array([r.dice for r in part if r.dice is not None])
-                    res[split]["dice_median"] = float(np.median(dices)) if len(dices) else None
-                    res[split]["frames_below_0.5"] = int(np.sum(dices < 0.5))
+                    res[split] = _summary(evaluate_entries(seg, [by_name[n] for n in names], args.max_frames))
         rows, folders = [], []
         for one in test_arg:
             test_dir = Path(one) if one else ROOT / "runs" / "data" / f"{target}_test"
@@ -120,10 +125,7 @@ def main(argv=None) -> int:
             res[f"test:{test_dir.name}"] = summarise(part)
             rows += part
             folders.append(str(test_dir))
-        res["test"] = summarise(rows)
-        test_dices = np.array([r.dice for r in rows if r.dice is not None])
-        res["test"]["dice_median"] = float(np.median(test_dices)) if len(test_dices) else None
-        res["test"]["frames_below_0.5"] = int(np.sum(test_dices < 0.5))
+        res["test"] = _summary(rows)
         res["test"]["folders"] = folders
         res["test_frames"] = [dataclasses.asdict(r) for r in rows]
         results[target] = res

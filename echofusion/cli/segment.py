@@ -97,10 +97,12 @@ def run(args) -> int:
 
 
 def _staging_folder(out):
+    """A fresh hidden folder beside OUT (same file system, so moving the labels in is a rename)."""
     import tempfile
+    from pathlib import Path
 
     out.parent.mkdir(parents=True, exist_ok=True)
-    return type(out)(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.parent))
+    return Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.parent))
 
 
 def _is_single_volume(path) -> bool:
