@@ -218,13 +218,12 @@ class _LabelObserver:
         self._grid = None
 
     def __call__(self, mask: np.ndarray, volume):
-        from echofusion.compound.weights import sector_mask
-        from echofusion.slam.volumetric import coarse_edge, label_factor, observe_label, sector_edge_distance_mm
+        from echofusion.slam.label_observation import observation_edge_mm, observe_label
 
         grid = (volume.shape, volume.spacing_zyx_mm, tuple(volume.origin_xyz_mm), volume.direction.tobytes())
         if grid != self._grid:
-            edge = sector_edge_distance_mm(sector_mask(volume, self.sector) > 0, volume.spacing_zyx_mm)
-            self._edge = coarse_edge(edge, label_factor(volume.spacing_zyx_mm, volume.shape, self.config))
+            self._edge = observation_edge_mm(self.sector.contains, volume.T_volume_from_index(), volume.shape,
+                                             volume.spacing_zyx_mm, self.config)
             self._grid = grid
         return observe_label(np.asarray(mask) > 0, self._edge, volume.T_volume_from_index(), volume.spacing_zyx_mm,
                              self.config)

@@ -1,5 +1,5 @@
 """Tracking settings (:class:`TrackingConfig`): TSDF, ICP, loss gates, relocalisation and the
-volumetric label alignment (:class:`~echofusion.slam.volumetric.VolumetricConfig`).
+volumetric label alignment (:class:`VolumetricConfig`, :mod:`echofusion.slam.volumetric`).
 
 Lengths in mm and angles in degrees, as everywhere at the project's interfaces; the engine adapter
 (:mod:`echofusion.slam.engine`) converts them to Open3D's scene units. Defaults were measured on
@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import dataclasses
 
-from echofusion.slam.volumetric import VolumetricConfig
 
 
 @dataclasses.dataclass
@@ -63,6 +62,33 @@ class RelocaliseConfig:
     history: int = 5                     # last good poses tried as candidates
     screen_downsample: int = 4           # candidates are screened on images this many times smaller
     keep_best: int = 3                   # candidates refined at full resolution
+
+
+@dataclasses.dataclass
+class VolumetricConfig:
+    """Label-to-model alignment (:mod:`echofusion.slam.volumetric`). Lengths in mm."""
+
+    enabled: bool = True
+    spacing_mm: float = 2.0              # model grid spacing
+    label_spacing_mm: float = 2.0        # labels are observed on a grid this coarse (block mean; 0: as given)
+    truncation_mm: float = 8.0           # signed distances beyond this are not stored
+    smoothing_vox: float = 1.0           # Gaussian sigma on the label before its 0.5 iso-surface (sub-voxel)
+    near_field: str = "profile"          # sub-voxel distance near the surface: "profile" (closed form) or "plane"
+    near_band_mm: float = 3.0            # near_field="plane": the band (mm) given point-to-plane distances
+    edge_margin_mm: float = 1.5          # label faces closer than this to the sector's edge are cut faces
+    grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
+    max_points: int = 3000               # boundary points used per alignment (an even subsample)
+    iterations: int = 30
+    huber_mm: float = 1.0
+    min_points: int = 200                # fewer boundary points: the target is not seen well enough
+    inlier_mm: float = 1.0               # |signed distance| below this after alignment: inlier
+    min_overlap: float = 0.3             # points with model distance behind them / points
+    min_inlier_ratio: float = 0.8        # inliers / overlapping points
+    max_median_mm: float = 0.6           # median |signed distance| after alignment (U-Net labels: ~0.5 mm)
+    icp_downsample: int = 4              # with labels, the depth ICP (the initial estimate) runs on images
+                                         # this many times smaller, its raycast too
+    max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
+    sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
 
 
 @dataclasses.dataclass

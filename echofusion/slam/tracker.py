@@ -5,7 +5,7 @@ tracker estimates ``T_model_from_camera``; the model frame of a fragment is the 
 camera pose it was started with (``T_model_from_camera_initial``, e.g. the camera's
 ``T_volume_from_camera`` so that the model frame is the first volume's frame).
 
-With the frame's label (:class:`~echofusion.slam.volumetric.LabelObservation`) and the camera's
+With the frame's label (:class:`~echofusion.slam.label_observation.LabelObservation`) and the camera's
 ``T_volume_from_camera``, the ICP estimate is refined by aligning the label against a fused signed-
 distance model of the target (:mod:`echofusion.slam.volumetric`), the loss gates judge that
 alignment, and relocalisation searches with it; without a label the tracker is the paper's
@@ -29,7 +29,8 @@ from echofusion.slam.config import TrackingConfig
 from echofusion.slam.engine import OdometryFailed, TSDFEngine, downsample_depth, scaled_intrinsics
 from echofusion.slam.loss import AlignmentCheck, alignment_residual, jump_ok, residual_ok, valid_depth_ok
 from echofusion.slam.relocalise import candidate_poses, relocalise
-from echofusion.slam.volumetric import LabelObservation, SDFModel, VolumetricCheck, volumetric_ok
+from echofusion.slam.label_observation import LabelObservation
+from echofusion.slam.volumetric import SDFModel, VolumetricCheck, volumetric_ok
 
 LOCALISED = ("initial", "tracked", "relocalised", "reset")
 

@@ -28,53 +28,11 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from scipy import ndimage
 
-from echofusion.errors import ConfigError
 from echofusion.geometry import se3
-
-
-@dataclasses.dataclass
-class VolumetricConfig:
-    """Label-to-model alignment (:mod:`echofusion.slam.volumetric`). Lengths in mm."""
-
-    enabled: bool = True
-    spacing_mm: float = 2.0              # model grid spacing
-    label_spacing_mm: float = 2.0        # labels are observed on a grid this coarse (block mean; 0: as given)
-    truncation_mm: float = 8.0           # signed distances beyond this are not stored
-    smoothing_vox: float = 1.0           # Gaussian sigma on the label before its 0.5 iso-surface (sub-voxel)
-    near_field: str = "profile"          # sub-voxel distance near the surface: "profile" (closed form) or "plane"
-    near_band_mm: float = 3.0            # near_field="plane": the band (mm) given point-to-plane distances
-    edge_margin_mm: float = 1.5          # label faces closer than this to the sector's edge are cut faces
-    grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
-    max_points: int = 3000               # boundary points used per alignment (an even subsample)
-    iterations: int = 30
-    huber_mm: float = 1.0
-    min_points: int = 200                # fewer boundary points: the target is not seen well enough
-    inlier_mm: float = 1.0               # |signed distance| below this after alignment: inlier
-    min_overlap: float = 0.3             # points with model distance behind them / points
-    min_inlier_ratio: float = 0.8        # inliers / overlapping points
-    max_median_mm: float = 0.6           # median |signed distance| after alignment (U-Net labels: ~0.5 mm)
-    icp_downsample: int = 4              # with labels, the depth ICP (the initial estimate) runs on images
-                                         # this many times smaller, its raycast too
-    max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
-    sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
-
-
-@dataclasses.dataclass
-class LabelObservation:
-    """What one frame's label gives the aligner: boundary points (N, 3) mm in the volume frame and
-    the signed distance (Z, Y, X) float32 mm (negative inside) with its validity mask, on the grid
-    ``T_volume_from_index``."""
-
-    points_volume_mm: np.ndarray
-    sdf_mm: np.ndarray
-    valid: np.ndarray
-    T_volume_from_index: np.ndarray
-
-    @property
-    def empty(self) -> bool:
-        return len(self.points_volume_mm) == 0
+from echofusion.slam.config import VolumetricConfig
+from echofusion.slam.grid import resample_linear, trilinear
+from echofusion.slam.label_observation import LabelObservation
 
 
 @dataclasses.dataclass
@@ -89,168 +47,12 @@ class VolumetricCheck:
     rms_mm: float
 
 
-def sector_edge_distance_mm(inside: np.ndarray, spacing_zyx_mm) -> np.ndarray:
-    """(Z, Y, X) float32: distance (mm) from each voxel centre to the nearest voxel outside the
-    sector (0 outside). ``inside`` (Z, Y, X) bool; the volume's faces count as the sector's edge."""
-    padded = np.pad(np.asarray(inside, bool), 1, constant_values=False)
-    d = ndimage.distance_transform_edt(padded, sampling=spacing_zyx_mm)[1:-1, 1:-1, 1:-1]
-    return d.astype(np.float32)
-
-
-def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np.ndarray, spacing_zyx_mm,
-                  config: VolumetricConfig) -> LabelObservation:
-    """Boundary points and truncated signed distance of a (Z, Y, X) label ``mask`` (bool, inside the
-    sector); ``edge_mm`` from :func:`sector_edge_distance_mm` on the same grid, or already reduced
-    with :func:`coarse_edge` when ``label_spacing_mm`` coarsens the grid (computed once per sequence)."""
-    mask = np.asarray(mask, bool)
-    spacing = np.asarray(spacing_zyx_mm, float)
-    T_volume_from_index = np.asarray(T_volume_from_index, float)
-    factor = label_factor(spacing, mask.shape, config)
-    if factor > 1:
-        # a coarser grid: the label's occupancy (block mean keeps sub-voxel information), the edge's minimum
-        mask = _block_mean(mask, factor)
-        if edge_mm.shape != mask.shape:
-            edge_mm = coarse_edge(edge_mm, factor)
-        spacing = spacing * factor
-        T_volume_from_index = coarse_index_transform(T_volume_from_index, factor)
-    if not (mask > 0.5).any():
-        return LabelObservation(np.zeros((0, 3)), np.zeros(mask.shape, np.float32), np.zeros(mask.shape, bool),
-                                T_volume_from_index)
-    # signed distance on the bounding box of the mask grown by the truncation (the rest is invalid)
-    grow = np.ceil(config.truncation_mm / spacing).astype(int) + 3
-    nz = np.nonzero(mask > 0)
-    lo = np.maximum([int(a.min()) for a in nz] - grow, 0)
-    hi = np.minimum([int(a.max()) + 1 for a in nz] + grow, mask.shape)
-    box = tuple(slice(a, b) for a, b in zip(lo, hi))
-    # the voxels' own box blur: the label's voxels, and the block mean when coarsened
-    box_var = 1.0 / 12.0 + (1.0 / (12.0 * factor ** 2) if factor > 1 else 0.0)
-    sdf_box, valid_box, verts_zyx = _subvoxel_sdf(mask[box], edge_mm[box], spacing, config, box_var)
-    sdf = np.zeros(mask.shape, np.float32)
-    valid = np.zeros(mask.shape, bool)
-    sdf[box], valid[box] = sdf_box, valid_box
-    points = verts_zyx[:, ::-1] + lo[::-1]
-    return LabelObservation(se3.apply(T_volume_from_index, points), sdf, valid, T_volume_from_index)
-
-
-def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, config: VolumetricConfig,
-                  box_var_vox2: float = 1.0 / 12.0):
-    """Signed distance (mm, negative inside) to the label's smoothed boundary: the 0.5 iso-surface of
-    the mask (occupancy) blurred by ``smoothing_vox``. Near the surface (``near_field``):
-
-    * ``"profile"``: the blurred label across a locally flat boundary is a Gaussian step, so the
-      distance is ``-sigma_eff * ndtri(s)`` (``sigma_eff``: the blur and the voxels' own box blur,
-      ``box_var_vox2``); exact for a plane, closed form, no search;
-    * ``"plane"``: point-to-plane distance to the nearest marching-cubes vertex (a k-d tree search).
-
-    Farther out: chamfer/Euclidean distances of the mask. Returns the distance, its validity and the
-    surface vertices (continuous z, y, x indices) farther than ``edge_margin_mm`` from the sector's edge."""
-    from skimage.measure import marching_cubes
-
-    soft = ndimage.gaussian_filter(np.asarray(mask, np.float32), config.smoothing_vox)
-    if soft.max() <= 0.5 or soft.min() >= 0.5:
-        return np.zeros(mask.shape, np.float32), np.zeros(mask.shape, bool), np.zeros((0, 3))
-    verts, _, normals, _ = marching_cubes(soft, 0.5, spacing=tuple(spacing))     # mm (z, y, x)
-    half = 0.5 * float(spacing.min())
-    outside = soft < 0.5
-    factor = 2 if float(spacing.max()) < 1.5 else 1          # fine grids: the far field on a coarser one
-    sdf = _coarse_signed_distance(outside, spacing, factor)
-    if config.near_field == "profile":
-        from scipy.special import ndtri
-
-        sigma_mm = float(np.mean(spacing)) * np.sqrt(config.smoothing_vox ** 2 + box_var_vox2)
-        band = (soft > 0.005) & (soft < 0.995)
-        sdf[band] = -sigma_mm * ndtri(soft[band])
-    elif config.near_field == "plane":
-        from scipy.spatial import cKDTree
-
-        near = np.argwhere(np.abs(sdf) < config.near_band_mm + factor * float(spacing.max()))   # coarse error
-        zyx = near * spacing
-        dist, nearest = cKDTree(verts).query(zyx, workers=-1)
-        # skimage's normals point towards decreasing values of ``soft``: outwards
-        plane = np.einsum("ni,ni->n", zyx - verts[nearest], normals[nearest])
-        sdf[tuple(near.T)] = np.where(outside[tuple(near.T)], 1.0, -1.0) * np.minimum(np.abs(plane), dist)
-    else:
-        raise ConfigError(f"volumetric near_field must be 'profile' or 'plane', got {config.near_field!r}")
-    # the blur bends the iso-surface within about 3 sigma of a cut: that far from the edge is not trusted
-    blur_mm = 3.0 * config.smoothing_vox * float(spacing.max())
-    valid = (np.abs(sdf) <= config.truncation_mm) & (edge_mm > np.abs(sdf) + half + blur_mm)
-    keep = ndimage.map_coordinates(edge_mm, (verts / spacing).T, order=1) > config.edge_margin_mm + blur_mm
-    return sdf.astype(np.float32), valid, (verts / spacing)[keep]
-
-
-def label_factor(spacing_zyx_mm, shape_zyx, config: VolumetricConfig) -> int:
-    """How many voxels a side one observation voxel spans (``label_spacing_mm`` over the spacing)."""
-    if not config.label_spacing_mm:
-        return 1
-    factor = max(1, int(round(config.label_spacing_mm / float(np.min(spacing_zyx_mm)))))
-    return factor if min(shape_zyx) >= 4 * factor else 1
-
-
-def coarse_edge(edge_mm: np.ndarray, factor: int) -> np.ndarray:
-    """The sector-edge distance on the observation grid (minimum over each block)."""
-    return _block_reduce(edge_mm, factor, np.min) if factor > 1 else edge_mm
-
-
-def coarse_index_transform(T_volume_from_index: np.ndarray, factor: int) -> np.ndarray:
-    """``T_volume_from_index`` of the grid ``factor`` times coarser (block centres)."""
-    T = np.asarray(T_volume_from_index, float) @ np.diag([factor, factor, factor, 1.0])
-    T[:3, 3] += T[:3, :3] @ np.full(3, 0.5 * (factor - 1) / factor)
-    return T
-
-
-def _block_mean(mask: np.ndarray, factor: int) -> np.ndarray:
-    """(Z, Y, X) bool -> float32 occupancy of ``factor``^3 blocks (a sum of strided views: about 15
-    times faster than a float mean over a reshaped array)."""
-    z, y, x = (n // factor for n in mask.shape)
-    u = np.asarray(mask, bool).view(np.uint8)
-    total = np.zeros((z, y, x), np.uint16)
-    for dz in range(factor):
-        for dy in range(factor):
-            for dx in range(factor):
-                total += u[dz:z * factor:factor, dy:y * factor:factor, dx:x * factor:factor]
-    return total.astype(np.float32) / float(factor ** 3)
-
-
-def _block_reduce(array: np.ndarray, factor: int, reduce) -> np.ndarray:
-    """(Z, Y, X) array reduced over ``factor``^3 blocks (the remainder at the far faces is dropped)."""
-    z, y, x = (n // factor for n in array.shape)
-    a = np.asarray(array)[:z * factor, :y * factor, :x * factor].reshape(z, factor, y, factor, x, factor)
-    return reduce(a, axis=(1, 3, 5)).astype(np.float32)
-
-
-def _coarse_signed_distance(outside: np.ndarray, spacing: np.ndarray, factor: int = 2) -> np.ndarray:
-    """(Z, Y, X) float32 signed distance (mm, negative inside) of a boolean ``outside`` mask: the far
-    field. ``factor`` 1: chamfer distances on the grid itself; else Euclidean distances on a grid
-    ``factor`` times coarser (within about a coarse voxel). The caller replaces the band near the
-    surface by sub-voxel distances."""
-    if factor == 1:   # a coarse grid already: chamfer (chessboard) distances, ~9 times faster than exact ones;
-        # the far field only guides the first iterations, the band near the surface is exact
-        step = float(np.mean(spacing))
-        d = np.where(outside, ndimage.distance_transform_cdt(outside, metric="chessboard"),
-                     -ndimage.distance_transform_cdt(~outside, metric="chessboard")).astype(np.float32) * step
-        return d - np.sign(d) * 0.5 * step
-    coarse = outside[::factor, ::factor, ::factor]
-    step = spacing * factor
-    d = np.where(coarse, ndimage.distance_transform_edt(coarse, sampling=step),
-                 -ndimage.distance_transform_edt(~coarse, sampling=step)).astype(np.float32)
-    d -= np.sign(d) * 0.5 * float(step.min())
-    for axis in range(3):
-        d = np.repeat(d, factor, axis=axis)
-    return np.ascontiguousarray(d[:outside.shape[0], :outside.shape[1], :outside.shape[2]])
-
-
-def _skew(v: np.ndarray) -> np.ndarray:
-    """(N, 3, 3) cross-product matrices of (N, 3) vectors."""
-    z = np.zeros(len(v))
-    return np.stack([np.stack([z, -v[:, 2], v[:, 1]], -1), np.stack([v[:, 2], z, -v[:, 0]], -1),
-                     np.stack([-v[:, 1], v[:, 0], z], -1)], axis=1)
-
-
 class SDFModel:
     """Fused truncated signed distance of the target on an axis-aligned grid in the model frame.
 
     ``origin_model_mm`` (3,) x, y, z of voxel (0, 0, 0); ``shape`` (Z, Y, X); isotropic
-    ``spacing_mm``. :meth:`integrate` adds a frame, :meth:`align` finds ``T_model_from_volume``.
+    ``spacing_mm``. ``sdf_mm`` (Z, Y, X) float32 the weighted mean, ``weight`` its weights (0:
+    nothing fused there). :meth:`integrate` adds a frame, :meth:`align` finds ``T_model_from_volume``.
     """
 
     def __init__(self, origin_model_mm: np.ndarray, shape_zyx: tuple[int, int, int], config: VolumetricConfig):
@@ -261,7 +63,7 @@ class SDFModel:
         self.sdf_mm = np.zeros(self.shape, np.float32)     # weighted mean
         self.weight = np.zeros(self.shape, np.float32)
         self.frames_integrated = 0
-        self._known: np.ndarray | None = None               # sdf_mm, NaN where nothing was fused (rebuilt lazily)
+        self._known = np.full(self.shape, np.nan, np.float32)   # sdf_mm, NaN where nothing was fused
 
     @classmethod
     def around(cls, observation: LabelObservation, volume_shape_zyx, T_model_from_volume: np.ndarray,
@@ -279,8 +81,10 @@ class SDFModel:
     def _index_xyz(self, points_model_mm: np.ndarray) -> np.ndarray:
         return (np.asarray(points_model_mm, float) - self.origin_model_mm) / self.spacing_mm
 
-    def _sample(self, field: np.ndarray, index_xyz: np.ndarray, order: int = 1, cval: float = 0.0) -> np.ndarray:
-        return ndimage.map_coordinates(field, index_xyz[:, ::-1].T, order=order, mode="constant", cval=cval)
+    def _T_model_from_index(self) -> np.ndarray:
+        T = np.diag([self.spacing_mm, self.spacing_mm, self.spacing_mm, 1.0])
+        T[:3, 3] = self.origin_model_mm
+        return T
 
     # --- fusion ------------------------------------------------------------------------------
 
@@ -290,61 +94,57 @@ class SDFModel:
             return 0
         n = self._fuse(observation.sdf_mm, observation.valid, observation.T_volume_from_index, T_model_from_volume)
         self.frames_integrated += 1
-        self._known = None
         return n
 
     def _fuse(self, values: np.ndarray, valid: np.ndarray, T_volume_from_index: np.ndarray,
               T_model_from_volume: np.ndarray) -> int:
-        """Running mean of ``values`` (where ``valid``) into ``sdf_mm``/``weight``, sampled at the
-        model voxels that the valid voxels land near (backward, trilinear)."""
-        src = np.argwhere(valid)[:, ::-1].astype(np.float64)                   # (N, 3) x, y, z index
-        src_model = se3.apply(T_model_from_volume, se3.apply(T_volume_from_index, src))
-        idx = np.round(self._index_xyz(src_model)).astype(np.int64)
-        inside = np.all((idx >= 0) & (idx < np.asarray(self.shape)[::-1]), axis=1)
-        zyx = idx[inside][:, ::-1]
-        if not len(zyx):
+        """Running mean of ``values`` (where ``valid``) into ``sdf_mm``/``weight``: the values sampled
+        backwards (trilinear) at the model voxels of the box that the valid voxels land in; a sample
+        with an invalid corner is not fused."""
+        if not valid.any():
             return 0
-        # mark the model voxels near the landed ones (a coarser or rotated source leaves gaps), on
-        # the bounding box of the hits only
-        grow = int(np.ceil(np.linalg.norm(T_volume_from_index[:3, :3], axis=0).max() / self.spacing_mm))
-        lo = np.maximum(zyx.min(axis=0) - grow, 0)
-        hi = np.minimum(zyx.max(axis=0) + grow + 1, self.shape)
-        hit = np.zeros(tuple(hi - lo), bool)
-        hit[tuple((zyx - lo).T)] = True
-        hit = ndimage.binary_dilation(hit, iterations=grow)
-        zyx = (np.argwhere(hit) + lo).astype(np.float64)
-        flat = np.ravel_multi_index(tuple(zyx.T.astype(np.int64)), self.shape)
-        centres_model = self.origin_model_mm + zyx[:, ::-1] * self.spacing_mm
-        T_index_from_model = np.linalg.inv(T_model_from_volume @ T_volume_from_index)   # scaled: not rigid
-        at = se3.apply(T_index_from_model, centres_model)[:, ::-1].T                       # (3, N) z, y, x
-        # one trilinear sample of the values with NaN where invalid: NaN when any corner is invalid
-        v = ndimage.map_coordinates(np.where(valid, values, np.float32(np.nan)), at, order=1, cval=np.nan)
+        T_model_index_from_source_index = np.linalg.inv(self._T_model_from_index()) @ T_model_from_volume @ T_volume_from_index
+        # the model box: the landing place of the valid voxels' bounding box
+        lo_src = [int(np.flatnonzero(valid.any(axis=a))[0]) for a in ((0, 1), (0, 2), (1, 2))]      # x, y, z
+        hi_src = [int(np.flatnonzero(valid.any(axis=a))[-1]) for a in ((0, 1), (0, 2), (1, 2))]
+        corners = np.array([[x, y, z] for x in (lo_src[0], hi_src[0]) for y in (lo_src[1], hi_src[1])
+                            for z in (lo_src[2], hi_src[2])], float)
+        landed = se3.apply(T_model_index_from_source_index, corners)
+        lo = np.maximum(np.floor(landed.min(axis=0)).astype(int), 0)                                  # x, y, z
+        hi = np.minimum(np.ceil(landed.max(axis=0)).astype(int) + 1, np.asarray(self.shape)[::-1])
+        if np.any(hi <= lo):
+            return 0
+        marked = np.where(valid, values, np.float32(np.nan))
+        v = resample_linear(marked, np.linalg.inv(T_model_index_from_source_index), lo, tuple((hi - lo)[::-1]))
         ok = np.isfinite(v)
-        flat, v = flat[ok], v[ok]
-        w_new = np.minimum(self.weight.flat[flat] + 1.0, self.config.max_weight)
-        self.sdf_mm.flat[flat] += (v - self.sdf_mm.flat[flat]) / w_new   # running mean; capped: a moving average
-        self.weight.flat[flat] = w_new
-        return int(len(flat))
+        box = tuple(slice(a, b) for a, b in zip(lo[::-1], hi[::-1]))
+        sdf, weight = self.sdf_mm[box], self.weight[box]          # views
+        w_new = np.minimum(weight[ok] + 1.0, self.config.max_weight)
+        sdf[ok] += (v[ok] - sdf[ok]) / w_new                    # running mean; capped: a moving average
+        weight[ok] = w_new
+        self._known[box] = np.where(weight > 0, sdf, np.float32(np.nan))
+        return int(ok.sum())
 
     # --- alignment ---------------------------------------------------------------------------
 
+    def sample(self, points_model_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """At (N, 3) model points: the fused signed distance (mm; 0 where unknown), whether the
+        model knows it there (all 8 cell corners fused), and its gradient (N, 3) x, y, z per mm:
+        central differences of the interpolated distance half a voxel each way (smoother than the
+        interpolant's own gradient, which left a test pose 0.29 deg off instead of 0.21 deg)."""
+        index = self._index_xyz(points_model_mm)
+        d = trilinear(self._known, index)
+        known = np.isfinite(d)
+        half = 0.5 * np.eye(3)
+        ahead_behind = trilinear(self.sdf_mm, np.concatenate([index + h for h in half] + [index - h for h in half]))
+        n = len(index)
+        g = (ahead_behind[:3 * n] - ahead_behind[3 * n:]).reshape(3, n).T / self.spacing_mm
+        return np.where(known, d, 0.0), known, np.nan_to_num(g)
+
     def residuals(self, points_model_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Model signed distance (mm) at (N, 3) model points and whether the model knows it there."""
-        if self._known is None:   # the fused distance with NaN where nothing was fused
-            self._known = np.where(self.weight > 0, self.sdf_mm, np.float32(np.nan))
-        d = self._sample(self._known, self._index_xyz(points_model_mm), cval=np.nan)
-        known = np.isfinite(d)
-        return np.where(known, d, 0.0), known
-
-    def _gradient(self, points_model_mm: np.ndarray) -> np.ndarray:
-        """Central differences (half a voxel each way) of the fused distance at (N, 3) model points."""
-        idx = self._index_xyz(points_model_mm)
-        g = np.empty((len(idx), 3))
-        for axis in range(3):
-            step = np.zeros(3)
-            step[axis] = 0.5
-            g[:, axis] = (self._sample(self.sdf_mm, idx + step) - self._sample(self.sdf_mm, idx - step)) / self.spacing_mm
-        return g
+        d, known, _ = self.sample(points_model_mm)
+        return d, known
 
     def check(self, points_volume_mm: np.ndarray, T_model_from_volume: np.ndarray) -> VolumetricCheck:
         """Residual statistics of ``points_volume_mm`` placed with ``T_model_from_volume``."""
@@ -356,17 +156,19 @@ class SDFModel:
         return VolumetricCheck(n, float(known.mean()), float(np.mean(a < self.config.inlier_mm)),
                                float(np.median(a)), float(np.sqrt(np.mean(a ** 2))))
 
-    def _normal_equations(self, q: np.ndarray, d: np.ndarray, centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(H, b) of the point-to-SDF residuals ``d`` (N,) at model points ``q`` (N, 3), scaled by
-        ``sdf_sigma_mm``, Huber-weighted, averaged; rotation about ``centre``."""
+    def _normal_equations(self, q: np.ndarray, d: np.ndarray, g: np.ndarray,
+                          centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(H, b) of the point-to-SDF residuals ``d`` (N,) with gradients ``g`` (N, 3) at model
+        points ``q`` (N, 3), scaled by ``sdf_sigma_mm``, Huber-weighted, averaged; rotation about
+        ``centre`` (d(d)/d(omega) = (q - centre) x g)."""
         cfg = self.config
-        g = self._gradient(q)
-        J = np.concatenate([np.einsum("ni,nij->nj", g, -_skew(q - centre)), g], axis=1) / cfg.sdf_sigma_mm
+        J = np.concatenate([np.cross(q - centre, g), g], axis=1) / cfg.sdf_sigma_mm
         e = d / cfg.sdf_sigma_mm
         a = np.abs(e)
         huber = cfg.huber_mm / cfg.sdf_sigma_mm
         w = np.where(a <= huber, 1.0, huber / np.maximum(a, 1e-12)) / len(q)
-        return (J * w[:, None]).T @ J, (J * w[:, None]).T @ e
+        Jw = J * w[:, None]
+        return Jw.T @ J, Jw.T @ e
 
     def align(self, observation: LabelObservation, T_model_from_volume_init: np.ndarray,
               iterations: int | None = None) -> tuple[np.ndarray, VolumetricCheck]:
@@ -378,11 +180,12 @@ class SDFModel:
         T = np.asarray(T_model_from_volume_init, float).copy()
         for _ in range(cfg.iterations if iterations is None else iterations):
             q = se3.apply(T, pts)
-            d, known = self.residuals(q)
+            d, known, g = self.sample(q)
             if known.sum() < 6:
                 break
-            centre = q[known].mean(axis=0)
-            H, b = self._normal_equations(q[known], d[known], centre)
+            q, d, g = q[known], d[known], g[known]
+            centre = q.mean(axis=0)
+            H, b = self._normal_equations(q, d, g, centre)
             xi = -np.linalg.solve(H + 1e-9 * np.trace(H) * np.eye(6), b)
             R = se3.from_rotvec_deg(np.degrees(xi[:3]))[:3, :3]
             T = se3.make_pose(R, centre + xi[3:] - R @ centre) @ T

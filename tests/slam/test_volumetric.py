@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from echofusion.geometry import se3
-from echofusion.slam.volumetric import (SDFModel, VolumetricCheck, VolumetricConfig, observe_label,
-                                        sector_edge_distance_mm, volumetric_ok)
+from echofusion.slam.config import VolumetricConfig
+from echofusion.slam.label_observation import observe_label, sector_edge_distance_mm
+from echofusion.slam.volumetric import SDFModel, VolumetricCheck, volumetric_ok
 
 N, SPACING = 64, 1.5
 T_INDEX = np.diag([SPACING, SPACING, SPACING, 1.0])        # volume frame: origin at voxel 0, axes = index axes
@@ -100,3 +101,27 @@ def test_gate_refuses_empty_and_poor_alignments():
     assert volumetric_ok(VolumetricCheck(5000, 0.95, 0.99, 0.05, 0.08), cfg)[0]
     empty = observe_label(np.zeros((8, 8, 8), bool), np.ones((8, 8, 8), np.float32), np.eye(4), (1.0,) * 3, cfg)
     assert empty.empty
+
+
+def test_profile_alone_gives_the_distance_on_a_2mm_grid():
+    """On the default 2 mm observation grid the blurred label's profile covers the whole 8 mm
+    truncation (no chamfer far field). On a sphere of radius 25 mm: within 3 mm of the surface the
+    distance is biased by the curvature (the blurred ball's 0.5 level moves in by about
+    sigma^2 / R = 0.18 mm; model and frames share it) and within 0.4 voxel; out to 7 mm it stays
+    within 0.6 voxel and every voxel has a distance (measured: 0.70 and 0.97 mm)."""
+    n, spacing, radius = 96, 1.0, 25.0
+    k, j, i = np.meshgrid(*(np.arange(n),) * 3, indexing="ij")
+    r = np.linalg.norm(np.stack([i, j, k], -1) * spacing - 48.0, axis=-1)
+    cfg = VolumetricConfig()                                          # label_spacing_mm 2: factor 2
+    edge = sector_edge_distance_mm(np.ones((n, n, n), bool), (spacing,) * 3)
+    obs = observe_label(r <= radius, edge, np.diag([spacing] * 3 + [1.0]), (spacing,) * 3, cfg)
+    kc, jc, ic = np.meshgrid(*(np.arange(n // 2),) * 3, indexing="ij")
+    centres = se3.apply(obs.T_volume_from_index, np.stack([ic, jc, kc], -1).reshape(-1, 3))
+    true = (np.linalg.norm(centres - 48.0, axis=-1) - radius).reshape((n // 2,) * 3)
+    err = obs.sdf_mm - true
+    near = obs.valid & (np.abs(true) < 3.0)
+    assert near.sum() > 4000
+    assert 0.1 < float(np.mean(err[near])) < 0.3 and np.max(np.abs(err[near])) < 0.4 * 2.0
+    far = obs.valid & (np.abs(true) >= 3.0) & (np.abs(true) < 7.0)
+    assert far.sum() > 4000 and np.max(np.abs(err[far])) < 0.6 * 2.0
+    assert obs.valid[np.abs(true) < 7.0].all()

@@ -1,0 +1,63 @@
+"""Sampling kernels on regular (Z, Y, X) grids for the volumetric label alignment.
+
+* :func:`trilinear`: trilinear samples of a multi-channel grid at scattered points from one gather
+  of the 8 cell corners (the alignment samples the distance and its 3 gradient channels at every
+  Gauss-Newton iteration; ``scipy.ndimage.map_coordinates`` took one call for the value and six
+  for central differences: 1.4 ms against about 0.3 ms for 3000 points on this machine).
+* :func:`resample_linear`: a grid resampled onto a box of another grid under an affine map of
+  indices, with SimpleITK's multi-threaded ``Resample`` (64^3 voxels: 2.6 ms against 11 ms for
+  ``scipy.ndimage.affine_transform`` on this machine's 2 cores). The one place where index maps are
+  handed to SimpleITK.
+
+Points and index maps use x, y, z index order (continuous indices: voxel centres are integers);
+arrays are (Z, Y, X). NaN in a grid marks "unknown" and propagates: a sample with an unknown corner
+is NaN.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def trilinear(field: np.ndarray, index_xyz: np.ndarray) -> np.ndarray:
+    """Trilinear samples of ``field`` (Z, Y, X) or (Z, Y, X, C) float at (N, 3) continuous x, y, z
+    indices: (N,) or (N, C). One gather of the 8 cell corners serves all C channels. A point whose
+    cell is not wholly inside the grid gets NaN; NaN corners propagate (channel by channel)."""
+    field = np.ascontiguousarray(field)
+    nz, ny, nx = field.shape[:3]
+    flat = field.reshape(nz * ny * nx, -1)
+    index = np.asarray(index_xyz, float)
+    i0 = np.floor(index).astype(np.int64)
+    f = index - i0
+    inside = np.all((i0 >= 0) & (i0 < np.array([nx - 1, ny - 1, nz - 1])), axis=1)
+    i0[~inside] = 0
+    base = (i0[:, 2] * ny + i0[:, 1]) * nx + i0[:, 0]
+    fx, fy, fz = (f[:, k:k + 1] for k in range(3))
+    sy, sz = nx, nx * ny
+    c00 = flat[base] + fx * (flat[base + 1] - flat[base])
+    c10 = flat[base + sy] + fx * (flat[base + sy + 1] - flat[base + sy])
+    c01 = flat[base + sz] + fx * (flat[base + sz + 1] - flat[base + sz])
+    c11 = flat[base + sz + sy] + fx * (flat[base + sz + sy + 1] - flat[base + sz + sy])
+    c0, c1 = c00 + fy * (c10 - c00), c01 + fy * (c11 - c01)
+    value = c0 + fz * (c1 - c0)
+    value[~inside] = np.nan
+    return value[:, 0] if field.ndim == 3 else value
+
+
+def resample_linear(source_zyx: np.ndarray, T_source_index_from_target_index: np.ndarray, target_lo_xyz,
+                    target_shape_zyx) -> np.ndarray:
+    """(Z, Y, X) float32: ``source_zyx`` sampled (trilinear) at the voxels of a target box, whose
+    voxel (0, 0, 0) is target index ``target_lo_xyz``; ``T_source_index_from_target_index`` (4, 4)
+    affine, x, y, z indices. Samples outside the source, or with a NaN corner, are NaN."""
+    import SimpleITK as sitk
+
+    # one NaN voxel around the source: SimpleITK would clamp samples within half a voxel outside it
+    A = np.asarray(T_source_index_from_target_index, float).copy()
+    A[:3, 3] += 1.0
+    padded = np.pad(np.asarray(source_zyx, np.float32), 1, constant_values=np.nan)
+    source = sitk.GetImageFromArray(padded)                       # spacing 1, origin 0: physical = index
+    reference = sitk.Image([int(n) for n in np.asarray(target_shape_zyx)[::-1]], sitk.sitkFloat32)
+    reference.SetOrigin([float(v) for v in target_lo_xyz])                            # physical = target index
+    transform = sitk.AffineTransform(A[:3, :3].ravel().tolist(), A[:3, 3].tolist())
+    out = sitk.Resample(source, reference, transform, sitk.sitkLinear, float("nan"), sitk.sitkFloat32)
+    return sitk.GetArrayFromImage(out)

@@ -1,0 +1,54 @@
+"""Sampling kernels of the volumetric alignment (echofusion.slam.grid) against SciPy's."""
+
+import numpy as np
+from scipy import ndimage
+
+from echofusion.geometry import se3
+from echofusion.slam.grid import resample_linear, trilinear
+
+
+def _field(shape=(20, 24, 28), nan_fraction=0.05, seed=0):
+    rng = np.random.default_rng(seed)
+    f = rng.normal(size=shape).astype(np.float32)
+    f[rng.random(shape) < nan_fraction] = np.nan
+    return f
+
+
+def test_trilinear_matches_map_coordinates_and_propagates_unknown_corners():
+    f = _field()
+    rng = np.random.default_rng(1)
+    index_xyz = rng.uniform(-1.0, [28.5, 24.5, 20.5], size=(4000, 3))
+    ours = trilinear(f, index_xyz)
+    scipy = ndimage.map_coordinates(f, index_xyz[:, ::-1].T, order=1, mode="constant", cval=np.nan)
+    inside = np.all((index_xyz >= 0) & (index_xyz <= [27, 23, 19]), axis=1)
+    both = np.isfinite(ours) & np.isfinite(scipy)
+    assert np.array_equal(np.isfinite(ours[inside]), np.isfinite(scipy[inside]))
+    assert both.sum() > 1500 and np.max(np.abs(ours[both] - scipy[both])) < 1e-5
+    assert not np.isfinite(ours[~inside]).any()          # a cell not wholly inside the grid is unknown
+
+
+def test_trilinear_channels_share_one_gather():
+    f = _field(nan_fraction=0.0)
+    stacked = np.stack([f, 2.0 * f + 1.0], axis=-1)
+    index_xyz = np.random.default_rng(2).uniform(0.0, [27, 23, 19], size=(500, 3))
+    v = trilinear(stacked, index_xyz)
+    assert v.shape == (500, 2)
+    assert np.allclose(v[:, 1], 2.0 * trilinear(f, index_xyz) + 1.0, atol=1e-5)
+
+
+def test_resample_linear_matches_scipy_affine_transform():
+    """A rotated, shifted index map onto a box of a target grid; NaN (unknown) source voxels and
+    samples outside the source are NaN."""
+    f = _field(shape=(30, 30, 30), nan_fraction=0.02)
+    R = se3.from_rotvec_deg((7.0, -4.0, 11.0))[:3, :3]
+    T_source_from_target = se3.make_pose(R, (1.5, -2.0, 0.7))
+    lo_xyz, shape_zyx = np.array([3, 1, 2]), (26, 28, 25)
+    ours = resample_linear(f, T_source_from_target, lo_xyz, shape_zyx)
+    # scipy in z, y, x order: target voxel (k, j, i) -> source index A @ (x, y, z) + t
+    P = np.eye(3)[::-1]
+    A = P @ T_source_from_target[:3, :3] @ P
+    offset = A @ lo_xyz[::-1] + P @ T_source_from_target[:3, 3]
+    scipy = ndimage.affine_transform(f, A, offset, output_shape=shape_zyx, order=1, cval=np.nan, prefilter=False)
+    assert np.array_equal(np.isfinite(ours), np.isfinite(scipy))
+    both = np.isfinite(ours)
+    assert both.sum() > 5000 and np.max(np.abs(ours[both] - scipy[both])) < 1e-4
