@@ -25,23 +25,25 @@ def trilinear(field: np.ndarray, index_xyz: np.ndarray) -> np.ndarray:
     cell is not wholly inside the grid gets NaN; NaN corners propagate (channel by channel)."""
     field = np.ascontiguousarray(field)
     nz, ny, nx = field.shape[:3]
-    flat = field.reshape(nz * ny * nx, -1)
+    channels = field.ndim == 4
+    flat = field.reshape(nz * ny * nx, -1) if channels else field.ravel()
     index = np.asarray(index_xyz, float)
     i0 = np.floor(index).astype(np.int64)
     f = index - i0
-    inside = np.all((i0 >= 0) & (i0 < np.array([nx - 1, ny - 1, nz - 1])), axis=1)
-    i0[~inside] = 0
-    base = (i0[:, 2] * ny + i0[:, 1]) * nx + i0[:, 0]
-    fx, fy, fz = (f[:, k:k + 1] for k in range(3))
+    ix, iy, iz = i0[:, 0], i0[:, 1], i0[:, 2]
+    inside = (ix >= 0) & (ix < nx - 1) & (iy >= 0) & (iy < ny - 1) & (iz >= 0) & (iz < nz - 1)
+    base = (np.where(inside, iz, 0) * ny + np.where(inside, iy, 0)) * nx + np.where(inside, ix, 0)
+    fx, fy, fz = (f[:, k:k + 1] for k in range(3)) if channels else (f[:, 0], f[:, 1], f[:, 2])
+    take = (lambda i: flat[i]) if channels else flat.take
     sy, sz = nx, nx * ny
-    c00 = flat[base] + fx * (flat[base + 1] - flat[base])
-    c10 = flat[base + sy] + fx * (flat[base + sy + 1] - flat[base + sy])
-    c01 = flat[base + sz] + fx * (flat[base + sz + 1] - flat[base + sz])
-    c11 = flat[base + sz + sy] + fx * (flat[base + sz + sy + 1] - flat[base + sz + sy])
+    c000, c100, c010, c110 = take(base), take(base + 1), take(base + sy), take(base + sy + 1)
+    c001, c101, c011, c111 = take(base + sz), take(base + sz + 1), take(base + sz + sy), take(base + sz + sy + 1)
+    c00, c10 = c000 + fx * (c100 - c000), c010 + fx * (c110 - c010)
+    c01, c11 = c001 + fx * (c101 - c001), c011 + fx * (c111 - c011)
     c0, c1 = c00 + fy * (c10 - c00), c01 + fy * (c11 - c01)
     value = c0 + fz * (c1 - c0)
     value[~inside] = np.nan
-    return value[:, 0] if field.ndim == 3 else value
+    return value
 
 
 def resample_linear(source_zyx: np.ndarray, T_source_index_from_target_index: np.ndarray, target_lo_xyz,

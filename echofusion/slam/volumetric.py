@@ -64,6 +64,8 @@ class SDFModel:
         self.weight = np.zeros(self.shape, np.float32)
         self.frames_integrated = 0
         self._known = np.full(self.shape, np.nan, np.float32)   # sdf_mm, NaN where nothing was fused
+        # differences of sdf_mm between neighbours along x, y, z (at the half-voxel points between them)
+        self._steps = [np.zeros(tuple(n - (a == axis) for a, n in enumerate(self.shape)), np.float32) for axis in (2, 1, 0)]
 
     @classmethod
     def around(cls, observation: LabelObservation, volume_shape_zyx, T_model_from_volume: np.ndarray,
@@ -123,7 +125,19 @@ class SDFModel:
         sdf[ok] += (v[ok] - sdf[ok]) / w_new                    # running mean; capped: a moving average
         weight[ok] = w_new
         self._known[box] = np.where(weight > 0, sdf, np.float32(np.nan))
+        self._update_steps(lo[::-1], hi[::-1])
         return int(ok.sum())
+
+    def _update_steps(self, lo_zyx: np.ndarray, hi_zyx: np.ndarray) -> None:
+        """Refresh the neighbour differences after ``sdf_mm`` changed in the box [lo, hi)."""
+        for steps, axis in zip(self._steps, (2, 1, 0)):
+            a, b = np.array(lo_zyx), np.array(hi_zyx)
+            a[axis], b[axis] = max(a[axis] - 1, 0), min(b[axis], self.shape[axis] - 1)
+            if np.any(b <= a):
+                continue
+            region = tuple(slice(u, v) for u, v in zip(a, b))
+            ahead = tuple(slice(u + (k == axis), v + (k == axis)) for k, (u, v) in enumerate(zip(a, b)))
+            steps[region] = self.sdf_mm[ahead] - self.sdf_mm[region]
 
     # --- alignment ---------------------------------------------------------------------------
 
@@ -135,11 +149,10 @@ class SDFModel:
         index = self._index_xyz(points_model_mm)
         d = trilinear(self._known, index)
         known = np.isfinite(d)
-        half = 0.5 * np.eye(3)
-        ahead_behind = trilinear(self.sdf_mm, np.concatenate([index + h for h in half] + [index - h for h in half]))
-        n = len(index)
-        g = (ahead_behind[:3 * n] - ahead_behind[3 * n:]).reshape(3, n).T / self.spacing_mm
-        return np.where(known, d, 0.0), known, np.nan_to_num(g)
+        # f(p + e/2) - f(p - e/2) of the trilinear f is the trilinear interpolant of the neighbour
+        # differences, which sit half a voxel back along e: one sample per axis instead of two
+        g = np.stack([trilinear(steps, index - 0.5 * np.eye(3)[axis]) for axis, steps in enumerate(self._steps)], 1)
+        return np.where(known, d, 0.0), known, np.nan_to_num(g) / self.spacing_mm
 
     def residuals(self, points_model_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Model signed distance (mm) at (N, 3) model points and whether the model knows it there."""
@@ -189,7 +202,7 @@ class SDFModel:
             xi = -np.linalg.solve(H + 1e-9 * np.trace(H) * np.eye(6), b)
             R = se3.from_rotvec_deg(np.degrees(xi[:3]))[:3, :3]
             T = se3.make_pose(R, centre + xi[3:] - R @ centre) @ T
-            if np.linalg.norm(xi[:3]) < 1e-4 and np.linalg.norm(xi[3:]) < 1e-3:   # 0.006 deg, 1 um
+            if np.degrees(np.linalg.norm(xi[:3])) < cfg.converged_deg and np.linalg.norm(xi[3:]) < cfg.converged_mm:
                 break
         return T, self.check(pts, T)
 
