@@ -156,8 +156,9 @@ class SDFModel:
 
     def residuals(self, points_model_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Model signed distance (mm) at (N, 3) model points and whether the model knows it there."""
-        d, known, _ = self.sample(points_model_mm)
-        return d, known
+        d = trilinear(self._known, self._index_xyz(points_model_mm))
+        known = np.isfinite(d)
+        return np.where(known, d, 0.0), known
 
     def check(self, points_volume_mm: np.ndarray, T_model_from_volume: np.ndarray) -> VolumetricCheck:
         """Residual statistics of ``points_volume_mm`` placed with ``T_model_from_volume``."""
