@@ -11,7 +11,6 @@ from __future__ import annotations
 import dataclasses
 
 
-
 @dataclasses.dataclass
 class TSDFConfig:
     """The TSDF model (Open3D ``VoxelBlockGrid``)."""
@@ -79,7 +78,7 @@ class VolumetricConfig:
     grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
     max_points: int = 3000               # boundary points used per alignment (an even subsample)
     iterations: int = 30
-    converged_deg: float = 0.0057         # an alignment step smaller than this (and converged_mm) ends it
+    converged_deg: float = 0.0057        # an alignment step smaller than this (and converged_mm) ends it
     converged_mm: float = 0.001
     huber_mm: float = 1.0
     min_points: int = 200                # fewer boundary points: the target is not seen well enough

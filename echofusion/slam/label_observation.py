@@ -4,8 +4,9 @@ boundary points of the target and its truncated signed distance, on a grid coars
 
 The label is reduced by block means (its occupancy keeps sub-voxel information), blurred and cut at
 0.5 with marching cubes: the vertices are the boundary points. Near a locally flat boundary the
-blurred label is a Gaussian step, so the signed distance there has a closed form; farther out a
-chamfer distance stands in. The sector cuts the label: a voxel's distance is trusted only when it is
+blurred label is a Gaussian step, so the signed distance there has a closed form. On the default
+2 mm grid the blur reaches the whole truncation and that is all; on finer grids a chamfer distance
+stands in beyond the blur's reach. The sector cuts the label: a voxel's distance is trusted only when it is
 smaller than its distance to the sector's edge (then the nearest label boundary lies inside the
 sector and is a real surface point), and boundary points on the cut are dropped.
 
@@ -40,7 +41,6 @@ class LabelObservation:
         return len(self.points_volume_mm) == 0
 
 
-
 def sector_edge_distance_mm(inside: np.ndarray, spacing_zyx_mm) -> np.ndarray:
     """(Z, Y, X) float32: distance (mm) from each voxel centre to the nearest voxel outside the
     sector (0 outside). ``inside`` (Z, Y, X) bool; the volume's faces count as the sector's edge."""
@@ -56,8 +56,10 @@ def observation_edge_mm(contains, T_volume_from_index: np.ndarray, shape_zyx, sp
     volume frame) to bool (the sector's ``contains``). On a coarse grid: the distance of each block's
     centre less the block's half diagonal, which stands in for :func:`coarse_edge` of the fine
     distances (the blocks' minimum) at a twenty-fifth of the cost (37 against 940 ms for a 128^3 pyramid
-    sector at 1 mm on this machine; the two differ by -0.9 to +1.1 mm, median +0.13 mm, well inside the
-    3-sigma blur margin of 6 mm that :func:`observe_label` adds)."""
+    sector at 1 mm on this machine). The two differ by -0.9 to +1.1 mm (median +0.13 mm) for 1 mm
+    isotropic voxels, by up to about one coarse voxel less the half diagonal on anisotropic grids
+    (+1.5 mm for (0.8, 1.0, 1.2) mm): well inside the 3-sigma blur margin of 6 mm that
+    :func:`observe_label` adds."""
     spacing = np.asarray(spacing_zyx_mm, float)
     factor = label_factor(spacing, shape_zyx, config)
     T = coarse_index_transform(T_volume_from_index, factor)
@@ -116,8 +118,10 @@ def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, co
       ``box_var_vox2``); exact for a plane, closed form, no search;
     * ``"plane"``: point-to-plane distance to the nearest marching-cubes vertex (a k-d tree search).
 
-    Farther out: chamfer/Euclidean distances of the mask. Returns the distance, its validity and the
-    surface vertices (continuous z, y, x indices) farther than ``edge_margin_mm`` from the sector's edge."""
+    Beyond the blur's reach (where the blurred label is exactly 0 or 1): chamfer/Euclidean distances
+    of the mask, unless the reach covers ``truncation_mm`` (then those voxels are simply invalid).
+    Returns the distance (clipped to +-``truncation_mm`` where invalid), its validity and the surface
+    vertices (continuous z, y, x indices) farther than ``edge_margin_mm`` from the sector's edge."""
     from skimage.measure import marching_cubes
 
     soft = ndimage.gaussian_filter(np.asarray(mask, np.float32), config.smoothing_vox)
@@ -126,10 +130,12 @@ def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, co
     verts, _, normals, _ = marching_cubes(soft, 0.5, spacing=tuple(spacing))     # mm (z, y, x)
     half = 0.5 * float(spacing.min())
     outside = soft < 0.5
-    # gaussian_filter's kernel reaches 4 sigma: within that the blurred label is neither 0 nor 1 and
-    # its profile gives the distance; when that covers the truncation no far field is needed (the
-    # default 2 mm grid: 8 mm; the chamfer far field took 7.5 of the observation's 21 ms)
-    profile_only = config.near_field == "profile" and 4.0 * config.smoothing_vox * float(spacing.min()) >= config.truncation_mm
+    # gaussian_filter's kernel reaches int(4 sigma + 0.5) voxels: within that the blurred label is
+    # neither 0 nor 1 and its profile gives the distance; when that covers the truncation no far
+    # field is needed (the default 2 mm grid: 8 mm; the chamfer far field took 7.5 of the
+    # observation's 21 ms)
+    reach_mm = int(4.0 * config.smoothing_vox + 0.5) * float(spacing.min())
+    profile_only = config.near_field == "profile" and reach_mm >= config.truncation_mm
     if profile_only:
         sdf = np.where(outside, np.float32(np.inf), np.float32(-np.inf))
     else:
@@ -156,6 +162,7 @@ def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, co
     blur_mm = 3.0 * config.smoothing_vox * float(spacing.max())
     valid = (np.abs(sdf) <= config.truncation_mm) & (edge_mm > np.abs(sdf) + half + blur_mm)
     keep = ndimage.map_coordinates(edge_mm, (verts / spacing).T, order=1) > config.edge_margin_mm + blur_mm
+    sdf = np.clip(sdf, -config.truncation_mm, config.truncation_mm)    # no infinities where invalid
     return sdf.astype(np.float32), valid, (verts / spacing)[keep]
 
 

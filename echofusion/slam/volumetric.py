@@ -107,8 +107,8 @@ class SDFModel:
             return 0
         T_model_index_from_source_index = np.linalg.inv(self._T_model_from_index()) @ T_model_from_volume @ T_volume_from_index
         # the model box: the landing place of the valid voxels' bounding box
-        lo_src = [int(np.flatnonzero(valid.any(axis=a))[0]) for a in ((0, 1), (0, 2), (1, 2))]      # x, y, z
-        hi_src = [int(np.flatnonzero(valid.any(axis=a))[-1]) for a in ((0, 1), (0, 2), (1, 2))]
+        spans = [np.flatnonzero(valid.any(axis=a)) for a in ((0, 1), (0, 2), (1, 2))]                # x, y, z
+        lo_src, hi_src = [int(span[0]) for span in spans], [int(span[-1]) for span in spans]
         corners = np.array([[x, y, z] for x in (lo_src[0], hi_src[0]) for y in (lo_src[1], hi_src[1])
                             for z in (lo_src[2], hi_src[2])], float)
         landed = se3.apply(T_model_index_from_source_index, corners)
@@ -145,7 +145,8 @@ class SDFModel:
         """At (N, 3) model points: the fused signed distance (mm; 0 where unknown), whether the
         model knows it there (all 8 cell corners fused), and its gradient (N, 3) x, y, z per mm:
         central differences of the interpolated distance half a voxel each way (smoother than the
-        interpolant's own gradient, which left a test pose 0.29 deg off instead of 0.21 deg)."""
+        interpolant's own gradient, which left a test pose 0.29 deg off instead of 0.21 deg); 0 within
+        half a voxel of the grid's faces (the grid has a 25 mm margin)."""
         index = self._index_xyz(points_model_mm)
         d = trilinear(self._known, index)
         known = np.isfinite(d)

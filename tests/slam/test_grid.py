@@ -27,18 +27,16 @@ def test_trilinear_matches_map_coordinates_and_propagates_unknown_corners():
     assert not np.isfinite(ours[~inside]).any()          # a cell not wholly inside the grid is unknown
 
 
-def test_trilinear_channels_share_one_gather():
-    f = _field(nan_fraction=0.0)
-    stacked = np.stack([f, 2.0 * f + 1.0], axis=-1)
-    index_xyz = np.random.default_rng(2).uniform(0.0, [27, 23, 19], size=(500, 3))
-    v = trilinear(stacked, index_xyz)
-    assert v.shape == (500, 2)
-    assert np.allclose(v[:, 1], 2.0 * trilinear(f, index_xyz) + 1.0, atol=1e-5)
+def test_trilinear_is_unknown_outside_and_on_degenerate_grids():
+    assert np.isnan(trilinear(np.ones((1, 5, 5), np.float32), np.array([[1.0, 1.0, 0.0]]))).all()
+    assert np.isnan(trilinear(np.ones((4, 4, 4), np.float32), np.array([[np.nan, 1.0, 1.0], [1.0, 1e300, 1.0]]))).all()
+    assert trilinear(np.ones((4, 4, 4), np.float32), np.array([[1.5, 2.0, 0.25]]))[0] == 1.0
 
 
 def test_resample_linear_matches_scipy_affine_transform():
     """A rotated, shifted index map onto a box of a target grid; NaN (unknown) source voxels and
-    samples outside the source are NaN."""
+    samples outside the source are NaN. (No sample lands exactly on a source voxel plane here:
+    there SimpleITK ignores a NaN corner of weight 0, SciPy does not.)"""
     f = _field(shape=(30, 30, 30), nan_fraction=0.02)
     R = se3.from_rotvec_deg((7.0, -4.0, 11.0))[:3, :3]
     T_source_from_target = se3.make_pose(R, (1.5, -2.0, 0.7))

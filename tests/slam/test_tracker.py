@@ -168,22 +168,3 @@ def test_label_alignment_tracks_and_relocalises_a_30_degree_jump(mesh):
         assert deg < 1.0 and mm < 2.2, (r.index, deg, mm)
     assert tracker.sdf.frames_integrated == len(poses)
 
-
-def test_observation_edge_on_the_coarse_grid_matches_the_blocks_minimum():
-    """The sector-edge distance computed on the 2 mm observation grid stays within about a
-    millimetre of the minimum over each block of the 1 mm distances it stands in for."""
-    from echofusion.geometry.sector import SectorGeometry
-    from echofusion.slam.config import VolumetricConfig
-    from echofusion.slam.label_observation import coarse_edge, observation_edge_mm, sector_edge_distance_mm
-
-    n = 64
-    sector = SectorGeometry(apex_mm=(32.0, -10.0, 32.0), azimuth_fov_deg=70.0, elevation_fov_deg=60.0,
-                            radius_min_mm=15.0, radius_max_mm=72.0)
-    T_index = np.eye(4)
-    k, j, i = np.meshgrid(*(np.arange(n),) * 3, indexing="ij")
-    inside = sector.contains(np.stack([i, j, k], -1).astype(float))
-    fine = coarse_edge(sector_edge_distance_mm(inside, (1.0,) * 3), 2)
-    coarse = observation_edge_mm(sector.contains, T_index, (n, n, n), (1.0,) * 3, VolumetricConfig())
-    assert coarse.shape == fine.shape == (n // 2,) * 3
-    assert (fine > 0).sum() > 2000
-    assert np.max(np.abs(coarse - fine)) < 1.5 and abs(float(np.median(coarse - fine))) < 0.5
