@@ -62,9 +62,7 @@ def _sector(sequence: Sequence, config: PipelineConfig):
         return sequence.probe
     if config.sector not in ("auto", "detect"):
         raise InputError(f"pipeline sector must be 'auto' or 'detect', got '{config.sector}'")
-    from echofusion.geometry.sector_detect import estimate_sequence_sector
-
-    from echofusion.geometry.sector_detect import spread_indices
+    from echofusion.geometry.sector_detect import estimate_sequence_sector, spread_indices
 
     return estimate_sequence_sector(sequence.volume(i) for i in spread_indices(len(sequence), config.sector_frames))
 

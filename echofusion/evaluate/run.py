@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from echofusion.conventions import COVERED_FILE, SEGMENTATION_FOLDER  # noqa: F401 (re-exported)
+from echofusion.conventions import COVERED_FILE, SEGMENTATION_FOLDER
 from echofusion.errors import InputError
 from echofusion.evaluate.robustness import robustness
 from echofusion.evaluate.segmentation import dice

@@ -179,21 +179,17 @@ def _load_init(net, config: TrainConfig):
 
     path = Path(config.init_weights)
     if path.name == "checkpoint.safetensors" and (path.parent / "checkpoint.json").is_file():
-        meta = json.loads((path.parent / "checkpoint.json").read_text())
-        recipe = meta.get("config", {})
-        network = NetworkConfig.from_json(recipe.get("network", {}))
-        if network.to_json() != config.network.to_json():
-            raise InputError(f"--init {path}: its network {network.to_json()} is not the one being trained "
-                             f"{config.network.to_json()}")
-        tensors = load_tensors(path)
-        net.load_state_dict(checkpoint_model_tensors(tensors))
-        return WeightsInfo(network=network, spacing_mm=recipe.get("spacing_mm"), normalisation=Normalisation(),
-                           target=recipe.get("target") or "target", training={})
-    init, info = load_network(config.init_weights)
+        recipe = json.loads((path.parent / "checkpoint.json").read_text()).get("config", {})
+        info = WeightsInfo(network=NetworkConfig.from_json(recipe.get("network", {})), spacing_mm=recipe.get("spacing_mm"),
+                           normalisation=Normalisation(), target=recipe.get("target") or "target", training={})
+        state = checkpoint_model_tensors(load_tensors(path))
+    else:
+        init, info = load_network(config.init_weights)
+        state = init.state_dict()
     if info.network.to_json() != config.network.to_json():
         raise InputError(f"--init {config.init_weights}: its network {info.network.to_json()} is not the one "
                          f"being trained {config.network.to_json()}")
-    net.load_state_dict(init.state_dict())
+    net.load_state_dict(state)
     return info
 
 

@@ -76,8 +76,8 @@ def observation_edge_mm(contains, T_volume_from_index: np.ndarray, shape_zyx, sp
 def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np.ndarray, spacing_zyx_mm,
                   config: VolumetricConfig) -> LabelObservation:
     """Boundary points and truncated signed distance of a (Z, Y, X) label ``mask`` (bool, inside the
-    sector); ``edge_mm`` from :func:`sector_edge_distance_mm` on the same grid, or already reduced
-    with :func:`coarse_edge` when ``label_spacing_mm`` coarsens the grid (computed once per sequence)."""
+    sector); ``edge_mm`` from :func:`sector_edge_distance_mm` on the same grid, or already on the
+    coarse grid when ``label_spacing_mm`` coarsens it (:func:`observation_edge_mm`, once per sequence)."""
     mask = np.asarray(mask, bool)
     spacing = np.asarray(spacing_zyx_mm, float)
     T_volume_from_index = np.asarray(T_volume_from_index, float)

@@ -165,7 +165,19 @@ class Tracker:
             self.sdf.integrate(self._label, T_mv)
             self.timings["volumetric"] += time.perf_counter() - t
 
+    def _accept(self, index: int, depth: np.ndarray, T: np.ndarray, status: str, reason: str = "",
+                check: AlignmentCheck | None = None, volumetric: VolumetricCheck | None = None) -> FrameRecord:
+        """Fuse the frame at ``T`` (``T_model_from_camera``) into the current fragment and record it."""
+        self._integrate(depth, T)
+        self.fragments[-1].poses[index] = T
+        return FrameRecord(index, status, self.fragments[-1].id, T, reason, check, volumetric)
+
     # --- volumetric label alignment ----------------------------------------------------------
+
+    @property
+    def _label_alignment(self) -> bool:
+        """This frame has a label and the fragment a label model to align it against."""
+        return self._label is not None and self.sdf is not None
 
     def _model_from_volume(self, T_model_from_camera: np.ndarray) -> np.ndarray:
         return T_model_from_camera @ se3.invert(self.T_volume_from_camera)
@@ -197,15 +209,10 @@ class Tracker:
             depth_ok, _ = residual_ok(check, self.config.loss)
             if depth_ok and jump_ok(se3.invert(T_previous) @ T_init, self.config.loss)[0]:
                 self._label = None
-                self._integrate(depth, T_init)
-                self.fragments[-1].poses[index] = T_init
-                return FrameRecord(index, "tracked", self.fragments[-1].id, T_init, f"depth only: {reason}", check,
-                                   vcheck)
+                return self._accept(index, depth, T_init, "tracked", f"depth only: {reason}", check, vcheck)
         if not ok:
             return self._recover(index, depth, reason, check)
-        self._integrate(depth, T)
-        self.fragments[-1].poses[index] = T
-        return FrameRecord(index, "tracked", self.fragments[-1].id, T, check=check, volumetric=vcheck)
+        return self._accept(index, depth, T, "tracked", check=check, volumetric=vcheck)
 
     def _relocalise_label(self) -> tuple[np.ndarray | None, VolumetricCheck | None]:
         """Search the pose of this frame's label in the fragment's label model from the candidates
@@ -228,19 +235,15 @@ class Tracker:
             else:
                 self.engine.reset()
             self.sdf = None                                # a new fragment starts a new label model
-        fragment = Fragment(len(self.fragments))
-        self.fragments.append(fragment)
-        T = self.T_initial.copy()
-        self._integrate(depth, T)
-        fragment.poses[index] = T
-        return FrameRecord(index, status, fragment.id, T)
+        self.fragments.append(Fragment(len(self.fragments)))
+        return self._accept(index, depth, self.T_initial.copy(), status)
 
     def _track_frame(self, index: int, depth: np.ndarray) -> FrameRecord:
         cfg = self.config
         T_previous = self.good_poses()[-1]
         t = time.perf_counter()
         # with the label refinement to follow, ICP only gives the initial estimate: smaller images do
-        f = max(1, int(cfg.volumetric.icp_downsample)) if self._label is not None and self.sdf is not None else 1
+        f = max(1, int(cfg.volumetric.icp_downsample)) if self._label_alignment else 1
         K, live = (self.K, depth) if f == 1 else (scaled_intrinsics(self.K, f), downsample_depth(depth, f))
         if cfg.icp.reference == "model":
             h, w = live.shape
@@ -253,12 +256,12 @@ class Tracker:
             odo = self.engine.odometry(live, reference, K=K)
         except OdometryFailed as exc:
             self.timings["track"] += time.perf_counter() - t
-            if self._label is not None and self.sdf is not None:
+            if self._label_alignment:
                 return self._track_label(index, depth, T_previous, self._predicted(), None)
             return self._recover(index, depth, f"ICP failed: {exc}")
         check = alignment_residual(live, reference, K, odo.T_reference_from_live, cfg.loss.inlier_mm)
         self.timings["track"] += time.perf_counter() - t
-        if self._label is not None and self.sdf is not None:
+        if self._label_alignment:
             return self._track_label(index, depth, T_previous, T_previous @ odo.T_reference_from_live, check)
         ok, reason = residual_ok(check, cfg.loss)
         if ok:
@@ -266,9 +269,7 @@ class Tracker:
         if not ok:
             return self._recover(index, depth, reason, check)
         T = T_previous @ odo.T_reference_from_live
-        self._integrate(depth, T)
-        self.fragments[-1].poses[index] = T
-        return FrameRecord(index, "tracked", self.fragments[-1].id, T, check=check)
+        return self._accept(index, depth, T, "tracked", check=check)
 
     def _recover(self, index: int, depth: np.ndarray, reason: str, check: AlignmentCheck | None = None) -> FrameRecord:
         """After a failed alignment (or while lost): reset or relocalise."""
@@ -277,21 +278,16 @@ class Tracker:
             record.reason = reason or "lost before"
             return record
         t = time.perf_counter()
-        if self._label is not None and self.sdf is not None and self.good_poses():
+        if self._label_alignment and self.good_poses():
             T, vcheck = self._relocalise_label()
             self.timings["relocalise"] += time.perf_counter() - t
             if T is not None:
-                self._integrate(depth, T)
-                self.fragments[-1].poses[index] = T
-                return FrameRecord(index, "relocalised", self.fragments[-1].id, T, reason, check, vcheck)
+                return self._accept(index, depth, T, "relocalised", reason, check, vcheck)
             self._label = None     # not found with the label: try the depth model, without fusing the label
             t = time.perf_counter()
         found = relocalise(self.engine, depth, self.good_poses(), self.config.loss, self.config.relocalise)
         self.timings["relocalise"] += time.perf_counter() - t
         if found.T_model_from_camera is None:
             return FrameRecord(index, "lost", None, None, reason or "not relocalised", found.check or check)
-        T = found.T_model_from_camera
-        self._integrate(depth, T)
-        self.fragments[-1].poses[index] = T
-        return FrameRecord(index, "relocalised", self.fragments[-1].id, T, reason, found.check)
+        return self._accept(index, depth, found.T_model_from_camera, "relocalised", reason, found.check)
 
