@@ -71,17 +71,20 @@ def _peak_memory_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: KiB
 
 
-def make_segmenter(kind: str, sequence: Sequence, weights: str | Path | None = None) -> Segmenter:
-    """The segmenter a command asks for: ``"unet"`` (the network; ``weights`` or the shipped default)
-    or ``"oracle"`` (the sequence's own labels)."""
+def make_segmenter(kind: str, sequence: Sequence, weights: str | Path | None = None,
+                   target: str | None = None) -> Segmenter:
+    """The segmenter a command asks for: ``"unet"`` (the network: ``weights``, or the weights shipped
+    for ``target``, by default the sequence's own ``target`` when weights are shipped for it and the
+    fetal head otherwise) or ``"oracle"`` (the sequence's own labels)."""
     if kind == "oracle":
         from echofusion.segment.oracle import OracleSegmenter
 
         return OracleSegmenter(sequence)
     if kind == "unet":
         from echofusion.segment.inference import load_segmenter
+        from echofusion.segment.weights import choose_target
 
-        return load_segmenter(weights)
+        return load_segmenter(weights, target=choose_target(target, sequence.target, weights))
     raise InputError(f"unknown segmenter '{kind}' (unet or oracle)")
 
 

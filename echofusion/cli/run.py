@@ -13,6 +13,8 @@ def add_arguments(p) -> None:
     p.add_argument("--segmenter", choices=("unet", "oracle"), default="unet",
                    help="unet: the tissue discriminator (default); oracle: the sequence's own labels")
     p.add_argument("--weights", default=None, help="network weights (.safetensors); default: the shipped ones")
+    p.add_argument("--target", default=None,
+                   help="which shipped weights: fetal-head or phantom (default: the sequence's target, else fetal-head)")
     p.add_argument("--config", default=None, help="TOML/JSON file overlaid on the pipeline settings")
     p.add_argument("--on-loss", choices=("relocalise", "reset"), default=None,
                    help="after a tracking loss: keep the model and relocalise (default) or start a new fragment")
@@ -42,7 +44,7 @@ def run(args) -> int:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"{out} exists and is not a folder")
-    metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights))
+    metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights, args.target))
     spf = metrics["seconds_per_frame"]
     print(f"{metrics['frames']} frames, {metrics['tracked_frames']} localised, {metrics['tracking_losses']} losses, "
           f"longest run {metrics['longest_tracked_run']}, {metrics['relocalisations']} relocalisations; "

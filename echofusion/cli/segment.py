@@ -17,12 +17,17 @@ def add_arguments(p) -> None:
     p.add_argument("out", help="output label file (for one volume) or folder")
     p.add_argument("--weights", default=None, help="a .safetensors file (JSON beside it) or a training OUT folder; "
                                                    "default: the shipped weights for --target")
-    p.add_argument("--target", default="fetal-head", help="shipped weights to use: fetal-head or phantom")
+    p.add_argument("--target", default=None,
+                   help="shipped weights to use: fetal-head or phantom (default: a sequence's own target, else "
+                        "fetal-head)")
     p.add_argument("--backend", choices=["auto", "torch", "openvino"], default="auto",
                    help="inference engine (auto: OpenVINO when installed, else torch)")
     p.add_argument("--threshold", type=float, default=0.5, help="probability threshold of the mask (0.5)")
     p.add_argument("--all-components", action="store_true",
-                   help="keep every connected component of the mask (default: the largest only)")
+                   help="keep every connected component of the mask (the same as --postprocess none)")
+    p.add_argument("--postprocess", choices=("none", "largest", "clean"), default="largest",
+                   help="largest: the largest connected component (default); clean: opening, largest component, "
+                        "holes filled; none: the thresholded probability as it is")
     p.add_argument("--probability", action="store_true", help="also write the foreground probability")
     p.add_argument("--overwrite", action="store_true", help="replace existing output files")
 
@@ -40,6 +45,7 @@ def run(args) -> int:
     from echofusion.errors import InputError
     from echofusion.io.volume import read_volume, write_volume
     from echofusion.segment.inference import load_segmenter
+    from echofusion.segment.weights import choose_target
 
     src, out = Path(args.input), Path(args.out)
     if not src.exists():
@@ -47,6 +53,7 @@ def run(args) -> int:
     if not 0.0 < args.threshold < 1.0:
         raise InputError(f"--threshold must be in (0, 1), got {args.threshold}")
     jobs = []   # (label path, load volume)
+    sequence_target = None
     if _is_volume_file(src) and _is_single_volume(src):
         target = out if out.name.lower().endswith(_SUFFIXES) else out / src.name
         jobs.append((target, lambda: read_volume(src)))
@@ -54,6 +61,7 @@ def run(args) -> int:
         from echofusion.io.sequence import read_sequence
 
         seq = read_sequence(src)
+        sequence_target = seq.target
         if out.name.lower().endswith(_SUFFIXES):
             raise InputError(f"{src} is a sequence: OUT must be a folder, not {out.name}")
         for i, frame in enumerate(seq.frames):
@@ -67,8 +75,9 @@ def run(args) -> int:
         existing = [p for p in outputs if p.exists()]
         if existing:
             raise InputError(f"{existing[0]} exists already (pass --overwrite to replace it)")
-    segmenter = load_segmenter(args.weights, backend=args.backend, target=args.target, threshold=args.threshold,
-                               largest_component=not args.all_components)
+    weights_target = choose_target(args.target, sequence_target, args.weights)
+    segmenter = load_segmenter(args.weights, backend=args.backend, target=weights_target, threshold=args.threshold,
+                               postprocess="none" if args.all_components else args.postprocess)
     # a sequence is written into a staging folder first and moved into OUT at the end, so that an
     # interrupted run never leaves a partial set of labels that looks complete
     staging = _staging_folder(out) if len(jobs) > 1 else None

@@ -20,6 +20,12 @@ def add_simulation_arguments(p) -> None:
     p.add_argument("--gestational-age", type=float, default=None,
                    help="gestational age in weeks (default: drawn from the seed in [23, 34])")
     p.add_argument("--no-breathing", action="store_true", help="no maternal breathing motion")
+    p.add_argument("--style", default="beam", choices=("beam", "psf"),
+                   help="image formation: beam (along the beams, default) or psf (Cartesian scatterers and a "
+                        "depth-dependent point-spread function)")
+    p.add_argument("--appearance", default="fixed", choices=("fixed", "randomised"),
+                   help="fixed (default) or randomised: gain, dynamic range, speckle, shadows, echogenicity... "
+                        "drawn per sequence from the seed (domain randomisation)")
     p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists")
 
 
@@ -37,7 +43,8 @@ def config_from_args(args, seed: int):
 
     cfg = SimulationConfig(preset=args.preset, frames=args.frames, seed=seed, size=args.size,
                            spacing_mm=args.spacing_mm, probe=args.probe, absent_frames=args.absent_frames,
-                           breathing=not args.no_breathing, gestational_age_weeks=args.gestational_age)
+                           breathing=not args.no_breathing, gestational_age_weeks=args.gestational_age,
+                           style=args.style, appearance=args.appearance)
     return cfg.validate()
 
 

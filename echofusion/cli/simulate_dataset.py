@@ -49,7 +49,8 @@ def run(args) -> int:
               file=sys.stderr, flush=True)
     print(file=sys.stderr)
     doc = {"format": "echofusion-dataset", "version": 1, "preset": args.preset, "frames": args.frames,
-           "size": args.size, "spacing_mm": args.spacing_mm, "probe": args.probe, "sequences": entries}
+           "size": args.size, "spacing_mm": args.spacing_mm, "probe": args.probe, "style": args.style,
+           "appearance": args.appearance, "sequences": entries}
     write_text(out / "dataset.json", json.dumps(doc, indent=1))
     print(f"wrote {len(entries)} sequences to {out}", file=sys.stderr)
     return 0

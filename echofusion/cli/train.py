@@ -33,6 +33,11 @@ def add_arguments(p) -> None:
     p.add_argument("--seed", type=int, default=None, help="random seed (default 0)")
     p.add_argument("--config", default=None, help="TOML/JSON file overlaying the training config")
     p.add_argument("--resume", action="store_true", help="continue from OUT/checkpoint.*")
+    p.add_argument("--normalisation", choices=["percentile", "linear"], default=None,
+                   help="input intensities: percentile (in-sector percentiles, any encoding; default) or linear "
+                        "(grey / 255, the first weights')")
+    p.add_argument("--augmentation", choices=["domain", "paper"], default=None,
+                   help="domain (MONAI intensity and spatial augmentations; default) or paper (noise and flips)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
@@ -47,7 +52,8 @@ def run(args) -> int:
              "batch_size": args.batch_size, "patch_size": args.patch_size, "learning_rate": args.lr,
              "lr_schedule": args.lr_schedule, "init_weights": args.init,
              "weight_decay": args.weight_decay, "val_every": args.val_every, "val_fraction": args.val_fraction,
-             "spacing_mm": args.spacing, "device": args.device, "seed": args.seed}
+             "spacing_mm": args.spacing, "device": args.device, "seed": args.seed,
+             "normalisation": args.normalisation, "augmentation": args.augmentation}
     config = overlay(config, {k: v for k, v in flags.items() if v is not None}, where="command line")
     summary = train(args.data, args.out, config, resume=args.resume, progress=not args.quiet)
     print(json.dumps(summary))

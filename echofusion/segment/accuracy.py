@@ -116,3 +116,52 @@ def summarise(rows: list[FrameAccuracy]) -> dict:
             "surface_mm_median": float(np.median(s)) if s else None,
             "absent_foreground_mean": float(np.mean(empty)) if empty else None,
             "absent_foreground_max": float(np.max(empty)) if empty else None}
+
+
+SIDES = ("probe_facing", "flanks", "far_side")
+
+
+def boundary_distances_by_side(prediction: np.ndarray, truth: np.ndarray, volume, apex_xyz_mm,
+                               inside: np.ndarray | None = None, edge_margin_mm: float = 2.0) -> dict:
+    """Symmetric boundary distances (mm) between a predicted and a true mask, split by the side of
+    the target they lie on.
+
+    ``prediction``, ``truth``: (Z, Y, X) masks on ``volume``'s grid; ``apex_xyz_mm``: the probe apex
+    in the volume frame; ``inside``: the sector mask (boundary voxels within ``edge_margin_mm`` of its
+    edge are left out: the target is cut there, not segmented). Each boundary voxel of either mask
+    gives its distance to the other mask's boundary; its side follows from the angle between the beam
+    through the true centre and the direction from that centre to the voxel: ``probe_facing`` (more
+    than 60 degrees towards the probe), ``far_side`` (more than 60 degrees away), ``flanks``
+    (between). Returns {side: (N,) float64 distances}; a mask without a boundary gives inf."""
+    from scipy import ndimage
+
+    pred, true = np.asarray(prediction) > 0, np.asarray(truth) > 0
+    spacing = volume.spacing_zyx_mm
+    keep = np.ones(true.shape, bool) if inside is None else \
+        ndimage.distance_transform_edt(np.pad(inside, 1), sampling=spacing)[1:-1, 1:-1, 1:-1] > edge_margin_mm
+    out = {side: [] for side in SIDES}
+    if not true.any():
+        return {side: np.zeros(0) for side in SIDES}
+    T = volume.T_volume_from_index()
+    centre = se3.apply(T, np.argwhere(true)[:, ::-1].mean(axis=0, keepdims=True).astype(float))[0]
+    beam = centre - np.asarray(apex_xyz_mm, float)
+    beam /= np.linalg.norm(beam)
+
+    def boundary(mask):
+        return mask & ~ndimage.binary_erosion(mask)
+
+    b_true, b_pred = boundary(true), boundary(pred)
+    for src, dst in ((b_pred, b_true), (b_true, b_pred)):
+        idx = np.argwhere(src & keep)
+        if not len(idx):
+            continue
+        if dst.any():
+            dist = ndimage.distance_transform_edt(~dst, sampling=spacing)[tuple(idx.T)]
+        else:
+            dist = np.full(len(idx), np.inf)
+        pts = se3.apply(T, idx[:, ::-1].astype(float))
+        d = pts - centre
+        cos = (d @ beam) / np.maximum(np.linalg.norm(d, axis=1), 1e-9)
+        for side, sel in (("probe_facing", cos < -0.5), ("flanks", np.abs(cos) <= 0.5), ("far_side", cos > 0.5)):
+            out[side].append(dist[sel])
+    return {side: np.concatenate(v) if v else np.zeros(0) for side, v in out.items()}

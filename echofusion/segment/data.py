@@ -5,9 +5,10 @@ sequence folders), a folder of sequence folders, or one sequence folder. Frames 
 as (Z, Y, X) arrays on the training grid (isotropic ``spacing_mm``; volumes on another spacing are
 resampled with SimpleITK: linear for the image, nearest neighbour for labels).
 
-Patches follow the paper: 64^3, centred with equal probability on a target and a background voxel
-(MONAI ``RandCropByPosNegLabeld`` pos=1 neg=1), additive Gaussian noise sigma 0.02 on the
-normalised intensities and random flips on each axis.
+Frames are normalised as a whole (``segment/intensity.py``, the same call as at inference), then
+cut into patches as the paper does: 64^3, centred with equal probability on a target and a
+background voxel (MONAI ``RandCropByPosNegLabeld`` pos=1 neg=1), with the paper's noise and flips,
+or with the domain augmentations of :func:`patch_transforms`.
 """
 
 from __future__ import annotations
@@ -166,23 +167,47 @@ def load_frames(entry: SequenceEntry, labels: str = "weak", spacing_mm: float | 
     return frames
 
 
-def patch_transforms(patch_size: int = 64, normalisation: Normalisation | None = None, noise_std: float = 0.02,
-                     flip_prob: float = 0.5, pos: float = 1.0, neg: float = 1.0, augment: bool = True):
-    """The MONAI dict transform that turns ``{"image": (1, Z, Y, X), "label": (1, Z, Y, X)}`` into one
-    training patch ``{"image": (1, P, P, P) float32 normalised, "label": (1, P, P, P)}``."""
-    from monai.transforms import (Compose, RandCropByPosNegLabeld, RandFlipd, RandGaussianNoised,
-                                  ScaleIntensityRanged, SpatialPadd)
+AUGMENTATIONS = ("paper", "domain")
 
-    norm = normalisation or Normalisation()
+
+def patch_transforms(patch_size: int = 64, noise_std: float = 0.02, flip_prob: float = 0.5, pos: float = 1.0,
+                     neg: float = 1.0, augment: bool = True, augmentation: str = "domain"):
+    """The MONAI dict transform that turns ``{"image": (1, Z, Y, X) float32 normalised, "label": (1, Z,
+    Y, X)}`` into one training patch ``{"image": (1, P, P, P), "label": (1, P, P, P)}``.
+
+    ``augmentation="paper"``: additive Gaussian noise (sigma ``noise_std``) and flips on each axis.
+    ``"domain"`` adds what other scanners and settings change: random rotation (up to 15 degrees)
+    and scaling (up to 12 %), a coarser resolution (``RandSimulateLowResolutiond``), blur, contrast
+    (gamma 0.7-1.5), intensity scale and shift, a smooth multiplicative bias field (depth gain), and
+    noise of a random sigma up to ``2.5 * noise_std``."""
+    from monai.transforms import (Compose, RandAdjustContrastd, RandAffined, RandBiasFieldd, RandCropByPosNegLabeld,
+                                  RandFlipd, RandGaussianNoised, RandGaussianSmoothd, RandScaleIntensityd,
+                                  RandShiftIntensityd, RandSimulateLowResolutiond, SpatialPadd)
+
+    if augmentation not in AUGMENTATIONS:
+        raise InputError(f"unknown augmentation {augmentation!r} (choose {' or '.join(AUGMENTATIONS)})")
+    keys = ["image", "label"]
     steps = [
-        SpatialPadd(keys=["image", "label"], spatial_size=(patch_size,) * 3),
-        RandCropByPosNegLabeld(keys=["image", "label"], label_key="label", spatial_size=(patch_size,) * 3,
+        SpatialPadd(keys=keys, spatial_size=(patch_size,) * 3),
+        RandCropByPosNegLabeld(keys=keys, label_key="label", spatial_size=(patch_size,) * 3,
                                pos=pos, neg=neg, num_samples=1),
-        ScaleIntensityRanged(keys="image", a_min=norm.offset, a_max=norm.offset + norm.scale, b_min=0.0, b_max=1.0),
     ]
-    if augment:
+    if augment and augmentation == "domain":
+        steps += [
+            RandAffined(keys=keys, prob=0.3, rotate_range=(0.26,) * 3, scale_range=(0.12,) * 3,
+                        mode=("bilinear", "nearest"), padding_mode="zeros"),
+            RandSimulateLowResolutiond(keys="image", prob=0.15, zoom_range=(0.5, 1.0)),
+            RandGaussianSmoothd(keys="image", prob=0.2, sigma_x=(0.4, 1.0), sigma_y=(0.4, 1.0), sigma_z=(0.4, 1.0)),
+            RandAdjustContrastd(keys="image", prob=0.3, gamma=(0.7, 1.5)),
+            RandScaleIntensityd(keys="image", prob=0.5, factors=0.25),
+            RandShiftIntensityd(keys="image", prob=0.5, offsets=0.1),
+            RandBiasFieldd(keys="image", prob=0.2, coeff_range=(0.0, 0.25)),
+            RandGaussianNoised(keys="image", prob=1.0, mean=0.0, std=2.5 * noise_std, sample_std=True),
+        ]
+    elif augment:
         steps.append(RandGaussianNoised(keys="image", prob=1.0, mean=0.0, std=noise_std, sample_std=False))
-        steps += [RandFlipd(keys=["image", "label"], prob=flip_prob, spatial_axis=a) for a in range(3)]
+    if augment:
+        steps += [RandFlipd(keys=keys, prob=flip_prob, spatial_axis=a) for a in range(3)]
     return Compose(steps)
 
 
@@ -193,20 +218,30 @@ class PatchSampler:
     returns ``(images (n, 1, P, P, P) float32, labels (n, P, P, P) int64)`` torch tensors.
     """
 
-    def __init__(self, frames: list[FrameData], seed: int = 0, **transform_kwargs):
+    def __init__(self, frames: list[FrameData], seed: int = 0, normalisation: Normalisation | None = None,
+                 **transform_kwargs):
         if not frames:
             raise InputError("no training frames")
         self.frames = frames
+        self.normalisation = normalisation or Normalisation()
+        self._inputs: dict[int, np.ndarray] = {}       # normalised frames, made on first use
         self.rng = np.random.default_rng(seed)
         self.transform = patch_transforms(**transform_kwargs)
         self.transform.set_random_state(seed=int(seed) % (2 ** 32))
 
+    def network_input(self, k: int) -> np.ndarray:
+        """(Z, Y, X) float32: frame ``k`` normalised as the network sees it (cached)."""
+        if k not in self._inputs:
+            self._inputs[k] = self.normalisation.apply(self.frames[k].image)
+        return self._inputs[k]
+
     def sample(self) -> dict:
-        f = self.frames[int(self.rng.integers(len(self.frames)))]
+        k = int(self.rng.integers(len(self.frames)))
+        f = self.frames[k]
         with warnings.catch_warnings():
             # Frames without the target have no foreground voxel: MONAI warns and crops on background.
             warnings.filterwarnings("ignore", message=".*unable to generate class balanced samples.*")
-            out = self.transform({"image": f.image[None], "label": f.label[None]})
+            out = self.transform({"image": self.network_input(k)[None], "label": f.label[None]})
         return out[0] if isinstance(out, list) else out
 
     def batch(self, n: int):

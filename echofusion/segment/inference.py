@@ -1,11 +1,12 @@
 """Whole-volume inference of the tissue discriminator: torch, or OpenVINO as the fast CPU path.
 
-A volume is resampled to the spacing the network was trained at (when it differs), normalised,
-zero-padded to a multiple of 8 on each axis, run through the network in one piece, and the
-foreground probability (softmax of the target channel) is cropped and resampled back to the input
-grid. The mask is ``probability >= threshold``, reduced to its largest connected component (the
-target is one object; small false detections near the probe would otherwise be the first surface
-the virtual camera sees); the probability is set to 0 outside that component's 2-voxel
+A volume is normalised (``segment/intensity.py``), resampled to the spacing the network was
+trained at (when it differs), zero-padded to a multiple of 8 on each axis, run through the network
+in one piece, and the foreground probability (softmax of the target channel) is cropped and
+resampled back to the input grid. The mask is ``probability >= threshold`` after the
+post-processing (``segment/postprocess.py``; by default its largest connected component: the
+target is one object, and small false detections near the probe would otherwise be the first
+surface the virtual camera sees); the probability is set to 0 outside the kept mask's 2-voxel
 neighbourhood, so a depth renderer thresholding the probability sees the same surface.
 """
 
@@ -20,6 +21,8 @@ import numpy as np
 from echofusion.errors import InputError, MissingDependencyError, WeightsError
 from echofusion.io.volume import Volume
 from echofusion.segment.base import SegmentationResult
+from echofusion.segment.postprocess import MODES as POSTPROCESS_MODES
+from echofusion.segment.postprocess import restrict_probability
 from echofusion.segment.weights import WeightsInfo, load_network, shipped_weights
 
 BACKENDS = ("auto", "torch", "openvino")
@@ -39,32 +42,6 @@ def foreground_probability(logits: np.ndarray) -> np.ndarray:
     """(2, Z, Y, X) logits (background, target) -> (Z, Y, X) float32 softmax probability of the target."""
     diff = np.clip(logits[0].astype(np.float32) - logits[1].astype(np.float32), -80.0, 80.0)
     return (1.0 / (1.0 + np.exp(diff))).astype(np.float32)
-
-
-def largest_component(mask: np.ndarray) -> np.ndarray:
-    """(Z, Y, X) bool: the largest 26-connected component of ``mask`` (all False when empty)."""
-    from scipy import ndimage
-
-    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
-    if n <= 1:
-        return labels > 0
-    sizes = np.bincount(labels.ravel())
-    sizes[0] = 0
-    return labels == int(np.argmax(sizes))
-
-
-def restrict_to_largest_component(probability: np.ndarray, threshold: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
-    """(probability, mask): the mask ``probability >= threshold`` cut to its largest component, and
-    the probability zeroed farther than 2 voxels from that component."""
-    from scipy import ndimage
-
-    raw = probability >= threshold
-    keep = largest_component(raw)
-    if keep.sum() == raw.sum():
-        return probability, keep.astype(np.uint8)
-    near = ndimage.binary_dilation(keep, iterations=2)
-    prob = np.where(near, probability, 0.0).astype(np.float32)
-    return prob, (keep & (prob >= threshold)).astype(np.uint8)
 
 
 class TorchRunner:
@@ -159,7 +136,7 @@ class UNetSegmenter:
     runner: object
     info: WeightsInfo
     threshold: float = 0.5
-    largest_component: bool = True
+    postprocess: str = "largest"       # segment/postprocess.py: none, largest, clean
 
     @property
     def backend(self) -> str:
@@ -172,30 +149,33 @@ class UNetSegmenter:
         if volume.array.ndim != 3:
             raise InputError(f"expected a 3D volume, got shape {volume.array.shape}")
         spacing = self.info.spacing_mm
-        work = resample_to_spacing(volume, spacing)
-        x = self.info.normalisation.apply(work.array)
+        # normalise on the input grid (the outside constant is still exact there), then resample
+        work = resample_to_spacing(volume.with_array(self.info.normalisation.apply(volume.array)), spacing)
+        x = work.array
         padded, crop = pad_to_multiple(x, self.info.network.size_multiple)
         logits = self.runner(padded[None, None])
         prob = foreground_probability(logits)[crop]
-        if work is not volume:
+        if work.array.shape != volume.array.shape or not np.allclose(work.spacing_zyx_mm, volume.spacing_zyx_mm):
             prob = _resample_like(prob, work, volume, linear=True).astype(np.float32)
         return np.clip(prob, 0.0, 1.0)
 
     def segment(self, volume: Volume, frame_index: int | None = None) -> SegmentationResult:
         prob = self.probability(volume)
-        if self.largest_component:
-            prob, mask = restrict_to_largest_component(prob, self.threshold)
+        if self.postprocess != "none":
+            prob, mask = restrict_probability(prob, self.threshold, self.postprocess)
         else:
             mask = (prob >= self.threshold).astype(np.uint8)
         return SegmentationResult(probability=prob, mask=mask)
 
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
-                   device: str = "cpu", threshold: float = 0.5, largest_component: bool = True) -> UNetSegmenter:
+                   device: str = "cpu", threshold: float = 0.5, postprocess: str = "largest") -> UNetSegmenter:
     """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
     or a training output folder holding ``model.safetensors``); None = the weights shipped in
-    ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``). ``largest_component``
-    keeps only the largest connected component of the mask (see the module docstring)."""
+    ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``). ``postprocess``: one of
+    ``POSTPROCESS_MODES`` (see the module docstring)."""
+    if postprocess not in POSTPROCESS_MODES:
+        raise InputError(f"unknown post-processing {postprocess!r} (choose {', '.join(POSTPROCESS_MODES)})")
     if weights is None:
         path = shipped_weights(target)
     else:
@@ -208,4 +188,4 @@ def load_segmenter(weights: str | Path | None = None, backend: str = "auto", tar
     if os.environ.get("ECHOFUSION_BACKEND") and backend == "auto":
         backend = os.environ["ECHOFUSION_BACKEND"]
     return UNetSegmenter(runner=make_runner(net, backend, device), info=info, threshold=threshold,
-                         largest_component=largest_component)
+                         postprocess=postprocess)

@@ -13,6 +13,8 @@ import dataclasses
 
 import numpy as np
 
+from echofusion.segment.intensity import Normalisation  # noqa: F401  (part of the weights' description)
+
 
 @dataclasses.dataclass
 class NetworkConfig:
@@ -41,25 +43,6 @@ class NetworkConfig:
     def from_json(cls, d: dict) -> "NetworkConfig":
         known = {f.name for f in dataclasses.fields(cls)}
         return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items() if k in known})
-
-
-@dataclasses.dataclass
-class Normalisation:
-    """Intensity normalisation of the network input: ``(grey - offset) / scale`` (uint8 grey -> [0, 1])."""
-
-    offset: float = 0.0
-    scale: float = 255.0
-
-    def apply(self, array: np.ndarray) -> np.ndarray:
-        """(Z, Y, X) any dtype -> (Z, Y, X) float32."""
-        return ((np.asarray(array, dtype=np.float32) - self.offset) / self.scale).astype(np.float32)
-
-    def to_json(self) -> dict:
-        return {"kind": "linear", "offset": self.offset, "scale": self.scale}
-
-    @classmethod
-    def from_json(cls, d: dict) -> "Normalisation":
-        return cls(offset=float(d.get("offset", 0.0)), scale=float(d.get("scale", 255.0)))
 
 
 def build_network(config: NetworkConfig | None = None):

@@ -61,6 +61,8 @@ class TrainConfig:
     device: str = "auto"                # "auto" (CUDA when present), "cpu", "cuda"
     max_frames_per_sequence: int | None = None
     target: str | None = None           # None: the sequences' own target name
+    normalisation: str = "percentile"   # "percentile" (any encoding, segment/intensity.py) or "linear" (grey / 255)
+    augmentation: str = "domain"        # "paper" (noise + flips) or "domain" (MONAI intensity + spatial, data.py)
     network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
 
 
@@ -162,6 +164,10 @@ def learning_rate_at(config: TrainConfig, step: int, minutes: float) -> float:
 def _check_config(config: TrainConfig) -> None:
     if config.labels not in ("weak", "full"):
         raise InputError(f"labels must be 'weak' or 'full', got {config.labels!r}")
+    if config.normalisation not in ("percentile", "linear"):
+        raise InputError(f"normalisation must be 'percentile' or 'linear', got {config.normalisation!r}")
+    if config.augmentation not in ("domain", "paper"):
+        raise InputError(f"augmentation must be 'domain' or 'paper', got {config.augmentation!r}")
     if config.lr_schedule not in ("constant", "cosine"):
         raise InputError(f"lr_schedule must be 'constant' or 'cosine', got {config.lr_schedule!r}")
     if not 0.0 <= config.min_lr_fraction <= 1.0:
@@ -266,7 +272,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     torch.manual_seed(config.seed)
     net = build_network(config.network).to(device)
     optimizer = torch.optim.Adam(net.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
-    normalisation = Normalisation()
+    normalisation = Normalisation(kind=config.normalisation)
     step, best, history_seconds = 0, -1.0, 0.0
     init_info = None
     if config.init_weights and not resume:
@@ -292,7 +298,8 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     # A fresh random stream per (seed, rank, resume step) so that a resumed run draws new patches.
     sampler = PatchSampler(train_frames, seed=config.seed * 1000003 + rank * 7919 + step,
                            patch_size=config.patch_size, normalisation=normalisation, noise_std=config.noise_std,
-                           flip_prob=config.flip_prob, pos=config.pos, neg=config.neg)
+                           flip_prob=config.flip_prob, pos=config.pos, neg=config.neg,
+                           augmentation=config.augmentation)
     loss_fn = torch.nn.CrossEntropyLoss()
     info_training = {
         "data": Path(data).resolve().name, "labels": config.labels,

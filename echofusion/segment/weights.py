@@ -58,9 +58,31 @@ def shipped_weights(target: str = "fetal-head") -> Path:
     """Path of the weights shipped in ``echofusion/weights/`` for ``target`` (fetal-head or phantom)."""
     path = SHIPPED_DIR / f"{target}.safetensors"
     if not path.is_file():
-        known = sorted(p.stem for p in SHIPPED_DIR.glob("*.safetensors"))
+        known = shipped_targets()
         raise WeightsError(f"no shipped weights for target '{target}' (shipped: {', '.join(known) or 'none'})")
     return path
+
+
+def shipped_targets() -> list[str]:
+    """The targets that weights are shipped for (``fetal-head``, ``phantom``)."""
+    return sorted(p.stem for p in SHIPPED_DIR.glob("*.safetensors"))
+
+
+def choose_target(asked: str | None, sequence_target: str | None, weights: str | Path | None = None) -> str:
+    """The target whose shipped weights segment a sequence: ``asked`` (``--target``) when given, else
+    the sequence's own ``target`` when weights are shipped for it, else ``fetal-head``. Explicit
+    ``weights`` are used as they are; a target they were not trained for is an error only when
+    ``--target`` names another one."""
+    if asked is not None and asked not in shipped_targets() and weights is None:
+        raise WeightsError(f"no shipped weights for target '{asked}' (shipped: {', '.join(shipped_targets())})")
+    if weights is not None:
+        trained_for = read_info(Path(weights) / "model.safetensors" if Path(weights).is_dir() else weights).target
+        if asked is not None and asked != trained_for:
+            raise WeightsError(f"--target {asked}, but the weights {weights} were trained for '{trained_for}'")
+        return trained_for
+    if asked is not None:
+        return asked
+    return sequence_target if sequence_target in shipped_targets() else "fetal-head"
 
 
 def git_commit(repo: Path | None = None) -> str | None:

@@ -13,9 +13,12 @@ import numpy as np
 
 from echofusion.errors import InputError
 from echofusion.geometry.sector import SectorGeometry
+from echofusion.simulate.tissues import ECHO, ID
 
 PRESETS = ("fetal-head", "phantom")
 PROBES = ("pyramid", "curvilinear")
+STYLES = ("beam", "psf")                # two image-formation models, written separately
+APPEARANCES = ("fixed", "randomised")
 GA_RANGE_WEEKS = (23.0, 34.0)   # the paper's real fetuses
 PHANTOM_GA_WEEKS = 20.0         # Kyotokagaku UTU-1: about 20 weeks
 
@@ -37,6 +40,25 @@ class ImagingConfig:
     specular_power: float = 2.0          # angle dependence: reflection x cos(incidence)^power
     particle_density: float = 4e-4       # floating particles in fluid, per beam-space sample
     particle_echo: float = 0.35          # their scattering amplitude
+    elevation_psf_samples: float | None = None   # beam width across elevation, in beams (None: as azimuth)
+    bone_patchiness: float = 0.0         # std of the log-amplitude of a smooth random field on bone echoes
+    clutter_level: float = 0.0           # near-field reverberation haze, amplitude relative to soft tissue
+    clutter_depth_mm: float = 15.0       # its e-folding depth below the skin line (the sector's top)
+    echo_scales: tuple = ()              # ((tissue name, amplitude factor), ...): per-tissue echogenicity
+    grey_gamma: float = 1.0              # grey map after log compression: grey = 255 * window^gamma
+
+    def echo_table(self) -> np.ndarray:
+        """Per-tissue backscatter amplitudes (``tissues.ECHO``) with ``echo_scales`` applied."""
+        table = ECHO.copy()
+        for name, factor in self.echo_scales:
+            if name not in ID:
+                raise InputError(f"unknown tissue {name!r} in echo_scales")
+            table[ID[name]] *= np.float32(factor)
+        return table
+
+    @property
+    def elevation_psf(self) -> float:
+        return self.lateral_psf_samples if self.elevation_psf_samples is None else self.elevation_psf_samples
 
 
 @dataclasses.dataclass(frozen=True)
@@ -62,11 +84,19 @@ class SimulationConfig:
     keep_envelope: bool = False          # SimulatedFrame.envelope: the scan-converted envelope (slower)
     keep_tissue: bool = False            # SimulatedFrame.tissue: the scan-converted tissue classes (slower)
     imaging: ImagingConfig = dataclasses.field(default_factory=ImagingConfig)
+    style: str = "beam"                  # image formation: "beam" (along the beams) or "psf" (Cartesian
+                                         # scatterers convolved with a depth-dependent PSF), see STYLES
+    appearance: str = "fixed"            # "fixed": ``imaging`` as given; "randomised": drawn per sequence
+                                         # from the seed (domain randomisation, simulate/appearance.py)
 
     def validate(self) -> "SimulationConfig":
         """Raise :class:`InputError` on settings that cannot be simulated; return self."""
         if self.preset not in PRESETS:
             raise InputError(f"unknown preset '{self.preset}' (choose {' or '.join(PRESETS)})")
+        if self.style not in STYLES:
+            raise InputError(f"unknown style '{self.style}' (choose {' or '.join(STYLES)})")
+        if self.appearance not in APPEARANCES:
+            raise InputError(f"unknown appearance '{self.appearance}' (choose {' or '.join(APPEARANCES)})")
         if self.probe not in PROBES:
             raise InputError(f"unknown probe '{self.probe}' (choose {' or '.join(PROBES)})")
         if isinstance(self.seed, bool) or int(self.seed) != self.seed or self.seed < 0:
@@ -113,7 +143,7 @@ class SimulationConfig:
         if kwargs.get("sector") is not None:
             kwargs["sector"] = SectorGeometry.from_json(kwargs["sector"])
         if isinstance(kwargs.get("imaging"), dict):
-            kwargs["imaging"] = ImagingConfig(**kwargs["imaging"])
+            kwargs["imaging"] = imaging_from_json(kwargs["imaging"])
         return cls(**kwargs)
 
 
@@ -134,3 +164,10 @@ def draw_sector(cfg: SimulationConfig, rng: np.random.Generator) -> SectorGeomet
     return SectorGeometry(apex_mm=(0.0, -apex_depth, 0.0), beam_axis="+y", azimuth_fov_deg=az,
                           elevation_fov_deg=el, radius_min_mm=r_min, radius_max_mm=r_max,
                           azimuth_offset_mm=az_offset, elevation_offset_mm=0.0)
+
+
+def imaging_from_json(d: dict) -> ImagingConfig:
+    """An :class:`ImagingConfig` from its ``dataclasses.asdict`` form (``echo_scales`` as lists)."""
+    kwargs = dict(d)
+    kwargs["echo_scales"] = tuple((str(n), float(f)) for n, f in kwargs.get("echo_scales", ()))
+    return ImagingConfig(**kwargs)

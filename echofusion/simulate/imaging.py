@@ -23,7 +23,7 @@ from scipy import ndimage
 
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.simulate.config import ImagingConfig
-from echofusion.simulate.tissues import ATTENUATION_DB_MM, ECHO, ID, IMPEDANCE_MRAYL
+from echofusion.simulate.tissues import ATTENUATION_DB_MM, ID, IMPEDANCE_MRAYL
 
 
 @dataclasses.dataclass
@@ -128,7 +128,40 @@ def iq_from_tissue(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
     """In-phase and quadrature parts (n_r, n_az, n_el) float32 of the demodulated echo (after depth
     gain) of a beam-space tissue-id array; the envelope is their magnitude. Scan-converting I and Q
     linearly keeps the envelope Rayleigh-distributed (a linear mix of complex Gaussians)."""
-    echo = ECHO[tissue]
+    amp, loss_db = scatter_amplitude(tissue, beams, config, rng)
+    shape = amp.shape
+    rf_re = amp * rng.standard_normal(shape, dtype=np.float32)
+    rf_im = amp * rng.standard_normal(shape, dtype=np.float32)
+    sigma = (config.axial_psf_samples, config.lateral_psf_samples, config.elevation_psf)
+    rf_re = ndimage.gaussian_filter(rf_re, sigma, mode="nearest", truncate=3.0)
+    rf_im = ndimage.gaussian_filter(rf_im, sigma, mode="nearest", truncate=3.0)
+    # normalise the PSF so that a homogeneous unit-echo region has unit mean-square amplitude;
+    # depth gain (TGC) in dB per range sample
+    norm = 1.0 / math.sqrt(psf_power(sigma))
+    tgc_db = depth_gain_db(beams.radius_mm - beams.radius_mm[0], config)
+    ln10_20 = np.float32(math.log(10.0) / 20.0)
+    gain = np.exp((tgc_db * ln10_20)).astype(np.float32)[:, None, None]
+    trans = np.exp((tgc_db.astype(np.float32)[:, None, None] - loss_db) * ln10_20) * np.float32(norm)
+    noise = np.float32(10.0 ** (config.noise_floor_db / 20.0) / math.sqrt(2.0)) * gain
+    rf_re *= trans
+    rf_re += noise * rng.standard_normal(shape, dtype=np.float32)
+    rf_im *= trans
+    rf_im += noise * rng.standard_normal(shape, dtype=np.float32)
+    return rf_re, rf_im
+
+
+def depth_gain_db(depth_mm: np.ndarray, config: ImagingConfig) -> np.ndarray:
+    """The depth gain (TGC plus overall gain) in dB at ``depth_mm`` below the sector's top."""
+    return config.tgc_fraction * 2.0 * config.soft_tissue_attenuation_db_mm * depth_mm + config.gain_db
+
+
+def scatter_amplitude(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
+                      rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Per beam sample of a (n_r, n_az, n_el) tissue-id array: the scattering amplitude (tissue echo,
+    angle-dependent interface reflections, patchy bone, particles in fluid, near-field clutter) and
+    the round-trip loss in dB in front of it (attenuation and transmission losses at interfaces:
+    bone reflects strongly and shadows what lies behind). Both float32, same shape."""
+    echo = config.echo_table()[tissue]
     att = ATTENUATION_DB_MM[tissue]
     z = IMPEDANCE_MRAYL[tissue]
     dr = np.float32(beams.range_step_mm)
@@ -142,33 +175,31 @@ def iq_from_tissue(tissue: np.ndarray, beams: BeamGrid, config: ImagingConfig,
     one_way = att * dr
     one_way.ravel()[edge] -= 10.0 * np.log10(1.0 - refl ** 2 + 1e-6)
     loss_db = 2.0 * (np.cumsum(one_way, axis=0) - one_way) + att * dr
-    shape = echo.shape
     amp = echo
     amp.ravel()[edge] += config.specular_gain * refl * _incidence_weight(z, edge, beams, config.specular_power)
+    if config.bone_patchiness > 0:
+        bone = np.isin(tissue, (ID["bone"], ID["thin_bone"]))
+        if bone.any():
+            amp[bone] *= np.exp(config.bone_patchiness * smooth_field(tissue.shape, 6.0, rng)[bone])
     if config.particle_density > 0:
         # floating particles (vernix, debris) in fluid: sparse bright point scatterers
         picks = rng.integers(0, amp.size, size=int(config.particle_density * amp.size))
         picks = picks[tissue.ravel()[picks] == ID["fluid"]]
         amp.ravel()[picks] += np.float32(config.particle_echo)
-    rf_re = amp * rng.standard_normal(shape, dtype=np.float32)
-    rf_im = amp * rng.standard_normal(shape, dtype=np.float32)
-    sigma = (config.axial_psf_samples, config.lateral_psf_samples, config.lateral_psf_samples)
-    rf_re = ndimage.gaussian_filter(rf_re, sigma, mode="nearest", truncate=3.0)
-    rf_im = ndimage.gaussian_filter(rf_im, sigma, mode="nearest", truncate=3.0)
-    # normalise the PSF so that a homogeneous unit-echo region has unit mean-square amplitude;
-    # depth gain (TGC) in dB per range sample
-    norm = 1.0 / math.sqrt(_psf_power(sigma))
-    depth = beams.radius_mm - beams.radius_mm[0]
-    tgc_db = (config.tgc_fraction * 2.0 * config.soft_tissue_attenuation_db_mm * depth + config.gain_db)
-    ln10_20 = np.float32(math.log(10.0) / 20.0)
-    gain = np.exp((tgc_db * ln10_20)).astype(np.float32)[:, None, None]
-    trans = np.exp((tgc_db.astype(np.float32)[:, None, None] - loss_db) * ln10_20) * np.float32(norm)
-    noise = np.float32(10.0 ** (config.noise_floor_db / 20.0) / math.sqrt(2.0)) * gain
-    rf_re *= trans
-    rf_re += noise * rng.standard_normal(shape, dtype=np.float32)
-    rf_im *= trans
-    rf_im += noise * rng.standard_normal(shape, dtype=np.float32)
-    return rf_re, rf_im
+    if config.clutter_level > 0:
+        depth = beams.radius_mm - beams.radius_mm[0]
+        amp += (config.clutter_level * np.exp(-depth / config.clutter_depth_mm)).astype(np.float32)[:, None, None]
+    return amp, loss_db
+
+
+def smooth_field(shape, correlation_samples: float, rng: np.random.Generator) -> np.ndarray:
+    """A (shape) float32 Gaussian random field of unit std, correlated over about
+    ``correlation_samples`` samples (white noise on a coarse grid, upsampled linearly)."""
+    coarse = [max(2, int(math.ceil(n / correlation_samples)) + 1) for n in shape]
+    field = rng.standard_normal(coarse).astype(np.float32)
+    out = ndimage.zoom(field, [n / c for n, c in zip(shape, coarse)], order=1, mode="nearest", grid_mode=True)
+    out = out[tuple(slice(0, n) for n in shape)]
+    return (out - out.mean()) / max(float(out.std()), 1e-6)
 
 
 def _incidence_weight(z: np.ndarray, edge: np.ndarray, beams: BeamGrid, power: float) -> np.ndarray:
@@ -195,7 +226,7 @@ def _incidence_weight(z: np.ndarray, edge: np.ndarray, beams: BeamGrid, power: f
     return (cos2 ** np.float32(power / 2.0)).astype(np.float32)
 
 
-def _psf_power(sigma) -> float:
+def psf_power(sigma) -> float:
     """Sum of squares of the normalised separable Gaussian kernel (the variance gain of the filter)."""
     power = 1.0
     for s in sigma:
@@ -210,9 +241,13 @@ def _psf_power(sigma) -> float:
 
 
 def log_compress(envelope: np.ndarray, config: ImagingConfig) -> np.ndarray:
-    """Envelope -> grey values in [1, 255] (float32): 20 log10, a ``dynamic_range_db`` window below 0 dB."""
+    """Envelope -> grey values in [1, 255] (float32): 20 log10, a ``dynamic_range_db`` window below
+    0 dB, then the grey map ``window ** grey_gamma``."""
     db = 20.0 * np.log10(envelope + 1e-12)
-    return np.clip((db + config.dynamic_range_db) * (255.0 / config.dynamic_range_db), 1.0, 255.0)
+    window = np.clip((db + config.dynamic_range_db) / config.dynamic_range_db, 0.0, 1.0)
+    if config.grey_gamma != 1.0:
+        window = window ** np.float32(config.grey_gamma)
+    return np.clip(window * 255.0, 1.0, 255.0)
 
 
 def scan_convert(beam_array: np.ndarray, beams: BeamGrid, order: int = 1) -> np.ndarray:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 import time
 from pathlib import Path
@@ -25,7 +26,8 @@ def simulate_sequence(cfg: SimulationConfig, out: str | Path, overwrite: bool = 
     scene = build_scene(cfg)
     meta = {"simulation": {"config": cfg.to_json(), "seed": int(cfg.seed),
                            "gestational_age_weeks": round(scene.gestational_age_weeks, 3),
-                           "bpd_mm": round(scene.fetus.bpd_mm, 3), "ofd_mm": round(scene.fetus.ofd_mm, 3)}}
+                           "bpd_mm": round(scene.fetus.bpd_mm, 3), "ofd_mm": round(scene.fetus.ofd_mm, 3),
+                           "style": cfg.style, "imaging": dataclasses.asdict(scene.imaging)}}
     started = time.perf_counter()
     with SequenceWriter(out, target=cfg.preset, probe=scene.sector, meta=meta, overwrite=overwrite) as writer:
         for frame in frames_of_scene(scene):

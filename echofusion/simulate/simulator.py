@@ -21,9 +21,11 @@ from echofusion.io.volume import Volume
 from echofusion.simulate import labels as labels_mod
 from echofusion.simulate.anatomy import Fetus, build_fetus
 from echofusion.simulate.mother import Mother, build_mother
-from echofusion.simulate.config import GA_RANGE_WEEKS, PHANTOM_GA_WEEKS, SimulationConfig, draw_sector
+from echofusion.simulate.appearance import draw_depth_fraction, draw_imaging
+from echofusion.simulate.config import GA_RANGE_WEEKS, PHANTOM_GA_WEEKS, ImagingConfig, SimulationConfig, draw_sector
 from echofusion.simulate.imaging import (BeamGrid, iq_from_tissue, log_compress, make_beam_grid, scan_convert,
                                          volume_points)
+from echofusion.simulate.imaging_psf import psf_grey
 from echofusion.simulate.motion import Motion, breathing, fetal_motion, limb_motion, neck_motion, probe_sweep
 from echofusion.simulate.shapes import Ellipsoid, Union, transform
 
@@ -61,11 +63,13 @@ class Scene:
     motion: Motion
     guess: object               # the annotator's convex guess of the target (fetus frame)
     target_radius_mm: float
+    imaging: ImagingConfig      # the image formation of this sequence (drawn when randomised)
 
 
 def _streams(seed: int) -> dict[str, np.random.Generator]:
+    # new streams go at the end: the earlier ones stay the same for a seed
     names = ("anatomy", "sector", "placement", "probe", "fetus", "limbs", "breath", "speckle", "annot", "mother",
-             "neck")
+             "neck", "appearance")
     seqs = np.random.SeedSequence(int(seed)).spawn(len(names))
     return {n: np.random.default_rng(s) for n, s in zip(names, seqs)}
 
@@ -95,7 +99,8 @@ def build_scene(cfg: SimulationConfig) -> Scene:
     b, _, _ = sector.axes()
     vol_centre = np.asarray(cfg.origin_xyz_mm()) + (cfg.size - 1) / 2.0 * cfg.spacing_mm    # (0, L/2, 0)
     # the target centre sits at 50-60 % of the volume's depth along the beam, on the orbit sphere
-    depth_fraction = rng["placement"].uniform(0.5, 0.6)
+    randomised = cfg.appearance == "randomised"
+    depth_fraction = draw_depth_fraction(rng["placement"], randomised)
     orbit_radius = float((vol_centre - np.asarray(sector.apex_mm)) @ b + (depth_fraction - 0.5) * L)
     # place the fetus in the world: target centre at the origin
     pr = rng["placement"]
@@ -142,8 +147,9 @@ def build_scene(cfg: SimulationConfig) -> Scene:
                         for e in fetus.target_hull))
     lo, hi = fetus.target.bounds(0.0)
     radius = float(np.max(np.linalg.norm(np.stack([lo, hi]) - fetus.target_centre_mm, axis=1))) + 10.0
+    imaging = draw_imaging(rng["appearance"], cfg.imaging) if randomised else cfg.imaging
     return Scene(config=cfg, gestational_age_weeks=ga, fetus=fetus, mother=mother, sector=sector,
-                 motion=motion, guess=guess, target_radius_mm=radius)
+                 motion=motion, guess=guess, target_radius_mm=radius, imaging=imaging)
 
 
 def _grid_spacing(cfg: SimulationConfig) -> float:
@@ -160,7 +166,8 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
     cfg = scene.config
     rng = _streams(cfg.seed)["speckle"]
     fetus, motion, sector = scene.fetus, scene.motion, scene.sector
-    beams: BeamGrid = make_beam_grid(sector, (cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm(), cfg.imaging)
+    imaging = scene.imaging
+    beams: BeamGrid = make_beam_grid(sector, (cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm(), imaging)
     pts_beam = beams.points_volume_mm.reshape(-1, 3)
     pts_vox = volume_points((cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm()).astype(np.float32)
     (head_grid_array, head_grid), (body_no_limbs, grid) = fetus.rasterise_parts(_grid_spacing(cfg))
@@ -183,10 +190,15 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
         T_bv = se3.invert(motion.T_head_from_body[i]) @ T_fv                 # body from volume
         parts = [(T_fv, head_grid_array, head_grid), (T_bv, fetal_grid, grid)]
         tissue = _scene_tissue(pts_beam, parts, T_mv, scene.mother).reshape(beams.shape)
-        re, im = iq_from_tissue(tissue, beams, cfg.imaging, rng)
-        env = np.hypot(scan_convert(re, beams, order=1), scan_convert(im, beams, order=1))
-        grey = np.zeros(env.shape, np.uint8)
-        grey[beams.inside] = np.rint(log_compress(env[beams.inside], cfg.imaging)).astype(np.uint8)
+        env = None
+        if cfg.style == "psf":
+            tissue_zyx = _scene_tissue(pts_vox.reshape(-1, 3), parts, T_mv, scene.mother).reshape(pts_vox.shape[:3])
+            grey = psf_grey(tissue_zyx, tissue, beams, cfg.spacing_mm, cfg.origin_xyz_mm(), imaging, rng)
+        else:
+            re, im = iq_from_tissue(tissue, beams, imaging, rng)
+            env = np.hypot(scan_convert(re, beams, order=1), scan_convert(im, beams, order=1))
+            grey = np.zeros(env.shape, np.uint8)
+            grey[beams.inside] = np.rint(log_compress(env[beams.inside], imaging)).astype(np.uint8)
         truth = labels_mod.shape_mask(fetus.target, T_fv, pts_vox, cfg.spacing_mm, scene.target_radius_mm,
                                       fetus.target_centre_mm) & beams.inside
         visible = bool(truth.sum() >= VISIBLE_FRACTION * target_volume_vox) and not motion.turned_away[i]

@@ -152,17 +152,17 @@ def test_annotate_interpolate_cli(tmp_path):
 
 
 def test_largest_component_removes_small_false_detections():
-    from echofusion.segment.inference import restrict_to_largest_component
+    from echofusion.segment.postprocess import restrict_probability
 
     prob = np.zeros((32, 32, 32), np.float32)
     prob[10:25, 10:25, 10:25] = 0.9          # the target
     prob[2:4, 2:4, 2:4] = 0.8                # a small false blob near the probe
     prob[10:25, 10:25, 9] = 0.3              # sub-threshold rim of the target: kept
-    p, m = restrict_to_largest_component(prob)
+    p, m = restrict_probability(prob)
     assert m.sum() == 15 ** 3 and not m[2:4, 2:4, 2:4].any()
     assert p[2:4, 2:4, 2:4].max() == 0.0
     assert np.array_equal(p[8:27, 8:27, 8:27], prob[8:27, 8:27, 8:27])
-    empty_p, empty_m = restrict_to_largest_component(np.zeros((8, 8, 8), np.float32))
+    empty_p, empty_m = restrict_probability(np.zeros((8, 8, 8), np.float32))
     assert empty_m.sum() == 0
 
 
@@ -198,3 +198,22 @@ def test_segment_cli_interrupted_sequence_leaves_no_partial_output(weights_file,
     name = read_sequence(seq_dir).frames[0].volume.split("/")[-1]
     (out / "probability" / name).write_bytes(b"old")
     assert main(["segment", str(seq_dir), str(out), "--weights", str(weights_file), "--probability"]) == 2
+
+
+def test_clean_postprocessing_detaches_a_bridged_blob_and_fills_holes():
+    """A head-like ball joined to a fluid blob by a 1-voxel bridge, with a hole inside: ``largest``
+    keeps the blob, ``clean`` drops it and fills the hole; a plain ball comes back unchanged."""
+    from echofusion.segment.postprocess import clean_mask
+
+    z, y, x = np.meshgrid(*(np.arange(48),) * 3, indexing="ij")
+    ball = (z - 24) ** 2 + (y - 24) ** 2 + (x - 18) ** 2 <= 11 ** 2
+    blob = (z - 24) ** 2 + (y - 24) ** 2 + (x - 39) ** 2 <= 5 ** 2
+    bridge = (z == 24) & (y == 24) & (x >= 28) & (x <= 35)
+    hole = (z - 24) ** 2 + (y - 24) ** 2 + (x - 18) ** 2 <= 3 ** 2
+    mask = (ball | blob | bridge) & ~hole
+    assert clean_mask(mask, "largest").sum() == mask.sum()                 # one component: all kept
+    cleaned = clean_mask(mask, "clean")
+    assert not cleaned[blob].any() and cleaned[hole].all()
+    assert _dice(cleaned, ball) > 0.99
+    assert np.array_equal(clean_mask(ball, "clean"), ball)
+    assert np.array_equal(clean_mask(mask, "none"), mask)

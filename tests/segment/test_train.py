@@ -55,11 +55,11 @@ def test_balanced_sampler_ratio():
 
 def test_augmentations_noise_sigma_and_flips():
     n = 32
-    image = np.full((1, n, n, n), 100, np.float32)
-    image[0, :, :, : n // 2] = 200                         # asymmetric along x: a flip is visible
+    image = np.full((1, n, n, n), 100 / 255, np.float32)   # normalised input (the sampler normalises frames)
+    image[0, :, :, : n // 2] = 200 / 255                   # asymmetric along x: a flip is visible
     label = np.zeros((1, n, n, n), np.uint8)
     label[0, 8:24, 8:24, 8:24] = 1
-    t = patch_transforms(n)
+    t = patch_transforms(n, augmentation="paper")
     t.set_random_state(1)
     flipped_x, sigmas = 0, []
     for _ in range(40):
@@ -72,6 +72,30 @@ def test_augmentations_noise_sigma_and_flips():
     assert 10 <= flipped_x <= 30                                           # flip probability 0.5 on x
     flips = [x for x in t.transforms if type(x).__name__ == "RandFlipd"]
     assert sorted(f.flipper.spatial_axis for f in flips) == [0, 1, 2] and all(f.prob == 0.5 for f in flips)
+
+
+def test_domain_augmentations_change_intensities_and_keep_labels_aligned():
+    """The domain augmentations vary contrast, scale and geometry from patch to patch, and move image
+    and label together: the labelled cube stays brighter than the rest in every patch."""
+    n = 32
+    label = np.zeros((1, n, n, n), np.uint8)
+    label[0, 8:24, 8:24, 8:24] = 1
+    image = np.where(label > 0, 0.8, 0.2).astype(np.float32)
+    t = patch_transforms(n, augmentation="domain")
+    t.set_random_state(3)
+    means, contrasts, moved = [], [], 0
+    for _ in range(30):
+        out = t({"image": image, "label": label})[0]
+        im, lab = np.asarray(out["image"][0]), np.asarray(out["label"][0]) > 0
+        assert lab.any() and (~lab).any()
+        assert im[lab].mean() > im[~lab].mean() + 0.2
+        means.append(float(im.mean()))
+        contrasts.append(float(im[lab].mean() - im[~lab].mean()))
+        moved += not np.array_equal(lab, label[0] > 0)
+    assert np.std(means) > 0.02 and np.std(contrasts) > 0.02      # intensities differ from patch to patch
+    assert moved >= 10                                            # flips, rotations and scaling move the label
+    with pytest.raises(InputError):
+        patch_transforms(n, augmentation="fancy")
 
 
 def test_weak_labels_by_default_and_full_on_request(dataset):

@@ -1,0 +1,57 @@
+"""Post-processing of the network's mask: remove what cannot be the target.
+
+``largest``: the largest 26-connected component only (the target is one object). ``clean``: an
+opening with a 3x3x3 cross (2 iterations) first, so blobs of fluid or tissue joined to the head by a
+thin bridge come apart, then the largest component, then the holes filled. Measured in
+``benchmarks/generalisation.py`` (the ``postprocess`` rows).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from echofusion.errors import InputError
+
+MODES = ("none", "largest", "clean")
+
+
+def largest_component(mask: np.ndarray) -> np.ndarray:
+    """(Z, Y, X) bool: the largest 26-connected component of ``mask`` (all False when empty)."""
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
+    if n <= 1:
+        return labels > 0
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    return labels == int(np.argmax(sizes))
+
+
+def clean_mask(mask: np.ndarray, mode: str = "largest") -> np.ndarray:
+    """(Z, Y, X) bool ``mask`` after the post-processing ``mode`` (see the module docstring)."""
+    if mode not in MODES:
+        raise InputError(f"unknown post-processing {mode!r} (choose {', '.join(MODES)})")
+    mask = np.asarray(mask) > 0
+    if mode == "none" or not mask.any():
+        return mask
+    if mode == "largest":
+        return largest_component(mask)
+    opened = ndimage.binary_opening(mask, iterations=2)
+    core = largest_component(opened if opened.any() else mask)
+    # give back what the opening shaved off the kept component's surface (not the detached blobs)
+    grown = mask & ndimage.binary_dilation(core, iterations=2)
+    return ndimage.binary_fill_holes(largest_component(grown))
+
+
+def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
+                         mode: str = "largest") -> tuple[np.ndarray, np.ndarray]:
+    """(probability, mask): the mask ``probability >= threshold`` after :func:`clean_mask`, and the
+    probability zeroed farther than 2 voxels from it (so a depth renderer thresholding the
+    probability sees the same surface)."""
+    raw = probability >= threshold
+    keep = clean_mask(raw, mode)
+    if np.array_equal(keep, raw):
+        return probability, keep.astype(np.uint8)
+    near = ndimage.binary_dilation(keep, iterations=2)
+    prob = np.where(near, probability, 0.0).astype(np.float32)
+    prob[keep] = np.maximum(prob[keep], np.float32(threshold))       # filled holes count as target
+    return prob, keep.astype(np.uint8)
