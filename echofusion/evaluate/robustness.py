@@ -42,32 +42,37 @@ def robustness(fragments: dict, visible_indices=None) -> dict:
 
     fragments: the parsed ``fragments.json``. visible_indices: frame indices in which the target is
     visible (None: every frame). Returns ``frames``, ``localised_frames``, ``tracking_losses``,
-    ``losses_per_100_frames``, ``longest_tracked_run``, ``relocalisations``, ``fragments``,
+    ``losses_per_100_frames``, ``tracking_losses_in_view`` (losses at frames where the target is
+    visible: not those of a probe turned away) and ``losses_in_view_per_100_visible_frames``,
+    ``longest_tracked_run``, ``relocalisations``, ``fragments``,
     ``main_fragment``, ``fraction_localised_in_main_model`` (of the visible frames) and
     ``visible_frames``.
     """
     frames = _frames(fragments)
     main = fragments.get("main_fragment", 0)
-    losses = 0
+    visible = set(int(f["index"]) for f in frames) if visible_indices is None else set(int(i) for i in visible_indices)
+    losses = losses_in_view = 0
     longest = run = 0
     prev_localised = False
     for f in frames:
         status, localised = f["status"], is_localised(f)
         if status in ("lost", "reset") and prev_localised:
             losses += 1
+            losses_in_view += int(f["index"]) in visible
         if status == "reset":
             run = 0
         run = run + 1 if localised else 0
         longest = max(longest, run)
         prev_localised = localised
     n = len(frames)
-    visible = set(int(f["index"]) for f in frames) if visible_indices is None else set(int(i) for i in visible_indices)
     in_main = {int(f["index"]) for f in frames if is_localised(f) and f.get("fragment") == main}
     return {
         "frames": n,
         "localised_frames": sum(is_localised(f) for f in frames),
         "tracking_losses": losses,
         "losses_per_100_frames": 100.0 * losses / n if n else float("nan"),
+        "tracking_losses_in_view": losses_in_view,
+        "losses_in_view_per_100_visible_frames": 100.0 * losses_in_view / len(visible) if visible else float("nan"),
         "longest_tracked_run": longest,
         "relocalisations": sum(f["status"] == "relocalised" for f in frames),
         "fragments": len(fragments.get("fragments") or []) or len({f.get("fragment") for f in frames} - {None}),

@@ -105,3 +105,21 @@ class Normalisation:
             return cls(kind=kind, **{k: float(d[k]) for k in fields if k in d})
         except (TypeError, ValueError) as exc:
             raise InputError(f"bad normalisation setting: {exc}") from None
+
+
+def encodings(grey: np.ndarray) -> dict[str, np.ndarray]:
+    """Five encodings of one (Z, Y, X) uint8 volume (0 outside the sector), as scanners and
+    converters store it: uint8, 12-bit values in uint16, int16 with an offset (``16 grey - 1000``)
+    and the constant -3000 outside, float32 in [0, 1] and float32 in [0, 255]. For tests and
+    benchmarks of the normalisation."""
+    grey = np.asarray(grey)
+    if grey.dtype != np.uint8:
+        raise InputError(f"encodings() takes a uint8 volume, got {grey.dtype}")
+    inside = grey > 0
+    int16 = (grey.astype(np.int16) * 16 - 1000).astype(np.int16)
+    int16[~inside] = -3000
+    return {"uint8": grey,
+            "uint16 12-bit": np.rint(grey * (4095 / 255)).astype(np.uint16),
+            "int16 offset": int16,
+            "float32 [0, 1]": (grey / np.float32(255)).astype(np.float32),
+            "float32 [0, 255]": grey.astype(np.float32)}

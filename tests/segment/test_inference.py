@@ -217,3 +217,26 @@ def test_clean_postprocessing_detaches_a_bridged_blob_and_fills_holes():
     assert _dice(cleaned, ball) > 0.99
     assert np.array_equal(clean_mask(ball, "clean"), ball)
     assert np.array_equal(clean_mask(mask, "none"), mask)
+
+
+def test_the_target_picks_the_shipped_weights(tmp_path):
+    """``run`` and ``segment`` load the weights shipped for the sequence's target (the phantom's for
+    a phantom sequence), ``--target`` overrides it, and explicit weights say what they were trained for."""
+    from echofusion.segment.weights import choose_target, read_info, shipped_weights
+
+    assert choose_target(None, "phantom") == "phantom"
+    assert choose_target(None, "fetal-head") == "fetal-head"
+    assert choose_target(None, "target") == "fetal-head"               # unknown target: the default
+    assert choose_target("phantom", "fetal-head") == "phantom"
+    phantom = shipped_weights("phantom")
+    assert choose_target(None, "fetal-head", phantom) == read_info(phantom).target == "phantom"
+    with pytest.raises(WeightsError):
+        choose_target("fetal-head", None, phantom)
+    with pytest.raises(WeightsError):
+        choose_target("liver", None)
+    from echofusion.io.sequence import Sequence
+    from echofusion.pipeline import make_segmenter
+
+    assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom")).info.target == "phantom"
+    assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom"),
+                          target="fetal-head").info.target == "fetal-head"

@@ -6,7 +6,7 @@ import pytest
 from echofusion.errors import InputError
 from echofusion.io.volume import Volume
 from echofusion.segment.inference import load_segmenter
-from echofusion.segment.intensity import Normalisation, outside_value, sector_mask
+from echofusion.segment.intensity import Normalisation, encodings, outside_value, sector_mask
 from echofusion.simulate import SimulationConfig, iter_frames
 
 
@@ -22,18 +22,6 @@ def _fan(rng, n=40):
     vol = np.zeros((n, n, n), np.uint8)
     vol[inside] = rng.integers(1, 256, inside.sum())
     return vol, inside
-
-
-def encodings(grey: np.ndarray) -> dict[str, np.ndarray]:
-    """Five encodings of one uint8 volume (0 outside the sector), as scanners and converters store it."""
-    inside = grey > 0
-    int16 = (grey.astype(np.int16) * 16 - 1000).astype(np.int16)
-    int16[~inside] = -3000                                   # a constant outside, not the image of 0
-    return {"uint8": grey,
-            "uint16 12-bit": np.rint(grey * (4095 / 255)).astype(np.uint16),
-            "int16 offset": int16,
-            "float32 [0, 1]": (grey / np.float32(255)).astype(np.float32),
-            "float32 [0, 255]": grey.astype(np.float32)}
 
 
 def test_outside_constant_and_sector_mask(rng):

@@ -1,0 +1,264 @@
+"""Generalisation benchmark: the shipped tissue discriminator on worlds it was not trained on.
+
+Test sets are simulated on held-out seeds (never used in training) in each image-formation style:
+``beam`` (the style the network was trained on, with the randomised appearance family) and ``psf``
+(the second, separately written image-formation model: cross-style). For each set:
+
+* segmentation: Dice against the full labels (frames showing the head), symmetric boundary
+  distances (median and 90th percentile, mm) on the probe-facing side, the flanks and the far side
+  (``segment.accuracy.boundary_distances_by_side``; the sector's cut excluded), and the predicted
+  foreground on frames without the head (fraction of the volume);
+* the five intensity encodings (uint8, 12-bit uint16, int16 with an offset and a constant outside,
+  float32 in [0, 1] and in [0, 255]) of the in-style frames: Dice against the truth and the lowest
+  Dice against the uint8 labels;
+* end to end: ``echofusion run`` (the pipeline) with the network, and with the oracle labels beside
+  it: ATE (mm / deg, Umeyama-aligned as evo), losses per 100 frames where the head is in view (a
+  loss at a frame without the head, the probe turned away, is not counted),
+  longest run.
+
+    .venv/bin/python benchmarks/generalisation.py                         # 10 x 40 frames per style
+    .venv/bin/python benchmarks/generalisation.py --sequences 2 --frames 12 --no-oracle   # quick
+
+Prints one table and writes ``benchmarks/results/generalisation.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+GOALS = {"dice_in_style": 0.95, "dice_cross_style": 0.93, "boundary_p90_mm": 1.0, "absent_foreground": 0.01,
+         "encoding_dice": 0.99, "ate_in_style": (1.0, 1.0), "ate_cross_style": (2.0, 2.0), "losses_per_100": 1.0}
+
+
+def test_set(folder: Path, style: str, appearance: str, sequences: int, frames: int, first_seed: int,
+             absent: int) -> list[Path]:
+    """The held-out sequences of one style (simulated once, then reused)."""
+    from echofusion.simulate import SimulationConfig, simulate_sequence
+
+    paths = []
+    for k in range(sequences):
+        seed = first_seed + k
+        out = folder / f"{style}_{appearance}_{seed}_{frames}"
+        if not (out / "sequence.json").is_file():
+            cfg = SimulationConfig(frames=frames, seed=seed, style=style, appearance=appearance, absent_frames=absent,
+                                   probe="curvilinear" if k % 3 == 2 else "pyramid")
+            simulate_sequence(cfg, out, overwrite=True, progress=False)
+        paths.append(out)
+    return paths
+
+
+class CachedSegmenter:
+    """A segmenter's results per frame index, computed once and reused by the pipeline."""
+
+    def __init__(self, results: dict):
+        self.results = results
+
+    def segment(self, volume, frame_index=None):
+        return self.results[frame_index]
+
+
+def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
+    """Dice, boundary distances per side and foreground on frames without the head, over every frame
+    of ``sequences``; returns (figures, {sequence path: {frame: SegmentationResult}})."""
+    from echofusion.evaluate.segmentation import dice
+    from echofusion.io.sequence import read_sequence
+    from echofusion.segment.accuracy import SIDES, boundary_distances_by_side
+    from echofusion.segment.intensity import sector_mask
+
+    dices, empty, sides = [], [], {s: [] for s in SIDES}
+    cache, seconds, n = {}, 0.0, 0
+    for path in sequences:
+        seq = read_sequence(path)
+        cache[path] = {}
+        for i in range(len(seq)):
+            volume, truth = seq.volume(i), seq.label(i).array > 0
+            t = time.perf_counter()
+            result = segmenter.segment(volume, frame_index=i)
+            seconds += time.perf_counter() - t
+            n += 1
+            cache[path][i] = result
+            pred = result.mask > 0
+            if truth.sum() < 2000 or not seq.frames[i].extra.get("target_visible", True):
+                if not truth.any():
+                    empty.append(float(pred.mean()))
+                continue
+            dices.append(dice(pred, truth))
+            d = boundary_distances_by_side(pred, truth, volume, seq.probe.apex_mm, inside=sector_mask(volume.array))
+            for s in SIDES:
+                sides[s].append(d[s])
+    out = {"frames": n, "visible_frames": len(dices), "absent_frames": len(empty),
+           "dice_mean": float(np.mean(dices)) if dices else None,
+           "dice_min": float(np.min(dices)) if dices else None,
+           "absent_foreground_mean": float(np.mean(empty)) if empty else None,
+           "absent_foreground_max": float(np.max(empty)) if empty else None,
+           "segment_ms": 1000.0 * seconds / max(n, 1)}
+    for s in SIDES:
+        d = np.concatenate(sides[s]) if sides[s] else np.zeros(0)
+        out[f"{s}_median_mm"] = float(np.median(d)) if d.size else None
+        out[f"{s}_p90_mm"] = float(np.percentile(d, 90)) if d.size else None
+    return out, cache
+
+
+def encoding_figures(segmenter, sequences, max_frames: int) -> dict:
+    """The five encodings of up to ``max_frames`` frames showing the head."""
+    from echofusion.evaluate.segmentation import dice
+    from echofusion.io.sequence import read_sequence
+    from echofusion.io.volume import Volume
+
+    from echofusion.segment.intensity import encodings
+
+    per = {}
+    between = []
+    done = 0
+    for path in sequences:
+        seq = read_sequence(path)
+        for i in range(len(seq)):
+            truth = seq.label(i).array > 0
+            if truth.sum() < 20000 or done >= max_frames:
+                continue
+            vol = seq.volume(i)
+            masks = {name: segmenter.segment(Volume(enc, vol.spacing_zyx_mm, vol.origin_xyz_mm, vol.direction)).mask
+                     for name, enc in encodings(vol.array).items()}
+            for name, m in masks.items():
+                per.setdefault(name, []).append(dice(m, truth))
+                between.append(dice(m, masks["uint8"]))
+            done += 1
+    return {"frames": done, "dice_vs_truth": {k: float(np.mean(v)) for k, v in per.items()},
+            "min_dice_between_encodings": float(np.min(between)) if between else None}
+
+
+def end_to_end(sequences, make_segmenter, folder: Path) -> dict:
+    """The pipeline on every sequence; ATE, losses per 100 visible frames, longest run (means)."""
+    from echofusion.evaluate.run import evaluate_run, visible_indices
+    from echofusion.io.sequence import read_sequence
+    from echofusion.pipeline import PipelineConfig, run_pipeline
+
+    rows = []
+    for path in sequences:
+        seq = read_sequence(path)
+        out = folder / f"run_{Path(path).name}_{len(rows)}"
+        cfg = PipelineConfig(progress=False, report=False, write_segmentations=False)
+        t = time.perf_counter()
+        run_pipeline(seq, out, cfg, make_segmenter(path, seq))
+        ev = evaluate_run(seq, out)
+        visible = max(len(visible_indices(seq)), 1)
+        rows.append({"sequence": Path(path).name, "ate_mm": ev["ate_rmse_mm"], "ate_deg": ev["ate_rmse_deg"],
+                     "losses": ev["tracking_losses_in_view"],
+                     "losses_per_100": ev["losses_in_view_per_100_visible_frames"],
+                     "longest_run": ev["longest_tracked_run"], "visible_frames": visible,
+                     "surface_mm": ev.get("surface_error_mm"), "seconds": time.perf_counter() - t})
+    def mean(key):
+        v = [r[key] for r in rows if r[key] is not None]
+        return float(np.mean(v)) if v else None
+    return {"ate_mm": mean("ate_mm"), "ate_deg": mean("ate_deg"), "ate_deg_worst":
+            max((r["ate_deg"] for r in rows if r["ate_deg"] is not None), default=None),
+            "losses_per_100": mean("losses_per_100"), "longest_run": mean("longest_run"),
+            "visible_frames": mean("visible_frames"), "surface_mm": mean("surface_mm"), "per_sequence": rows}
+
+
+def _fmt(x, spec=".2f"):
+    return "-" if x is None else format(x, spec)
+
+
+def print_table(rows: list[dict]) -> None:
+    head = ("| row | Dice | probe-facing med / p90 mm | flanks med / p90 mm | far side med / p90 mm | "
+            "fg without head | ATE mm / deg | losses / 100 | longest run |")
+    print(head)
+    print("|---" * (head.count("|") - 1) + "|")
+    for r in rows:
+        s, e = r.get("segmentation") or {}, r.get("end_to_end") or {}
+        sides = " | ".join(f"{_fmt(s.get(f'{k}_median_mm'))} / {_fmt(s.get(f'{k}_p90_mm'))}"
+                           for k in ("probe_facing", "flanks", "far_side")) if s else "- | - | -"
+        fg = "-" if s.get("absent_foreground_mean") is None else f"{100 * s['absent_foreground_mean']:.2f}%"
+        run = f"{_fmt(e.get('ate_mm'))} / {_fmt(e.get('ate_deg'))}" if e else "-"
+        print(f"| {r['row']} | {_fmt(s.get('dice_mean'), '.3f')} | {sides} | {fg} | {run} | "
+              f"{_fmt(e.get('losses_per_100'), '.1f')} | {_fmt(e.get('longest_run'), '.1f')} |")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--data", default=str(ROOT / "runs" / "generalisation"), help="where the test sets live")
+    ap.add_argument("--sequences", type=int, default=10)
+    ap.add_argument("--frames", type=int, default=40)
+    ap.add_argument("--first-seed", type=int, default=9400, help="held-out seeds start here (training uses < 2000)")
+    ap.add_argument("--absent-frames", type=int, default=2)
+    ap.add_argument("--styles", nargs="+", default=["beam", "psf"])
+    ap.add_argument("--train-style", default="beam", help="the style the weights were trained on (row names)")
+    ap.add_argument("--weights", default=None, help="default: the shipped fetal-head weights")
+    ap.add_argument("--postprocess", default="largest", help="mask post-processing (none, largest, clean)")
+    ap.add_argument("--compare-postprocess", nargs="*", default=["none", "clean"],
+                    help="other post-processing modes scored on the in-style set (segmentation only)")
+    ap.add_argument("--encoding-frames", type=int, default=8)
+    ap.add_argument("--no-end-to-end", action="store_true")
+    ap.add_argument("--no-oracle", action="store_true")
+    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "generalisation.json"))
+    args = ap.parse_args()
+
+    import open3d as o3d
+
+    from echofusion.segment.inference import load_segmenter
+    from echofusion.segment.oracle import OracleSegmenter
+
+    o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
+
+    data = Path(args.data)
+    data.mkdir(parents=True, exist_ok=True)
+    segmenter = load_segmenter(args.weights, target="fetal-head", postprocess=args.postprocess)
+    t0 = time.perf_counter()
+    rows = []
+    sets = {}
+    for style in args.styles:
+        t = time.perf_counter()
+        sets[style] = test_set(data, style, "randomised", args.sequences, args.frames, args.first_seed,
+                               args.absent_frames)
+        print(f"generalisation: {style} test set ready ({time.perf_counter() - t:.0f} s)", file=sys.stderr, flush=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        for style, seqs in sets.items():
+            kind = "in-style" if style == args.train_style else "cross-style"
+            row = {"row": f"{args.train_style} -> {style} ({kind})", "style": style, "kind": kind}
+            row["segmentation"], cache = segmentation_figures(segmenter, seqs)
+            print(f"generalisation: {style}: Dice {row['segmentation']['dice_mean']:.3f}", file=sys.stderr, flush=True)
+            if not args.no_end_to_end:
+                row["end_to_end"] = end_to_end(seqs, lambda p, s: CachedSegmenter(cache[p]), Path(tmp))
+                print(f"generalisation: {style}: ATE {row['end_to_end']['ate_mm']:.2f} mm / "
+                      f"{row['end_to_end']['ate_deg']:.2f} deg", file=sys.stderr, flush=True)
+            rows.append(row)
+            del cache
+            if not args.no_oracle and not args.no_end_to_end:
+                rows.append({"row": f"oracle labels, {style}", "style": style, "kind": "oracle",
+                             "end_to_end": end_to_end(seqs, lambda p, s: OracleSegmenter(s), Path(tmp))})
+        in_style = sets.get(args.train_style) or next(iter(sets.values()))
+        for mode in args.compare_postprocess:
+            if mode == args.postprocess:
+                continue
+            other = load_segmenter(args.weights, target="fetal-head", postprocess=mode)
+            rows.append({"row": f"postprocess {mode}, {args.train_style}", "style": args.train_style,
+                         "kind": "postprocess", "segmentation": segmentation_figures(other, in_style)[0]})
+        enc = encoding_figures(segmenter, in_style, args.encoding_frames)
+    print_table(rows)
+    print(f"\nencodings ({enc['frames']} frames): Dice vs truth " +
+          ", ".join(f"{k} {v:.3f}" for k, v in enc["dice_vs_truth"].items()) +
+          f"; lowest Dice between encodings {_fmt(enc['min_dice_between_encodings'], '.4f')}")
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    doc = {"benchmark": "generalisation", "machine": f"{platform.processor() or platform.machine()}, "
+           f"{__import__('os').cpu_count()} cores", "git_commit": commit, "args": vars(args),
+           "weights": segmenter.info.training.get("data"), "goals": GOALS, "rows": rows, "encodings": enc,
+           "seconds": time.perf_counter() - t0}
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(doc, indent=1))
+
+
+if __name__ == "__main__":
+    main()
