@@ -24,9 +24,7 @@ DEFAULT_BEAM_AXIS = "+y"
 
 SEQUENCE_FORMAT = "echofusion-sequence"
 
-# Run folder (``echofusion run OUT``): the network's labels and the compounding's coverage mask.
-SEGMENTATION_FOLDER = "segmentations"
-COVERED_FILE = "compounded_covered.nii.gz"
+# The run folder's file names (``echofusion run OUT``) are owned by echofusion.io.run_folder.
 SEQUENCE_VERSION = 1
 
 # Default virtual camera image size (the paper: 480 x 480).

@@ -24,3 +24,13 @@ class WeightsError(EchoFusionError):
 
 class MissingDependencyError(EchoFusionError):
     """An optional dependency is not installed; the message says how to install it."""
+
+
+class OutputError(EchoFusionError):
+    """An output cannot be written (disk full, permission denied, OUT taken by another run, OUT
+    exists and ``--overwrite`` was not given); nothing is left under the output's final name."""
+
+
+class ResourceError(EchoFusionError):
+    """A setting would need more memory (or another resource) than the machine has; the message
+    says how much it would need."""

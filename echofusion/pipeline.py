@@ -1,12 +1,13 @@
 """The streaming pipeline, one frame at a time: segment -> (sector geometry, once per sequence)
 -> depth image -> track -> integrate; then mesh extraction, compounding, outputs and the report.
 
-``run_pipeline(sequence, out, config, segmenter)`` writes into ``out`` (each file atomically):
+``run_pipeline(sequence, out, config, segmenter)`` writes the run folder ``out``
+(:mod:`echofusion.io.run_folder`: built beside ``out``, completion record last, then put in place):
 ``trajectory.tum`` (``T_model_from_volume`` of the frames localised in fragment 0, the main model),
 ``fragments/fragment_K.tum`` (other fragments, reset policy), ``fragments.json``, ``mesh.ply`` (mm,
 model frame), ``compounded.nii.gz`` with ``compounded_covered.nii.gz`` (uint8, 1 where a volume
 reached), ``segmentations/NNNN.nii.gz`` (the network's label of each
-frame; not with the oracle), ``metrics.json`` and ``report.html``.
+frame; not with the oracle), ``metrics.json``, ``run.json`` (the completion record) and ``report.html``.
 """
 
 from __future__ import annotations
@@ -20,13 +21,15 @@ from pathlib import Path
 
 import numpy as np
 
-from echofusion.config import to_dict
-from echofusion.conventions import COVERED_FILE, SEGMENTATION_FOLDER
-from echofusion.errors import ConfigError, InputError
+from echofusion.config import between, one_of, to_dict
+from echofusion.config import check as check_config
+from echofusion.errors import InputError
 from echofusion.geometry import se3
 from echofusion.io.atomic import write_text
+from echofusion.io.run_folder import RunFolder, seal, write_run
 from echofusion.io.sequence import Sequence
 from echofusion.io.trajectory import write_tum
+from echofusion.resources import require_memory, run_memory_bytes
 from echofusion.segment.base import Segmenter
 from echofusion.slam.config import TrackingConfig
 
@@ -51,6 +54,8 @@ class PipelineConfig:
     write_segmentations: bool = True    # the network's label of every frame into OUT/segmentations/ (not the oracle's)
     report: bool = True
     progress: bool = True
+
+    LIMITS = {"image_size_px": between(16, 4096), "sector": one_of("auto", "detect"), "sector_frames": between(1, 100)}
 
 
 STAGES = ("segment", "geometry", "depth", "label", "track", "integrate", "raycast", "relocalise", "volumetric",
@@ -86,25 +91,35 @@ def make_segmenter(kind: str, sequence: Sequence, weights: str | Path | None = N
 
 
 def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | None = None,
-                 segmenter: Segmenter | None = None) -> dict:
-    """Track and reconstruct ``sequence``; write the outputs into ``out``; return the metrics dict."""
-    from echofusion.depth import DepthRenderer
-    from echofusion.geometry.camera import camera_from_sector
-    from echofusion.slam.tracker import Tracker
-
+                 segmenter: Segmenter | None = None, overwrite: bool = False) -> dict:
+    """Track and reconstruct ``sequence``; write the outputs into the run folder ``out``; return the
+    metrics dict. The run is built beside ``out`` and replaces it only once complete
+    (:func:`echofusion.io.run_folder.write_run`); an existing ``out`` is replaced only with ``overwrite``."""
     config = config or PipelineConfig()
     if segmenter is None:
         raise InputError("run_pipeline needs a segmenter")
     if len(sequence) == 0:
         raise InputError("the sequence has no frames")
-    if int(config.image_size_px) < 16:
-        raise ConfigError(f"image_size_px must be at least 16, got {config.image_size_px}")
+    check_config(config, "pipeline config")   # every bad setting fails now, before any output
+    require_memory(run_memory_bytes(config.image_size_px), f"image_size_px = {config.image_size_px}")
     from echofusion.compound.compounder import _check_config as check_compound_config
 
-    check_compound_config(config.compound)  # a bad setting fails now, not after tracking
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    _clear_previous_run(out)
+    check_compound_config(config.compound)
+    with write_run(out, overwrite=overwrite, inputs=[sequence.root]) as run:
+        metrics = _run_into(run, sequence, config, segmenter)
+        if config.report:
+            from echofusion.report.html import write_run_report
+
+            write_run_report(run, sequence if sequence.root is not None else None)
+    return metrics
+
+
+def _run_into(run: RunFolder, sequence: Sequence, config: PipelineConfig, segmenter: Segmenter) -> dict:
+    """The pipeline proper, writing into the staging folder ``run``, sealed at the end."""
+    from echofusion.depth import DepthRenderer
+    from echofusion.geometry.camera import camera_from_sector
+    from echofusion.slam.tracker import Tracker
+
     seconds = {s: 0.0 for s in STAGES}
     t_start = time.perf_counter()
 
@@ -131,7 +146,7 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
         seconds["segment"] += time.perf_counter() - t
         if write_labels:
             t = time.perf_counter()
-            _write_segmentation(out, sequence.frames[i].index, segmentation.mask, volume)
+            _write_segmentation(run, sequence.frames[i].index, segmentation.mask, volume)
             seconds["output"] += time.perf_counter() - t
         t = time.perf_counter()
         depth = renderer.render(segmentation, volume)
@@ -155,22 +170,21 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
     for fragment in tracker.fragments:
         indices = sorted(fragment.poses)
         poses = [fragment.poses[i] @ T_camera_from_volume for i in indices]
-        path = out / ("trajectory.tum" if fragment.id == 0 else f"fragments/fragment_{fragment.id}.tum")
-        write_tum(path, times[indices], poses)
+        write_tum(run.path / run.fragment_trajectory_name(fragment.id), times[indices], poses)
         if fragment.id == 0:
             T_model_from_volume = dict(zip(indices, poses))
     if not tracker.fragments:
-        write_tum(out / "trajectory.tum", [], [])
-    write_text(out / "fragments.json", json.dumps(fragments_doc, indent=1))
+        write_tum(run.trajectory, [], [])
+    write_text(run.fragments, json.dumps(fragments_doc, indent=1))
     vertices, triangles = tracker.model_engine.extract_mesh()
     from echofusion.io.mesh import write_mesh
 
-    write_mesh(out / "mesh.ply", vertices, triangles)
+    write_mesh(run.mesh, vertices, triangles)
     seconds["output"] += time.perf_counter() - t
 
     t = time.perf_counter()
     if config.compound_enabled:
-        _compound(sequence, T_model_from_volume, vertices, sector, config, out)
+        _compound(sequence, T_model_from_volume, vertices, sector, config, run)
     seconds["compound"] += time.perf_counter() - t
 
     from echofusion.evaluate.robustness import robustness
@@ -198,11 +212,9 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
         "config": {"tracking": to_dict(config.tracking), "image_size_px": config.image_size_px,
                    "sector": config.sector, "compound": to_dict(config.compound)},
     }
-    write_text(out / "metrics.json", json.dumps(metrics, indent=1))
-    if config.report:
-        from echofusion.report.html import write_run_report
-
-        write_run_report(out, sequence if sequence.root is not None else None)
+    write_text(run.metrics, json.dumps(metrics, indent=1))
+    seal(run, frame_indices=[f.index for f in sequence.frames], mesh_vertices=len(vertices),
+         mesh_triangles=len(triangles))
     return metrics
 
 
@@ -227,27 +239,12 @@ class _LabelObserver:
                              self.config)
 
 
-def _write_segmentation(out: Path, frame_index: int, mask: np.ndarray, volume) -> None:
+def _write_segmentation(run: RunFolder, frame_index: int, mask: np.ndarray, volume) -> None:
     """OUT/segmentations/NNNN.nii.gz: the frame's label (uint8, the volume's grid), as ``evaluate``
     reads it for the Dice."""
     from echofusion.io.volume import write_volume
 
-    write_volume(volume.with_array((np.asarray(mask) > 0).astype(np.uint8)),
-                 out / SEGMENTATION_FOLDER / f"{frame_index:04d}.nii.gz")
-
-
-RUN_OUTPUTS = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz", COVERED_FILE, "metrics.json",
-               "report.html", "evaluation.json")
-
-
-def _clear_previous_run(out: Path) -> None:
-    """Remove the outputs of an earlier run in ``out`` so that old and new files never mix."""
-    import shutil
-
-    for name in RUN_OUTPUTS:
-        (out / name).unlink(missing_ok=True)
-    shutil.rmtree(out / "fragments", ignore_errors=True)
-    shutil.rmtree(out / SEGMENTATION_FOLDER, ignore_errors=True)
+    write_volume(volume.with_array((np.asarray(mask) > 0).astype(np.uint8)), run.segmentation(frame_index))
 
 
 def _fragments_doc(tracker, times: np.ndarray, policy: str, frame_index: list[int]) -> dict:
@@ -256,12 +253,13 @@ def _fragments_doc(tracker, times: np.ndarray, policy: str, frame_index: list[in
     frames = [{"index": frame_index[r.index], "time_s": float(times[r.index]), "status": r.status,
                "fragment": r.fragment, **({"reason": r.reason} if r.reason else {})} for r in tracker.records]
     fragments = [{"id": f.id, "first": frame_index[f.first], "last": frame_index[f.last], "frames": len(f.poses),
-                  "trajectory": "trajectory.tum" if f.id == 0 else f"fragments/fragment_{f.id}.tum"}
+                  "trajectory": RunFolder.fragment_trajectory_name(f.id)}
                  for f in tracker.fragments]
     return {"policy": policy, "main_fragment": 0, "frames": frames, "fragments": fragments}
 
 
-def _compound(sequence: Sequence, T_model_from_volume: dict, vertices: np.ndarray, sector, config, out: Path) -> None:
+def _compound(sequence: Sequence, T_model_from_volume: dict, vertices: np.ndarray, sector, config,
+              run: RunFolder) -> None:
     from echofusion.compound.sources import FrameSource, compound_frames
     from echofusion.io.volume import Volume, write_volume
 
@@ -274,6 +272,6 @@ def _compound(sequence: Sequence, T_model_from_volume: dict, vertices: np.ndarra
         first = sequence.volume(0)
         result = Volume(np.zeros(first.shape, np.float32), first.spacing_zyx_mm, first.origin_xyz_mm, first.direction)
         covered = np.zeros(first.shape, bool)
-    write_volume(result, out / "compounded.nii.gz")
+    write_volume(result, run.compounded)
     # where a volume reached (a compounded value of 0 can be real, e.g. an anechoic voxel)
-    write_volume(result.with_array(covered.astype(np.uint8)), out / COVERED_FILE)
+    write_volume(result.with_array(covered.astype(np.uint8)), run.covered)

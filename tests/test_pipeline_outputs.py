@@ -1,11 +1,11 @@
-"""The run folder: sequence frame indices in fragments.json, and no files left over from an earlier run."""
+"""The run folder: sequence frame indices in fragments.json."""
 
 import types
 
 import numpy as np
 
 from echofusion.evaluate.robustness import robustness
-from echofusion.pipeline import RUN_OUTPUTS, _clear_previous_run, _fragments_doc
+from echofusion.pipeline import _fragments_doc
 
 
 def test_fragments_doc_uses_the_sequences_frame_indices():
@@ -17,13 +17,3 @@ def test_fragments_doc_uses_the_sequences_frame_indices():
     assert (doc["fragments"][0]["first"], doc["fragments"][0]["last"]) == (1, 3)
     # with the sequence's own indices the evaluation sees every visible frame in the main model
     assert robustness(doc, visible_indices=[1, 2, 3])["fraction_localised_in_main_model"] == 1.0
-
-
-def test_clear_previous_run_removes_only_run_outputs(tmp_path):
-    for name in RUN_OUTPUTS:
-        (tmp_path / name).write_text("old")
-    (tmp_path / "fragments").mkdir()
-    (tmp_path / "fragments" / "fragment_1.tum").write_text("old")
-    (tmp_path / "notes.txt").write_text("the user's own file")
-    _clear_previous_run(tmp_path)
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]

@@ -21,44 +21,49 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    import json
-    import shutil
-    import sys
-    import time
     from pathlib import Path
 
     from echofusion.errors import InputError
+    from echofusion.io.output import staged_folder
+    from echofusion.simulate import SimulationConfig
 
     out = Path(args.out)
     if args.frames < 2:
         raise InputError("--frames must be at least 2")
-    if out.exists():
-        if not args.overwrite:
-            raise InputError(f"{out} exists already (use --overwrite, or name another folder)")
-        if not out.is_dir():
-            raise InputError(f"{out} is a file, not an output folder")
-        shutil.rmtree(out)
+    simulation = SimulationConfig(preset="fetal-head", frames=args.frames, seed=args.seed, size=args.size).validate()
+    # built beside OUT and put in place when complete: a failing demo never deletes an earlier one
+    with staged_folder(out, args.overwrite) as staging:
+        _demo(args, simulation, staging, out)
+    return 0
+
+
+def _demo(args, simulation, folder, out) -> None:
+    """The demo, written into ``folder`` (OUT's staging folder); ``out`` is where it will be."""
+    import json
+    import sys
+    import time
+
     started = time.perf_counter()
 
-    from echofusion.simulate import SimulationConfig, simulate_sequence
+    from echofusion.simulate import simulate_sequence
 
     print(f"[1/3] simulating {args.frames} fetal-head frames ({args.size}^3, seed {args.seed})", file=sys.stderr)
-    seq_dir = simulate_sequence(SimulationConfig(preset="fetal-head", frames=args.frames, seed=args.seed,
-                                                 size=args.size), out / "sequence", progress=True)
+    seq_dir = simulate_sequence(simulation, folder / "sequence", progress=True)
 
     from echofusion.evaluate import evaluate_run
     from echofusion.io.atomic import write_text
+    from echofusion.io.run_folder import read_run
     from echofusion.io.sequence import read_sequence
     from echofusion.pipeline import PipelineConfig, make_segmenter, run_pipeline
 
     sequence = read_sequence(seq_dir)
     segmenter = make_segmenter(args.segmenter, sequence)
-    run_dir = out / "run"
     print(f"[2/3] running the pipeline ({args.segmenter} segmentation)", file=sys.stderr)
-    metrics = run_pipeline(sequence, run_dir, PipelineConfig(), segmenter)
+    metrics = run_pipeline(sequence, folder / "run", PipelineConfig(), segmenter)
     print("[3/3] evaluating against the ground truth", file=sys.stderr)
-    evaluation = evaluate_run(sequence, run_dir)
-    write_text(run_dir / "evaluation.json", json.dumps(evaluation, indent=1))
+    run = read_run(folder / "run")
+    evaluation = evaluate_run(sequence, run)
+    write_text(run.evaluation, json.dumps(evaluation, indent=1))
 
     def fmt(key, unit="", digits=2):
         value = evaluation.get(key)
@@ -75,6 +80,5 @@ def run(args) -> int:
     if spf:
         print(f"  time per frame         {1000 * spf.get('total', 0):.0f} ms "
               f"(" + ", ".join(f"{k} {1000 * v:.0f}" for k, v in spf.items() if k != "total") + " ms)")
-    print(f"  outputs                {run_dir}/ (report.html, mesh.ply, compounded.nii.gz, trajectory.tum)")
+    print(f"  outputs                {out / 'run'}/ (report.html, mesh.ply, compounded.nii.gz, trajectory.tum)")
     print(f"  total time             {time.perf_counter() - started:.0f} s")
-    return 0

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 HELP = "compare a run (trajectory, fragments, mesh, compounded volume) with the sequence's ground truth"
 DESCRIPTION = (
-    "Reads the run folder OUT written by 'echofusion run' and the sequence SEQ, and writes "
+    "Reads the run folder OUT written by 'echofusion run' (a complete one: an unfinished or truncated run is "
+    "refused) and the sequence SEQ, and writes "
     "OUT/evaluation.json: ATE (RMSE after rigid Umeyama alignment, mm and degrees) and RPE per frame as "
     "evo computes them, the paper's Table 2 quantities (frames, tracking losses, longest run without "
     "loss), the fraction of target-visible frames localised in the main model, surface error (median "
@@ -27,12 +28,14 @@ def run(args) -> int:
 
     from echofusion.evaluate import evaluate_run
     from echofusion.io.atomic import write_text
+    from echofusion.io.run_folder import read_run
     from echofusion.io.sequence import read_sequence
 
     sequence = read_sequence(args.sequence)
-    result = evaluate_run(sequence, Path(args.out))
+    run = read_run(Path(args.out))       # refuses an unfinished or truncated run
+    result = evaluate_run(sequence, run)
     text = json.dumps(result, indent=1)
-    write_text(Path(args.out) / "evaluation.json", text + "\n")
+    write_text(run.evaluation, text + "\n")
     if args.json:
         print(text)
     else:
@@ -40,5 +43,5 @@ def run(args) -> int:
             value = result.get(key)
             shown = "n/a" if value is None else (f"{value:.3f}" if isinstance(value, float) else value)
             print(f"{key:>34}: {shown}")
-        print(f"{'written':>34}: {Path(args.out) / 'evaluation.json'}")
+        print(f"{'written':>34}: {run.evaluation}")
     return 0

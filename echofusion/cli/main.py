@@ -1,5 +1,7 @@
 """Entry point of the ``echofusion`` command: parses arguments, dispatches to a command module and
-turns every :class:`~echofusion.errors.EchoFusionError` into one line on stderr and exit status 2."""
+turns every :class:`~echofusion.errors.EchoFusionError` into one line on stderr and exit status 2
+(an :class:`OSError`, :class:`MemoryError` or :class:`RecursionError` that escaped too: a last line of
+defence; the modules raise their own errors with the file named)."""
 
 from __future__ import annotations
 
@@ -55,6 +57,16 @@ def main(argv: list[str] | None = None) -> int:
         return int(args._run(args) or 0)
     except EchoFusionError as exc:
         print(f"echofusion {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:   # an OS error no module turned into an EchoFusionError: still one line
+        where = f": {exc.filename}" if exc.filename else ""
+        print(f"echofusion {args.command}: error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print(f"echofusion {args.command}: error: out of memory (try smaller settings or inputs)", file=sys.stderr)
+        return 2
+    except RecursionError:
+        print(f"echofusion {args.command}: error: an input is nested too deeply to read", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"echofusion {args.command}: interrupted", file=sys.stderr)

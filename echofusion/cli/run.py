@@ -9,7 +9,7 @@ DESCRIPTION = (HELP + ". Writes into OUT: trajectory.tum, fragments.json, fragme
 
 def add_arguments(p) -> None:
     p.add_argument("sequence", help="a sequence folder, a folder of volumes, a 4D NIfTI/NRRD or a .seq.nrrd")
-    p.add_argument("out", help="output folder (created; files in it are replaced)")
+    p.add_argument("out", help="output run folder (built beside it, put in place when complete)")
     p.add_argument("--segmenter", choices=("unet", "oracle"), default="unet",
                    help="unet: the tissue discriminator (default); oracle: the sequence's own labels")
     p.add_argument("--weights", default=None, help="network weights (.safetensors); default: the shipped ones")
@@ -18,14 +18,15 @@ def add_arguments(p) -> None:
                    help="after a tracking loss: keep the model and relocalise (default) or start a new fragment")
     p.add_argument("--image-size", type=int, default=None, help="depth image width and height in pixels (default 480)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace OUT if it exists (the old run stays until the new one is complete)")
 
 
 def run(args) -> int:
     import dataclasses
     from pathlib import Path
 
-    from echofusion.config import load_config
-    from echofusion.errors import InputError
+    from echofusion.config import check, load_config, overlay
     from echofusion.io.sequence import read_sequence
     from echofusion.pipeline import PipelineConfig, make_segmenter, run_pipeline
 
@@ -33,16 +34,14 @@ def run(args) -> int:
     if args.on_loss:
         config = dataclasses.replace(config, tracking=dataclasses.replace(config.tracking, on_loss=args.on_loss))
     if args.image_size is not None:
-        if args.image_size < 16:
-            raise InputError("--image-size must be at least 16 pixels")
-        config = dataclasses.replace(config, image_size_px=args.image_size)
+        config = overlay(config, {"image_size_px": args.image_size}, where="--image-size")
     if args.quiet:
         config = dataclasses.replace(config, progress=False)
+    check(config, "pipeline config")     # every setting checked before the sequence is read
     sequence = read_sequence(args.sequence)
     out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"{out} exists and is not a folder")
-    metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights))
+    metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights),
+                           overwrite=args.overwrite)
     spf = metrics["seconds_per_frame"]
     print(f"{metrics['frames']} frames, {metrics['tracked_frames']} localised, {metrics['tracking_losses']} losses, "
           f"longest run {metrics['longest_tracked_run']}, {metrics['relocalisations']} relocalisations; "

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import dataclasses
 
+from echofusion.config import FRACTION, NON_NEGATIVE, POSITIVE, between, one_of
+
 MODES = ("weighted", "mean", "max", "latest")
 INTERPOLATIONS = ("linear", "nearest")
 
@@ -42,3 +44,9 @@ class CompoundConfig:
     edge_falloff_mm: float = 3.0
     min_weight: float = 0.02
     max_voxels: int = 100_000_000
+
+    LIMITS = {"mode": one_of(*MODES), "spacing_mm": POSITIVE, "margin_mm": NON_NEGATIVE,
+              "interpolation": one_of(*INTERPOLATIONS), "coverage_threshold": FRACTION,
+              "depth_attenuation_per_mm": NON_NEGATIVE, "shadow_threshold": NON_NEGATIVE,
+              "shadow_strength": NON_NEGATIVE, "edge_falloff_deg": NON_NEGATIVE, "edge_falloff_mm": NON_NEGATIVE,
+              "min_weight": FRACTION, "max_voxels": between(1, 10**12)}

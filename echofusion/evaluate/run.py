@@ -8,32 +8,20 @@ from pathlib import Path
 
 import numpy as np
 
-from echofusion.conventions import COVERED_FILE, SEGMENTATION_FOLDER
 from echofusion.errors import InputError
 from echofusion.evaluate.robustness import robustness
 from echofusion.evaluate.segmentation import dice
 from echofusion.evaluate.surface import coverage, surface_error
 from echofusion.evaluate.trajectory import ate, rpe
+from echofusion.io.run_folder import RunFolder, read_run
 from echofusion.io.sequence import Sequence
 from echofusion.io.trajectory import read_tum
 from echofusion.io.volume import read_volume
 
-RUN_FILES = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz")
-
-
-def require_run_files(run_dir: Path) -> None:
-    """Raise :class:`InputError` naming the first file of a run that is missing."""
-    if not run_dir.is_dir():
-        raise InputError(f"no such run folder: {run_dir}")
-    for name in RUN_FILES:
-        if not (run_dir / name).is_file():
-            raise InputError(f"run folder {run_dir} has no {name} (written by 'echofusion run')")
-
-
 def read_fragments(path: Path) -> dict:
     try:
         doc = json.loads(path.read_text())
-    except (ValueError, UnicodeDecodeError) as exc:
+    except (ValueError, UnicodeDecodeError, RecursionError) as exc:
         raise InputError(f"{path} is not valid JSON: {exc}") from None
     if not isinstance(doc, dict):
         raise InputError(f"{path}: expected a JSON object")
@@ -61,21 +49,20 @@ def _finite(x):
     return x
 
 
-def _dice_of_run(sequence: Sequence, run_dir: Path) -> dict:
-    folder = run_dir / SEGMENTATION_FOLDER
-    if not folder.is_dir() or not sequence.has_labels():
+def _dice_of_run(sequence: Sequence, run: RunFolder) -> dict:
+    if not sequence.has_labels():
         return {"dice_mean": None, "dice_per_frame": None}
     scores = {}
     for i, frame in enumerate(sequence.frames):
-        hits = sorted(folder.glob(f"{frame.index:04d}.*"))
-        if hits:
-            scores[frame.index] = dice(read_volume(hits[0]).array, sequence.label(i).array)
+        path = run.segmentation(frame.index)
+        if path.is_file():
+            scores[frame.index] = dice(read_volume(path).array, sequence.label(i).array)
     if not scores:
         return {"dice_mean": None, "dice_per_frame": None}
     return {"dice_mean": float(np.mean(list(scores.values()))), "dice_per_frame": {str(k): v for k, v in scores.items()}}
 
 
-def _ate_per_fragment(sequence: Sequence, run_dir: Path, fragments: dict) -> list[dict]:
+def _ate_per_fragment(sequence: Sequence, run: RunFolder, fragments: dict) -> list[dict]:
     """ATE of every fragment's own trajectory, each with its own alignment (reset policy: one model
     frame per fragment)."""
     times_ref, T_ref = sequence.groundtruth_trajectory()
@@ -84,9 +71,9 @@ def _ate_per_fragment(sequence: Sequence, run_dir: Path, fragments: dict) -> lis
         rel = frag.get("trajectory")
         if not rel:
             continue
-        path = run_dir / rel
+        path = run.file(rel)
         if not path.is_file():
-            raise InputError(f"fragments.json names {rel}, which the run folder {run_dir} lacks")
+            raise InputError(f"fragments.json names {rel}, which the run folder {run.path} lacks")
         times, poses = read_tum(path)
         row = {"id": frag.get("id"), "poses": int(len(times)), "matched": 0, "rmse_mm": None, "rmse_deg": None}
         if len(times):
@@ -105,8 +92,9 @@ def _read_surface(path: Path):
     return read_mesh(path)
 
 
-def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
-    """Every figure of a run against the sequence's ground truth (writes nothing).
+def evaluate_run(sequence: Sequence, run_dir: str | Path | RunFolder) -> dict:
+    """Every figure of a complete run (:func:`echofusion.io.run_folder.read_run`: an unfinished or
+    truncated run is refused) against the sequence's ground truth (writes nothing).
 
     Keys: the robustness quantities (:func:`echofusion.evaluate.robustness.robustness`),
     ``ate_rmse_mm``, ``ate_rmse_deg`` and ``ate_per_frame``, ``rpe_trans_mm``, ``rpe_rot_deg``
@@ -116,13 +104,18 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
     ``surface_error_p95_mm``, ``compounding_coverage``, ``dice_mean``. Figures the sequence has no
     ground truth for are None.
     """
-    run_dir = Path(run_dir)
-    require_run_files(run_dir)
-    fragments = read_fragments(run_dir / "fragments.json")
-    out: dict = {"run": str(run_dir), "policy": fragments.get("policy")}
+    run = read_run(run_dir)
+    record = run.record
+    frame_indices = [f.index for f in sequence.frames]
+    if list(record.frame_indices) != frame_indices:
+        raise InputError(f"the run {run.path} was made from {record.frames} frames "
+                         f"({_span(record.frame_indices)}), not from this sequence's {len(frame_indices)} "
+                         f"({_span(frame_indices)})")
+    fragments = read_fragments(run.fragments)
+    out: dict = {"run": str(run.path), "policy": fragments.get("policy")}
     out.update(robustness(fragments, visible_indices(sequence)))
 
-    times_est, T_est = read_tum(run_dir / "trajectory.tum")
+    times_est, T_est = read_tum(run.trajectory)
     T_target_from_model = None
     out.update({"ate_rmse_mm": None, "ate_rmse_deg": None, "ate_per_frame": None, "rpe_trans_mm": None,
                 "rpe_rot_deg": None, "rpe_per_frame": None, "T_target_from_model": None})
@@ -137,7 +130,7 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
                     "rpe_per_frame": {"times_s": r["times_s"], "trans_mm": r["trans_mm"], "rot_deg": r["rot_deg"]},
                     "T_target_from_model": T_target_from_model.tolist()})
 
-    out["ate_per_fragment"] = _ate_per_fragment(sequence, run_dir, fragments) if sequence.groundtruth else None
+    out["ate_per_fragment"] = _ate_per_fragment(sequence, run, fragments) if sequence.groundtruth else None
 
     out.update({"surface_error_mm": None, "surface_error_p95_mm": None, "surface_error_mean_mm": None,
                 "compounding_coverage": None})
@@ -145,20 +138,28 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
     if surface_key and T_target_from_model is not None:
         ref_v, ref_t = _read_surface(sequence.file(surface_key))
         try:
-            mesh_v, _ = _read_surface(run_dir / "mesh.ply")
+            mesh_v, mesh_t = _read_surface(run.mesh)
         except InputError as exc:  # an empty mesh (nothing fused): no surface error, say why
             out["surface_error_note"] = str(exc)
         else:
+            if (len(mesh_v), len(mesh_t)) != (record.mesh_vertices, record.mesh_triangles):
+                raise InputError(f"{run.mesh} holds {len(mesh_v)} vertices and {len(mesh_t)} triangles, the run "
+                                 f"recorded {record.mesh_vertices} and {record.mesh_triangles}: not the run's mesh")
             s = surface_error(mesh_v, ref_v, ref_t, T_target_from_model)
             out.update({"surface_error_mm": s["median_mm"], "surface_error_p95_mm": s["p95_mm"],
                         "surface_error_mean_mm": s["mean_mm"], "mesh_vertices": s["vertices"]})
         try:
-            covered_path = run_dir / COVERED_FILE     # runs before it existed: no mask
-            covered = read_volume(covered_path) if covered_path.is_file() else None
-            out["compounding_coverage"] = coverage(read_volume(run_dir / "compounded.nii.gz"), ref_v, ref_t,
+            if not run.compounded.is_file():
+                raise InputError("the run has no compounded volume (compounding was off)")
+            covered = read_volume(run.covered) if run.covered.is_file() else None
+            out["compounding_coverage"] = coverage(read_volume(run.compounded), ref_v, ref_t,
                                                    T_target_from_model, covered=covered)
         except InputError as exc:  # e.g. an open true surface: keep the other figures, say why
             out["compounding_coverage"] = None
             out["coverage_note"] = str(exc)
-    out.update(_dice_of_run(sequence, run_dir))
+    out.update(_dice_of_run(sequence, run))
     return _finite(out)
+
+
+def _span(indices) -> str:
+    return f"indices {indices[0]}..{indices[-1]}" if len(indices) else "none"

@@ -26,6 +26,8 @@ from echofusion.errors import InputError
 # beam axis -> (azimuth axis u, elevation axis v); azimuth lies in the plane through the beam and u.
 _LATERAL_AXES = {"x": ("y", "z"), "y": ("x", "z"), "z": ("x", "y")}
 _UNIT = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
+# keys a ``probe`` entry must give (DESIGN.md); the radii and apex offsets have defaults
+REQUIRED_PROBE_KEYS = ("apex_mm", "beam_axis", "azimuth_fov_deg", "elevation_fov_deg")
 
 
 def sector_axes(beam_axis: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -56,6 +58,8 @@ class SectorGeometry:
     def __post_init__(self):
         if not (0.0 < self.azimuth_fov_deg < 180.0 and 0.0 < self.elevation_fov_deg < 180.0):
             raise InputError("sector fields of view must lie in (0, 180) degrees")
+        if not self.radius_min_mm >= 0.0:
+            raise InputError(f"sector radius_min_mm must be >= 0, got {self.radius_min_mm}")
         if self.radius_max_mm <= self.radius_min_mm:
             raise InputError("sector radius_max_mm must exceed radius_min_mm")
         if min(self.azimuth_offset_mm, self.elevation_offset_mm) != 0.0:
@@ -88,6 +92,10 @@ class SectorGeometry:
         """From a ``probe`` entry; extra keys (e.g. ``camera``) are ignored, bad values are an InputError."""
         if not isinstance(d, dict):
             raise InputError(f"a sector (probe) entry must be an object, got {d!r}")
+        missing = [key for key in REQUIRED_PROBE_KEYS if key not in d]
+        if missing:
+            raise InputError(f"the sector (probe) entry lacks {', '.join(missing)} (required: "
+                             f"{', '.join(REQUIRED_PROBE_KEYS)})")
         kwargs = {}
         try:
             for f in dataclasses.fields(cls):

@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 import SimpleITK as sitk
 
-from echofusion.errors import InputError
+from echofusion.errors import InputError, OutputError
 from echofusion.io.atomic import atomic_path
-from echofusion.io.volume import Volume, read_sitk_image
+from echofusion.io.volume import Volume, read_sitk_image, verify_image_file
 
 _RAS_TO_LPS = np.diag([-1.0, -1.0, 1.0])
 
@@ -116,7 +116,8 @@ def write_4d(volumes: list[Volume], times_s, path: str | Path) -> None:
     direction[:3, :3] = first.direction
     image.SetDirection(direction.flatten().tolist())
     image.SetOrigin((*first.origin_xyz_mm, float(times_s[0])))
-    with atomic_path(path) as tmp:
+    shape = (len(volumes), *first.shape)
+    with atomic_path(path, verify=lambda tmp: verify_image_file(tmp, shape, path)) as tmp:
         sitk.WriteImage(image, str(tmp), True)
 
 
@@ -139,5 +140,14 @@ def _write_seq_nrrd(volumes: list[Volume], times_s: np.ndarray, path: Path) -> N
         "axis 3 unit": "s",
         "DataNodeClassName": "vtkMRMLScalarVolumeNode",
     }
-    with atomic_path(path) as tmp:
+    def verify(tmp: Path) -> None:   # pynrrd does not report a short write (a full disk): read it back
+        try:
+            back, _ = nrrd.read(str(tmp), index_order="F")
+        except Exception as exc:  # pynrrd raises several kinds (NRRDError, zlib.error, ValueError)
+            raise OutputError(f"cannot write {path}: the written file does not read back whole (disk full?): "
+                              f"{type(exc).__name__}") from None
+        if back.shape != data.shape:
+            raise OutputError(f"cannot write {path}: the written file holds {back.shape}, not {data.shape}")
+
+    with atomic_path(path, verify=verify) as tmp:
         nrrd.write(str(tmp), np.asfortranarray(data), header, index_order="F")

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from echofusion.errors import InputError, MissingDependencyError
-from echofusion.io.atomic import atomic_path
+from echofusion.errors import InputError, MissingDependencyError, OutputError
+from echofusion.io.atomic import atomic_path, write_text
 
 
 def _o3d():
@@ -32,14 +32,22 @@ def write_mesh(path: str | Path, vertices_mm: np.ndarray, triangles: np.ndarray)
         raise InputError("mesh triangles index vertices that do not exist")
     if len(vertices_mm) == 0:
         # Open3D refuses to write an empty mesh; a run that never saw its target still gets a valid PLY.
-        with atomic_path(path) as tmp:
-            Path(tmp).write_text(_EMPTY_PLY)
+        write_text(path, _EMPTY_PLY)
         return
     mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(vertices_mm),
                                      o3d.utility.Vector3iVector(triangles.astype(np.int32)))
-    with atomic_path(path) as tmp:
+
+    def verify(tmp: Path) -> None:
+        # Open3D does not report a short write (a full disk): read the file back and count
+        back = o3d.io.read_triangle_mesh(str(tmp))
+        counts = (len(back.vertices), len(back.triangles))
+        if counts != (len(vertices_mm), len(triangles)):
+            raise OutputError(f"cannot write mesh {path}: the written file holds {counts[0]} vertices and "
+                              f"{counts[1]} triangles, not {len(vertices_mm)} and {len(triangles)} (disk full?)")
+
+    with atomic_path(path, verify=verify) as tmp:
         if not o3d.io.write_triangle_mesh(str(tmp), mesh, write_ascii=False):
-            raise InputError(f"cannot write mesh {path}")
+            raise OutputError(f"cannot write mesh {path}")
 
 
 def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:

@@ -9,8 +9,8 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import re
 import shutil
-import uuid
 from pathlib import Path
 from typing import Any, Callable
 
@@ -20,10 +20,12 @@ from echofusion.conventions import SEQUENCE_FORMAT, SEQUENCE_VERSION
 from echofusion.errors import InputError
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.io import formats4d
+from echofusion.io.atomic import os_errors, partial_path, replace_path, write_text
 from echofusion.io.trajectory import format_tum, read_tum
 from echofusion.io.volume import Volume, read_volume, write_volume
 
 VOLUME_SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".dcm", ".vtk", ".tif", ".tiff")
+_SAFE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
 
 
 @dataclasses.dataclass
@@ -105,7 +107,18 @@ class Sequence:
     def _path(self, relative: str) -> Path:
         if self.root is None:
             raise InputError("this sequence has no folder on disk")
-        return self.root / relative
+        return confined(self.root, relative)
+
+
+def confined(root: Path, relative) -> Path:
+    """``root / relative``, refused (:class:`InputError`) unless it resolves inside ``root``
+    (symbolic links followed): a path in ``sequence.json`` never leaves the sequence folder."""
+    if not isinstance(relative, str) or not relative:
+        raise InputError(f"{root / 'sequence.json'}: a file entry must be a relative path, got {relative!r}")
+    path = root / relative
+    if Path(relative).is_absolute() or not path.resolve().is_relative_to(root.resolve()):
+        raise InputError(f"{root}: '{relative}' lies outside the sequence folder (refused)")
+    return path
 
 
 def read_sequence(path: str | Path) -> Sequence:
@@ -123,6 +136,8 @@ def read_sequence(path: str | Path) -> Sequence:
     files = sorted(p for p in path.iterdir() if p.is_file() and p.name.lower().endswith(VOLUME_SUFFIXES))
     if not files:
         raise InputError(f"{path} holds no sequence.json and no volume files")
+    for p in files:
+        confined(path, p.name)    # a symbolic link out of the folder is refused too
     frames = [Frame(index=i, time_s=float(i), volume=p.name) for i, p in enumerate(files)]
     return Sequence(frames=frames, root=path)
 
@@ -132,6 +147,8 @@ def _read_sequence_json(root: Path) -> Sequence:
         return _parse_sequence_json(root)
     except (ValueError, TypeError, KeyError, AttributeError) as exc:
         raise InputError(f"{root / 'sequence.json'}: malformed entry ({type(exc).__name__}: {exc})") from None
+    except RecursionError:
+        raise InputError(f"{root / 'sequence.json'} is nested too deeply to be a sequence") from None
 
 
 def _parse_sequence_json(root: Path) -> Sequence:
@@ -153,12 +170,18 @@ def _parse_sequence_json(root: Path) -> Sequence:
         extra = {k: v for k, v in f.items() if k not in ("index", "time_s", "volume", "label")}
         frames.append(Frame(index=int(f.get("index", n)), time_s=float(f.get("time_s", n)),
                             volume=f["volume"], label=f.get("label"), extra=extra))
+        if not np.isfinite(frames[-1].time_s):
+            raise InputError(f"{root / 'sequence.json'}: frame {n}'s time_s is not a finite number")
+        for key, value in [("volume", f["volume"]), ("label", f.get("label")), *extra.items()]:
+            if key == "volume" or (isinstance(value, str) and value.lower().endswith(VOLUME_SUFFIXES)):
+                if value is not None:
+                    confined(root, value)
         if not (root / f["volume"]).is_file():
             raise InputError(f"{root}: frame {n}'s volume {f['volume']} is missing")
     probe = SectorGeometry.from_json(doc["probe"]) if doc.get("probe") else None
     groundtruth: dict[int, np.ndarray] = {}
     if doc.get("groundtruth"):
-        times, poses = read_tum(root / doc["groundtruth"])
+        times, poses = read_tum(confined(root, doc["groundtruth"]))
         by_time = {round(f.time_s, 6): f.index for f in frames}
         for t, T in zip(times, poses):
             key = round(float(t), 6)
@@ -191,13 +214,14 @@ class SequenceWriter:
             raise InputError(f"{self.out} exists already (pass overwrite to replace it)")
         self.target, self.probe, self.meta, self.suffix = target, probe, dict(meta or {}), suffix
         self.overwrite = overwrite
-        self.tmp = self.out.parent / f".{self.out.name}.partial-{uuid.uuid4().hex[:8]}"
+        self.tmp = partial_path(self.out)
         self.frames: list[Frame] = []
         self.gt_times: list[float] = []
         self.gt_poses: list[np.ndarray] = []
 
     def __enter__(self) -> "SequenceWriter":
-        self.tmp.mkdir(parents=True)
+        with os_errors(self.out):
+            self.tmp.mkdir(parents=True)
         return self
 
     def __exit__(self, exc_type, exc, tb) -> None:
@@ -217,6 +241,8 @@ class SequenceWriter:
             write_volume(label, self.tmp / "labels" / name)
             frame.label = f"labels/{name}"
         for key, vol in (extra_volumes or {}).items():
+            if not _SAFE_KEY.match(key):
+                raise InputError(f"a frame's extra volume key must be a plain name (letters, digits, _ -), got {key!r}")
             folder = key + "s" if not key.endswith("s") else key
             write_volume(vol, self.tmp / folder / name)
             frame.extra[key] = f"{folder}/{name}"
@@ -227,8 +253,9 @@ class SequenceWriter:
         return frame
 
     def add_file(self, relative: str, write: Callable[[Path], None], key: str | None = None) -> None:
-        """Write a sequence-level file with ``write(path)``; ``key`` names it in ``sequence.json``."""
-        path = self.tmp / relative
+        """Write a sequence-level file with ``write(path)``; ``key`` names it in ``sequence.json``
+        (``relative`` must stay inside the sequence folder)."""
+        path = confined(self.tmp, relative)
         path.parent.mkdir(parents=True, exist_ok=True)
         write(path)
         if key:
@@ -248,18 +275,15 @@ class SequenceWriter:
         doc: dict[str, Any] = {"format": SEQUENCE_FORMAT, "version": SEQUENCE_VERSION, "target": self.target,
                                "frames": [f.to_json() for f in self.frames]}
         if self.gt_times:
-            (self.tmp / "groundtruth.tum").write_text(format_tum(self.gt_times, self.gt_poses))
+            write_text(self.tmp / "groundtruth.tum", format_tum(self.gt_times, self.gt_poses))
             doc["groundtruth"] = "groundtruth.tum"
         if self.probe is not None:
             doc["probe"] = self.probe.to_json()
         doc.update(self.meta)
-        (self.tmp / "sequence.json").write_text(json.dumps(doc, indent=1))
-        if self.out.exists() and self.overwrite:
-            if self.out.is_dir():
-                shutil.rmtree(self.out)
-            else:
-                self.out.unlink()
-        os.replace(self.tmp, self.out)
+        write_text(self.tmp / "sequence.json", json.dumps(doc, indent=1))
+        if os.path.lexists(self.out) and not self.overwrite:
+            raise InputError(f"{self.out} exists already (pass overwrite to replace it)")
+        replace_path(self.tmp, self.out)   # the old sequence goes only once the new one is complete
 
 
 def write_sequence(sequence: Sequence, out: str | Path, overwrite: bool = False) -> None:
@@ -267,6 +291,8 @@ def write_sequence(sequence: Sequence, out: str | Path, overwrite: bool = False)
     meta = dict(sequence.meta)
     files = {key: value for key, value in meta.items() if isinstance(value, str) and sequence.root is not None
              and value != "groundtruth.tum" and (sequence.root / value).is_file()}
+    for relative in files.values():
+        sequence.file(relative)    # refuses a path outside the sequence folder
     with SequenceWriter(out, target=sequence.target, probe=sequence.probe,
                         meta={k: v for k, v in meta.items() if k not in files and k != "groundtruth"},
                         overwrite=overwrite) as writer:
@@ -277,4 +303,4 @@ def write_sequence(sequence: Sequence, out: str | Path, overwrite: bool = False)
                              extra_volumes={k: sequence.extra_volume(i, k) for k in volume_keys},
                              extra={k: v for k, v in frame.extra.items() if k not in volume_keys})
         for key, relative in files.items():  # sequence-level files, e.g. the true target surface
-            writer.add_file(relative, lambda path, src=sequence.root / relative: shutil.copyfile(src, path), key=key)
+            writer.add_file(relative, lambda path, src=sequence.file(relative): shutil.copyfile(src, path), key=key)

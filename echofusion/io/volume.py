@@ -13,8 +13,11 @@ from pathlib import Path
 import numpy as np
 import SimpleITK as sitk
 
-from echofusion.errors import InputError
+from echofusion.errors import InputError, OutputError
 from echofusion.io.atomic import atomic_path
+
+# A direction matrix whose columns are not orthonormal within this is sheared (or scaled).
+ORTHONORMAL_TOLERANCE = 1e-4
 
 
 @dataclasses.dataclass
@@ -85,8 +88,12 @@ class Volume:
             array = sitk.GetArrayFromImage(image)
         if np.issubdtype(array.dtype, np.floating) and not np.all(np.isfinite(array)):
             raise InputError(f"{where}: the volume contains NaN or infinite values")
+        direction = np.array(image.GetDirection()).reshape(3, 3)
+        if not np.allclose(direction.T @ direction, np.eye(3), atol=ORTHONORMAL_TOLERANCE):
+            raise InputError(f"{where}: the direction matrix is not orthonormal (a sheared grid); "
+                             "resample the volume to an orthogonal grid first")
         return cls(array=array, spacing_zyx_mm=tuple(reversed(image.GetSpacing())),
-                   origin_xyz_mm=image.GetOrigin(), direction=np.array(image.GetDirection()).reshape(3, 3))
+                   origin_xyz_mm=image.GetOrigin(), direction=direction)
 
 
 def read_sitk_image(path: str | Path) -> sitk.Image:
@@ -102,20 +109,48 @@ def read_sitk_image(path: str | Path) -> sitk.Image:
             reader = sitk.ImageSeriesReader()
             reader.SetFileNames(sitk.ImageSeriesReader.GetGDCMSeriesFileNames(str(path), ids[0]))
             return reader.Execute()
-        _check_nifti_complete(path)
-        return sitk.ReadImage(str(path))
+        nifti = _nifti_header(path)       # None for other formats
+        image = sitk.ReadImage(str(path))
+        _check_nifti_finite(path, nifti)
+        return image
     except RuntimeError as exc:
         reason = str(exc).strip().splitlines()
         detail = next((line.strip() for line in reason if "rror" in line or "nable" in line), reason[-1] if reason else "")
         raise InputError(f"cannot read image {path}: {detail[:200]}") from None
 
 
-def _check_nifti_complete(path: Path) -> None:
-    """ITK reads a truncated NIfTI (.nii or .nii.gz) without complaint, padding the missing voxels:
-    compare the data length with what the header promises."""
+# NIfTI-1 floating-point data types (header field ``datatype``): FLOAT32, FLOAT64
+_NIFTI_FLOATS = {16: "f4", 64: "f8"}
+
+
+def _check_nifti_finite(path: Path, info) -> None:
+    """ITK's NIfTI reader turns NaN and infinite voxels into 0, so the check in
+    :meth:`Volume.from_sitk` never sees them: look at the raw floating-point data instead
+    (``info``: :func:`_nifti_header` of the file)."""
+    if info is None or info[1] not in _NIFTI_FLOATS:
+        return
+    endian, datatype, vox_offset, n = info
+    import gzip
+
+    opener = gzip.open if path.name.lower().endswith(".gz") else open
+    try:
+        with opener(path, "rb") as f:
+            f.seek(int(vox_offset))
+            data = np.frombuffer(f.read(n * np.dtype(_NIFTI_FLOATS[datatype]).itemsize),
+                                 dtype=endian + _NIFTI_FLOATS[datatype])
+    except (OSError, EOFError) as exc:
+        raise InputError(f"cannot read image {path}: {exc}") from None
+    if not np.all(np.isfinite(data)):
+        raise InputError(f"{path}: the volume contains NaN or infinite values")
+
+
+def _nifti_header(path: Path):
+    """``(endian, datatype, vox_offset, voxel count)`` of a NIfTI-1 file, after checking that the
+    data is as long as the header promises (ITK reads a truncated NIfTI without complaint, padding
+    the missing voxels); None for other files."""
     name = path.name.lower()
     if not name.endswith((".nii", ".nii.gz")):
-        return
+        return None
     import gzip
     import struct
     import zlib
@@ -149,14 +184,16 @@ def _check_nifti_complete(path: Path) -> None:
         if struct.unpack(endian + "i", header[:4])[0] == 348:
             break
     else:
-        return  # NIfTI-2 or not NIfTI at all: let ITK decide
+        return None  # NIfTI-2 or not NIfTI at all: let ITK decide
     dims = struct.unpack(endian + "8h", header[40:56])
+    datatype = struct.unpack(endian + "h", header[70:72])[0]
     bitpix = struct.unpack(endian + "h", header[72:74])[0]
     vox_offset = struct.unpack(endian + "f", header[108:112])[0]
     n = int(np.prod([max(d, 1) for d in dims[1 : dims[0] + 1]])) if 0 < dims[0] <= 7 else 0
     expected = int(vox_offset) + n * bitpix // 8
     if n and length < expected:
         raise InputError(f"cannot read image {path}: truncated ({length} of {expected} bytes)")
+    return endian, datatype, vox_offset, n
 
 
 def read_volume(path: str | Path) -> Volume:
@@ -169,5 +206,35 @@ def write_volume(volume: Volume, path: str | Path, compress: bool = True) -> Non
     (.mhd, .nhdr) are refused: their data file would keep the temporary name; use .mha or .nrrd."""
     if str(path).lower().endswith((".mhd", ".nhdr")):
         raise InputError(f"{path}: detached-header formats are not written; use .mha or .nrrd")
-    with atomic_path(path) as tmp:
-        sitk.WriteImage(volume.to_sitk(), str(tmp), compress)
+    with atomic_path(path, verify=lambda tmp: verify_image_file(tmp, volume.shape, path)) as tmp:
+        try:
+            sitk.WriteImage(volume.to_sitk(), str(tmp), compress)
+        except RuntimeError as exc:
+            raise OutputError(f"cannot write {path}: {_itk_reason(exc)}") from None
+
+
+def _itk_reason(exc: RuntimeError) -> str:
+    lines = [line.strip() for line in str(exc).strip().splitlines() if line.strip()]
+    return next((line for line in lines if "rror" in line or "nable" in line), lines[-1] if lines else "")[:200]
+
+
+def verify_image_file(path: Path, shape_zyx: tuple[int, ...], final: str | Path | None = None) -> None:
+    """Check that the image file just written at ``path`` is whole: SimpleITK's writers do not report a
+    short write (a full disk), so read it back (a NIfTI: the data length against its header, which
+    ITK does not check) and compare its size (Z, Y, X[, T]) with ``shape_zyx``. Raises :class:`OutputError`."""
+    final = final or path
+    try:
+        if path.name.lower().endswith((".nii", ".nii.gz")):
+            if _nifti_header(path) is None:
+                raise InputError("not a NIfTI-1 file")
+        reader = sitk.ImageFileReader()
+        reader.SetFileName(str(path))
+        reader.ReadImageInformation()
+        size = tuple(reader.GetSize())[::-1]
+        if not path.name.lower().endswith((".nii", ".nii.gz")):
+            reader.Execute()      # reads (and decompresses) the data: a short file fails here
+    except (InputError, RuntimeError) as exc:
+        raise OutputError(f"cannot write {final}: the written file does not read back whole (disk full?): "
+                          f"{str(exc).splitlines()[0][:160] if str(exc) else ''}") from None
+    if size != tuple(shape_zyx):
+        raise OutputError(f"cannot write {final}: the written file holds {size} voxels, not {tuple(shape_zyx)}")

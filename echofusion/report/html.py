@@ -13,6 +13,7 @@ import numpy as np
 
 from echofusion.errors import InputError
 from echofusion.io.atomic import write_text
+from echofusion.io.run_folder import RunFolder, read_run
 from echofusion.io.sequence import Sequence
 
 STYLE = """body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1100px;color:#222}
@@ -72,12 +73,12 @@ def _section_metrics(metrics: dict | None) -> str:
     return out
 
 
-def _figure_slices(run_dir: Path) -> str:
+def _figure_slices(run: RunFolder) -> str:
     from echofusion.io.volume import read_volume
     from echofusion.report.figures import figure_png
     from echofusion.report.slices import orthogonal_slices_figure
 
-    path = run_dir / "compounded.nii.gz"
+    path = run.compounded
     if not path.is_file():
         return "<p class='note'>no compounded.nii.gz</p>"
     vol = read_volume(path)
@@ -85,11 +86,11 @@ def _figure_slices(run_dir: Path) -> str:
     return _img(figure_png(fig), "orthogonal slices of the compounded volume")
 
 
-def _figure_trajectory(run_dir: Path, sequence: Sequence | None, evaluation: dict | None) -> str:
+def _figure_trajectory(run: RunFolder, sequence: Sequence | None, evaluation: dict | None) -> str:
     from echofusion.io.trajectory import read_tum
     from echofusion.report.figures import error_figure, figure_png, trajectory_figure
 
-    path = run_dir / "trajectory.tum"
+    path = run.trajectory
     if not path.is_file():
         return "<p class='note'>no trajectory.tum</p>"
     times, poses = read_tum(path)
@@ -105,11 +106,11 @@ def _figure_trajectory(run_dir: Path, sequence: Sequence | None, evaluation: dic
     return out
 
 
-def _figure_surface(run_dir: Path) -> str:
+def _figure_surface(run: RunFolder) -> str:
     from echofusion.io.mesh import read_mesh
     from echofusion.report.figures import figure_png, surface_figure
 
-    path = run_dir / "mesh.ply"
+    path = run.mesh
     if not path.is_file():
         return "<p class='note'>no mesh.ply</p>"
     try:
@@ -119,30 +120,29 @@ def _figure_surface(run_dir: Path) -> str:
     return _img(figure_png(surface_figure(v, t)), "surface render of mesh.ply")
 
 
-def _evaluation(run_dir: Path, sequence: Sequence | None) -> dict | None:
-    evaluation = _read_json(run_dir / "evaluation.json")
+def _evaluation(run: RunFolder, sequence: Sequence | None) -> dict | None:
+    evaluation = _read_json(run.evaluation)
     if evaluation is None and sequence is not None and sequence.groundtruth:
         from echofusion.evaluate import evaluate_run
 
         try:
-            evaluation = evaluate_run(sequence, run_dir)
+            evaluation = evaluate_run(sequence, run)
         except InputError:
             evaluation = None
     return evaluation
 
 
-def write_run_report(run_dir: str | Path, sequence: Sequence | None = None) -> Path:
-    """Write ``run_dir/report.html`` (atomically): metrics tables, the evaluation against the
+def write_run_report(run_dir: str | Path | RunFolder, sequence: Sequence | None = None) -> Path:
+    """Write ``run_dir/report.html`` of a complete run (:func:`echofusion.io.run_folder.read_run`;
+    an unfinished run is refused) atomically: metrics tables, the evaluation against the
     sequence's ground truth (``evaluation.json``, or computed when ``sequence`` has ground truth),
     orthogonal slices of ``compounded.nii.gz``, the trajectory and a render of ``mesh.ply``, all
     embedded as base64 PNGs. Returns the path."""
-    run_dir = Path(run_dir)
-    if not run_dir.is_dir():
-        raise InputError(f"no such run folder: {run_dir}")
-    metrics = _read_json(run_dir / "metrics.json")
-    fragments = _read_json(run_dir / "fragments.json")
-    evaluation = _evaluation(run_dir, sequence)
-    parts = [f"<h1>EchoFusion run: {html.escape(run_dir.name)}</h1>"]
+    run = read_run(run_dir)
+    metrics = _read_json(run.metrics)
+    fragments = _read_json(run.fragments)
+    evaluation = _evaluation(run, sequence)
+    parts = [f"<h1>EchoFusion run: {html.escape(run.name)}</h1>"]
     if fragments:
         parts.append(f"<p>policy on tracking loss: <b>{html.escape(str(fragments.get('policy')))}</b>, "
                      f"{len(fragments.get('fragments') or [])} fragment(s)</p>")
@@ -161,11 +161,11 @@ def write_run_report(run_dir: str | Path, sequence: Sequence | None = None) -> P
                 ("fragment", "ATE RMSE (mm)")))
     else:
         parts.append("<p class='note'>no ground truth (run 'echofusion evaluate SEQ OUT')</p>")
-    parts += ["<h2>Trajectory</h2>", _figure_trajectory(run_dir, sequence, evaluation),
-              "<h2>Fused surface</h2>", _figure_surface(run_dir),
-              "<h2>Compounded volume</h2>", _figure_slices(run_dir)]
+    parts += ["<h2>Trajectory</h2>", _figure_trajectory(run, sequence, evaluation),
+              "<h2>Fused surface</h2>", _figure_surface(run),
+              "<h2>Compounded volume</h2>", _figure_slices(run)]
     page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>EchoFusion report</title>"
             f"<style>{STYLE}</style></head><body>{''.join(parts)}</body></html>\n")
-    out = run_dir / "report.html"
+    out = run.report
     write_text(out, page)
     return out

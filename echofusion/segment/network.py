@@ -13,6 +13,8 @@ import dataclasses
 
 import numpy as np
 
+from echofusion.config import Limit, between, overlay
+
 
 @dataclasses.dataclass
 class NetworkConfig:
@@ -29,6 +31,10 @@ class NetworkConfig:
     out_channels: int = 2
     dropout: float = 0.0
 
+    LIMITS = {"channels": between(1, 4096), "strides": between(1, 8), "num_res_units": between(0, 16),
+              "kernel_size": between(1, 15), "up_kernel_size": between(1, 15), "in_channels": between(1, 64),
+              "out_channels": between(1, 64), "dropout": Limit(0.0, 1.0)}
+
     @property
     def size_multiple(self) -> int:
         """Spatial sizes the network takes without cropping: a multiple of the total stride."""
@@ -38,9 +44,10 @@ class NetworkConfig:
         return {k: (list(v) if isinstance(v, tuple) else v) for k, v in dataclasses.asdict(self).items()}
 
     @classmethod
-    def from_json(cls, d: dict) -> "NetworkConfig":
+    def from_json(cls, d: dict, where: str = "network") -> "NetworkConfig":
+        """From a JSON object; values are checked against the declared types and limits (ConfigError)."""
         known = {f.name for f in dataclasses.fields(cls)}
-        return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items() if k in known})
+        return overlay(cls(), {k: v for k, v in d.items() if k in known} if isinstance(d, dict) else d, where)
 
 
 @dataclasses.dataclass

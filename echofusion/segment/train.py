@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from echofusion.config import to_dict
+from echofusion.config import FRACTION, NON_NEGATIVE, POSITIVE, Limit, between, check, one_of, to_dict
 from echofusion.errors import InputError
 from echofusion.io.atomic import write_text
 from echofusion.segment.accuracy import dice
@@ -62,6 +62,14 @@ class TrainConfig:
     max_frames_per_sequence: int | None = None
     target: str | None = None           # None: the sequences' own target name
     network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
+
+    LIMITS = {"patch_size": between(8, 512), "batch_size": between(1, 4096), "learning_rate": Limit(0.0, 10.0, True),
+              "lr_schedule": one_of("constant", "cosine"), "min_lr_fraction": FRACTION, "weight_decay": NON_NEGATIVE,
+              "noise_std": NON_NEGATIVE, "flip_prob": FRACTION, "pos": NON_NEGATIVE, "neg": NON_NEGATIVE,
+              "labels": one_of("weak", "full"), "val_fraction": FRACTION, "max_steps": between(1, 10**9),
+              "max_minutes": POSITIVE, "val_every": between(1, 10**9), "max_empty_foreground": FRACTION,
+              "log_every": between(1, 10**9), "checkpoint_every": between(1, 10**9), "seed": NON_NEGATIVE,
+              "spacing_mm": POSITIVE, "max_frames_per_sequence": between(1, 10**9)}
 
 
 # ---------------------------------------------------------------- checkpoints (no pickle)
@@ -195,6 +203,16 @@ def _load_init(net, config: TrainConfig):
 
 # ---------------------------------------------------------------- the loop
 
+def _check_memory(config: TrainConfig) -> None:
+    """Refuse a patch size and batch that would not fit (before any data is loaded)."""
+    from echofusion.resources import require_memory, train_memory_bytes
+
+    if config.patch_size % config.network.size_multiple:
+        raise InputError(f"patch_size must be a multiple of {config.network.size_multiple}, got {config.patch_size}")
+    require_memory(train_memory_bytes(config.patch_size, config.batch_size, config.network.channels),
+                   f"patch_size {config.patch_size} with batch_size {config.batch_size}")
+
+
 def _select_device(name: str):
     import torch
 
@@ -227,7 +245,9 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     from echofusion.segment.weights import WeightsInfo, git_commit, save_weights
 
     config = config or TrainConfig()
+    check(config, "train config")
     _check_config(config)
+    _check_memory(config)
     out = Path(out)
     world = int(os.environ.get("WORLD_SIZE", "1"))
     rank = int(os.environ.get("RANK", "0"))

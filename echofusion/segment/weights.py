@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import subprocess
 from pathlib import Path
 from typing import Any
@@ -44,9 +45,19 @@ class WeightsInfo:
     def from_json(cls, d: dict, where: str = "weights config") -> "WeightsInfo":
         if not isinstance(d, dict) or d.get("format") != FORMAT:
             raise WeightsError(f"{where} is not an {FORMAT} config")
-        return cls(network=NetworkConfig.from_json(d.get("network", {})), spacing_mm=float(d.get("spacing_mm", 1.0)),
-                   normalisation=Normalisation.from_json(d.get("normalisation", {})),
-                   target=str(d.get("target", "fetal-head")), training=dict(d.get("training", {})))
+        try:
+            spacing_mm = float(d.get("spacing_mm", 1.0))
+            normalisation = Normalisation.from_json(d.get("normalisation", {}))
+            training = dict(d.get("training", {}))
+        except (TypeError, ValueError, AttributeError) as exc:
+            raise WeightsError(f"{where}: malformed entry ({exc})") from None
+        if not (math.isfinite(spacing_mm) and spacing_mm > 0) or not (
+                math.isfinite(normalisation.scale) and normalisation.scale != 0 and math.isfinite(normalisation.offset)):
+            raise WeightsError(f"{where}: spacing_mm must be a positive number and the normalisation finite, "
+                               f"got {d.get('spacing_mm')!r} and {d.get('normalisation')!r}")
+        return cls(network=NetworkConfig.from_json(d.get("network", {}), where=f"{where}: network"),
+                   spacing_mm=spacing_mm, normalisation=normalisation,
+                   target=str(d.get("target", "fetal-head")), training=training)
 
 
 def config_path(weights_path: str | Path) -> Path:
@@ -119,7 +130,7 @@ def read_info(path: str | Path) -> WeightsInfo:
         raise WeightsError(f"the weights {path} have no config {cfg.name} beside them")
     try:
         doc = json.loads(cfg.read_text())
-    except (ValueError, UnicodeDecodeError) as exc:
+    except (ValueError, UnicodeDecodeError, RecursionError) as exc:
         raise WeightsError(f"{cfg} is not valid JSON: {exc}") from None
     return WeightsInfo.from_json(doc, where=str(cfg))
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import dataclasses
 
+from echofusion.config import FRACTION, NON_NEGATIVE, POSITIVE, between, one_of
+
 
 @dataclasses.dataclass
 class TSDFConfig:
@@ -25,6 +27,10 @@ class TSDFConfig:
     mesh_weight_threshold: float = 1.0
     half_voxel_correction: bool = True   # Open3D's raycast is shifted by half a voxel on each axis
 
+    LIMITS = {"voxel_size_mm": POSITIVE, "trunc_voxels": POSITIVE, "block_resolution": between(1, 64),
+              "block_count": between(1, 10_000_000), "depth_min_mm": NON_NEGATIVE, "depth_max_mm": POSITIVE,
+              "raycast_weight_threshold": NON_NEGATIVE, "mesh_weight_threshold": NON_NEGATIVE}
+
 
 @dataclasses.dataclass
 class ICPConfig:
@@ -37,6 +43,9 @@ class ICPConfig:
                                          # is terraced at voxel steps; measured 3.5 -> 1.4 deg drift (analytic, 160 px)
     reference: str = "model"             # "model": raycast of the TSDF at the previous pose (KinectFusion);
                                          # "previous": the previous live depth image (frame to frame)
+
+    LIMITS = {"iterations": between(0, 1000), "outlier_mm": POSITIVE, "huber_mm": POSITIVE,
+              "model_smoothing_px": NON_NEGATIVE, "reference": one_of("model", "previous")}
 
 
 @dataclasses.dataclass
@@ -52,6 +61,10 @@ class LossConfig:
     max_jump_deg: float = 15.0           # pose-jump gate between consecutive frames
     max_jump_mm: float = 20.0
 
+    LIMITS = {"min_valid_fraction": FRACTION, "min_valid_pixels": NON_NEGATIVE, "inlier_mm": POSITIVE,
+              "min_overlap": FRACTION, "min_inlier_ratio": FRACTION, "max_median_residual_mm": POSITIVE,
+              "max_jump_deg": POSITIVE, "max_jump_mm": POSITIVE}
+
 
 @dataclasses.dataclass
 class RelocaliseConfig:
@@ -61,6 +74,9 @@ class RelocaliseConfig:
     history: int = 5                     # last good poses tried as candidates
     screen_downsample: int = 4           # candidates are screened on images this many times smaller
     keep_best: int = 3                   # candidates refined at full resolution
+
+    LIMITS = {"rotation_steps_deg": between(0, 180), "history": between(1, 1000), "screen_downsample": between(1, 64),
+              "keep_best": between(1, 1000)}
 
 
 @dataclasses.dataclass
@@ -91,6 +107,14 @@ class VolumetricConfig:
     max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
     sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
 
+    LIMITS = {"spacing_mm": POSITIVE, "label_spacing_mm": NON_NEGATIVE, "truncation_mm": POSITIVE,
+              "smoothing_vox": NON_NEGATIVE, "near_field": one_of("profile", "plane"), "near_band_mm": POSITIVE,
+              "edge_margin_mm": NON_NEGATIVE, "grid_margin_mm": NON_NEGATIVE, "max_points": between(1, 10_000_000),
+              "iterations": between(0, 10_000), "converged_deg": NON_NEGATIVE, "converged_mm": NON_NEGATIVE,
+              "huber_mm": POSITIVE, "min_points": NON_NEGATIVE, "inlier_mm": POSITIVE, "min_overlap": FRACTION,
+              "min_inlier_ratio": FRACTION, "max_median_mm": POSITIVE, "icp_downsample": between(1, 64),
+              "max_weight": POSITIVE, "sdf_sigma_mm": POSITIVE}
+
 
 @dataclasses.dataclass
 class TrackingConfig:
@@ -102,3 +126,5 @@ class TrackingConfig:
     relocalise: RelocaliseConfig = dataclasses.field(default_factory=RelocaliseConfig)
     volumetric: VolumetricConfig = dataclasses.field(default_factory=VolumetricConfig)
     on_loss: str = "relocalise"
+
+    LIMITS = {"on_loss": one_of("relocalise", "reset")}

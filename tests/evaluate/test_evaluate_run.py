@@ -12,6 +12,7 @@ from echofusion.errors import InputError
 from echofusion.evaluate import evaluate_run
 from echofusion.geometry import se3
 from echofusion.geometry.sector import SectorGeometry
+from echofusion.io.run_folder import RunFolder, seal
 from echofusion.io.sequence import SequenceWriter, read_sequence
 from echofusion.io.trajectory import write_tum
 from echofusion.io.volume import Volume, write_volume
@@ -83,6 +84,8 @@ def seq_and_run(tmp_path):
         if f == 1:
             lab = lab.with_array(np.zeros_like(lab.array))  # a missed segmentation: Dice 0
         write_volume(lab, run_dir / "segmentations" / f"{f:04d}.nii.gz")
+    (run_dir / "metrics.json").write_text("{}")
+    seal(RunFolder(run_dir), range(6))
     return seq_dir, run_dir
 
 
@@ -114,13 +117,17 @@ def test_reset_run_fragments_each_aligned_alone(seq_and_run):
     doc["frames"][4].update(status="reset", fragment=1)
     doc["fragments"].append({"id": 1, "first": 4, "last": 4, "frames": 1, "trajectory": "fragments/fragment_1.tum"})
     (run_dir / "fragments.json").write_text(json.dumps(doc))
+    seal(RunFolder(run_dir), range(6))
     r = evaluate_run(read_sequence(seq_dir), run_dir)
     assert [f["id"] for f in r["ate_per_fragment"]] == [0, 1]
     assert all(f["rmse_mm"] < 1e-4 for f in r["ate_per_fragment"])
     # tracked -> reset (a loss; frame 4 starts fragment 1), then frame 5 lost after it (another)
     assert r["tracking_losses"] == 2 and r["fraction_localised_in_main_model"] == pytest.approx(4 / 5)
     (run_dir / "fragments" / "fragment_1.tum").unlink()
-    with pytest.raises(InputError, match="fragment_1.tum"):
+    with pytest.raises(InputError, match="fragment_1.tum"):    # the record lists it: not a complete run
+        evaluate_run(read_sequence(seq_dir), run_dir)
+    seal(RunFolder(run_dir), range(6))
+    with pytest.raises(InputError, match="fragment_1.tum"):    # fragments.json names it
         evaluate_run(read_sequence(seq_dir), run_dir)
 
 
@@ -171,10 +178,12 @@ def test_empty_mesh_and_empty_trajectory(seq_and_run):
     seq_dir, run_dir = seq_and_run
     (run_dir / "mesh.ply").write_text("ply\nformat ascii 1.0\nelement vertex 0\nelement face 0\n"
                                       "property list uchar int vertex_indices\nend_header\n")
+    seal(RunFolder(run_dir), range(6), mesh_vertices=0, mesh_triangles=0)
     r = evaluate_run(read_sequence(seq_dir), run_dir)
     assert r["surface_error_mm"] is None and "no mesh vertices" in r["surface_error_note"]
     assert r["ate_rmse_mm"] < 1e-4
     (run_dir / "trajectory.tum").write_text("")
+    seal(RunFolder(run_dir), range(6), mesh_vertices=0, mesh_triangles=0)
     r = evaluate_run(read_sequence(seq_dir), run_dir)
     assert r["ate_rmse_mm"] is None and r["compounding_coverage"] is None and r["frames"] == 6
 

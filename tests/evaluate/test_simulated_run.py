@@ -9,6 +9,7 @@ import pytest
 from echofusion.cli.main import main
 from echofusion.geometry import se3
 from echofusion.io.mesh import read_mesh, write_mesh
+from echofusion.io.run_folder import RunFolder, seal
 from echofusion.io.sequence import read_sequence
 from echofusion.io.trajectory import write_tum
 
@@ -46,6 +47,8 @@ def test_groundtruth_run_evaluates_to_known_answers(simulated, tmp_path):
     write_mesh(run / "mesh.ply", se3.apply(T_MODEL_FROM_TARGET, v + 0.5 * np.asarray(m.vertex_normals)), t)
     assert main(["compound", str(simulated), str(run), "--poses", str(run / "trajectory.tum"),
                  "--spacing-mm", "1.5", "--margin-mm", "4"]) == 0
+    (run / "metrics.json").write_text("{}")
+    seal(RunFolder(run), [f.index for f in seq.frames])
     assert main(["evaluate", str(simulated), str(run)]) == 0
     r = json.loads((run / "evaluation.json").read_text())
     assert r["ate_rmse_mm"] < 1e-3 and r["ate_rmse_deg"] < 1e-3 and r["rpe_trans_mm"] < 1e-3

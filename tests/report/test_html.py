@@ -10,6 +10,7 @@ import pytest
 from echofusion.errors import InputError
 from echofusion.geometry import se3
 from echofusion.io.mesh import write_mesh
+from echofusion.io.run_folder import RunFolder, seal
 from echofusion.io.sequence import Frame, Sequence
 from echofusion.io.trajectory import write_tum
 from echofusion.io.volume import Volume, write_volume
@@ -41,6 +42,7 @@ def run_dir(tmp_path):
     write_mesh(d / "mesh.ply", np.asarray(m.vertices), np.asarray(m.triangles))
     write_volume(Volume(np.random.default_rng(0).random((20, 24, 28)).astype(np.float32)), d / "compounded.nii.gz")
     seq = Sequence(frames=[Frame(index=k, time_s=0.1 * k) for k in range(8)], groundtruth=dict(enumerate(gt)))
+    seal(RunFolder(d), range(8))
     return d, seq
 
 
@@ -60,11 +62,19 @@ def test_report_embeds_every_figure_and_table(run_dir):
 
 def test_report_without_optional_files(run_dir):
     d, _ = run_dir
-    for name in ("mesh.ply", "compounded.nii.gz", "evaluation.json", "metrics.json"):
+    for name in ("compounded.nii.gz", "evaluation.json"):
         (d / name).unlink()
+    seal(RunFolder(d), range(8))
     page = write_run_report(d).read_text()
-    assert "no mesh.ply" in page and "no compounded.nii.gz" in page and "no metrics.json" in page
-    assert page.count("data:image/png") == 2  # the status strip and the trajectory
+    assert "no compounded.nii.gz" in page
+    assert page.count("data:image/png") == 3  # the status strip, the trajectory and the surface
+
+
+def test_report_refuses_an_incomplete_run(run_dir):
+    d, _ = run_dir
+    (d / "mesh.ply").unlink()
+    with pytest.raises(InputError, match="not a complete run: mesh.ply"):
+        write_run_report(d)
 
 
 def test_report_on_missing_folder(tmp_path):
