@@ -60,7 +60,7 @@ def _ours(seq_path: Path, policy: str, image_px: int, folder: Path, volumetric: 
     tracking.volumetric.enabled = volumetric
     config = PipelineConfig(tracking=tracking, image_size_px=image_px, report=False, progress=False)
     out = folder / f"run_{seq_path.name}_{name or policy}"
-    metrics = run_pipeline(sequence, out, config, OracleSegmenter(sequence))
+    metrics = run_pipeline(sequence, out, config, OracleSegmenter(sequence), overwrite=True)
     ev = evaluate_run(sequence, out)
     spf = metrics["seconds_per_frame"]
     return {

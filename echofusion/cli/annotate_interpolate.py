@@ -19,6 +19,16 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
+    from pathlib import Path
+
+    from echofusion.io.output import claim_output
+
+    out = Path(args.out)
+    with claim_output(out, args.overwrite, folder=False, inputs=[*args.inputs, args.reference]):
+        return _interpolate(args, out)
+
+
+def _interpolate(args, out) -> int:
     import re
     import sys
     from pathlib import Path
@@ -29,9 +39,6 @@ def run(args) -> int:
     from echofusion.io.volume import read_sitk_image, read_volume, write_volume
     from echofusion.segment.interpolate import interpolate_slices, slices_from_sparse_label
 
-    out = Path(args.out)
-    if out.exists() and not args.overwrite:
-        raise InputError(f"{out} exists already (pass --overwrite to replace it)")
     if args.reference is None:
         if len(args.inputs) != 1:
             raise InputError("several inputs are slice files: give the volume they belong to with --reference")

@@ -31,6 +31,7 @@ def add_arguments(p) -> None:
                    help="the US sector that masks and weights each volume: auto = sequence.json's probe, else "
                         "detected in the first frames (whole volumes when none is found); detect = always "
                         "detect; none = whole volumes")
+    p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists (never an input)")
 
 
 def _out_path(out):
@@ -66,7 +67,9 @@ def _choose_sector(frames, sequence, policy: str) -> None:
 def run(args) -> int:
     from echofusion.compound import CompoundConfig
     from echofusion.compound.sources import compound_frames, plus_frames, sequence_frames, target_points_model
+    from echofusion.config import check
     from echofusion.errors import InputError
+    from echofusion.io.output import claim_output
     from echofusion.io.plus import is_plus_sequence
     from echofusion.io.volume import read_volume, write_volume
 
@@ -81,6 +84,7 @@ def run(args) -> int:
         spacing = args.spacing_mm if args.spacing_mm is not None else (plus_spacing or defaults.spacing_mm)
         mode = args.mode or "mean"
         target_pts = None
+        volume_files = []
     else:
         if not args.poses:
             raise InputError("--poses TRAJECTORY.tum is required for a sequence")
@@ -89,15 +93,17 @@ def run(args) -> int:
         spacing = args.spacing_mm if args.spacing_mm is not None else defaults.spacing_mm
         mode = args.mode or defaults.mode
         target_pts = target_points_model(sequence, frames)
-    if not spacing > 0:
-        raise InputError("--spacing-mm must be > 0")
+        volume_files = [sequence.file(f.volume) for f in sequence.frames if f.volume]
     config = CompoundConfig(mode=mode, spacing_mm=spacing, interpolation=args.interpolation,
                             margin_mm=defaults.margin_mm if args.margin_mm is None else args.margin_mm)
+    check(config, "compound options")      # --spacing-mm 0, --margin-mm nan, ...
     grid = read_volume(args.grid) if args.grid else None
-    comp = compound_frames(frames, config, grid, target_pts, progress=True)
-    grid = comp.grid
     out = _out_path(args.out)
-    write_volume(comp.result(), out)
+    inputs = [args.sequence, args.poses, args.grid, args.plus_config] + volume_files
+    with claim_output(out, args.overwrite, folder=False, inputs=inputs):
+        comp = compound_frames(frames, config, grid, target_pts, progress=True)
+        write_volume(comp.result(), out)
+    grid = comp.grid
     covered = float(comp.covered().mean())
     print(f"{out}: {grid.shape[::-1]} voxels (x, y, z) at {config.spacing_mm} mm, mode {config.mode}, "
           f"{len(frames)} frames, {100 * covered:.1f}% of the grid covered")

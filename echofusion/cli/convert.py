@@ -17,17 +17,18 @@ def run(args) -> int:
 
     from echofusion.errors import InputError
     from echofusion.io.formats4d import write_4d
+    from echofusion.io.output import claim_output
     from echofusion.io.sequence import read_sequence, write_sequence
 
     seq = read_sequence(args.input)
     out = Path(args.output)
-    if out.exists() and not args.overwrite:
-        raise InputError(f"{out} exists already (use --overwrite)")
     if out.name.lower().endswith((".mhd", ".nhdr")):
         raise InputError("detached-header formats (.mhd, .nhdr) are not written; use .mha or .nrrd")
-    if out.name.lower().endswith((".nrrd", ".nii", ".nii.gz", ".mha")):
-        write_4d([seq.volume(i) for i in range(len(seq))], seq.times_s, out)
-    else:
-        write_sequence(seq, out, overwrite=args.overwrite)
+    one_file = out.name.lower().endswith((".nrrd", ".nii", ".nii.gz", ".mha"))
+    with claim_output(out, args.overwrite, folder=not one_file, inputs=[args.input]):
+        if one_file:
+            write_4d([seq.volume(i) for i in range(len(seq))], seq.times_s, out)
+        else:
+            write_sequence(seq, out, overwrite=True)   # the old OUT goes once the new one is complete
     print(f"wrote {len(seq)} frames to {out}")
     return 0

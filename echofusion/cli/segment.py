@@ -24,7 +24,7 @@ def add_arguments(p) -> None:
     p.add_argument("--all-components", action="store_true",
                    help="keep every connected component of the mask (default: the largest only)")
     p.add_argument("--probability", action="store_true", help="also write the foreground probability")
-    p.add_argument("--overwrite", action="store_true", help="replace existing output files")
+    p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists")
 
 
 def _is_volume_file(path) -> bool:
@@ -33,12 +33,11 @@ def _is_volume_file(path) -> bool:
 
 
 def run(args) -> int:
-    import sys
-    import time
     from pathlib import Path
 
     from echofusion.errors import InputError
-    from echofusion.io.volume import read_volume, write_volume
+    from echofusion.io.output import claim_output, staged_folder
+    from echofusion.io.volume import read_volume
     from echofusion.segment.inference import load_segmenter
 
     src, out = Path(args.input), Path(args.out)
@@ -62,47 +61,37 @@ def run(args) -> int:
     names = [p for p, _ in jobs]
     if len(set(names)) != len(names):
         raise InputError(f"the volumes of {src} do not have distinct names")
-    outputs = names + ([p.parent / "probability" / p.name for p in names] if args.probability else [])
-    if not args.overwrite:
-        existing = [p for p in outputs if p.exists()]
-        if existing:
-            raise InputError(f"{existing[0]} exists already (pass --overwrite to replace it)")
     segmenter = load_segmenter(args.weights, backend=args.backend, target=args.target, threshold=args.threshold,
                                largest_component=not args.all_components)
-    # a sequence is written into a staging folder first and moved into OUT at the end, so that an
-    # interrupted run never leaves a partial set of labels that looks complete
-    staging = _staging_folder(out) if len(jobs) > 1 else None
-    try:
-        t0 = time.perf_counter()
-        for n, (path, load) in enumerate(jobs, 1):
-            volume = load()
-            result = segmenter.segment(volume)
-            where = path if staging is None else staging / path.relative_to(out)
-            write_volume(volume.with_array(result.mask), where)
-            if args.probability:
-                write_volume(volume.with_array(result.probability), where.parent / "probability" / where.name)
-            rate = n / (time.perf_counter() - t0)
-            print(f"segment: {n}/{len(jobs)} volumes, {rate:.2f} volumes/s, foreground "
-                  f"{result.foreground_fraction:.1%} ({segmenter.backend})", file=sys.stderr, flush=True)
-        if staging is not None:
-            for path in outputs:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                (staging / path.relative_to(out)).replace(path)
-    finally:
-        if staging is not None:
-            import shutil
-
-            shutil.rmtree(staging, ignore_errors=True)
+    if len(jobs) == 1 and jobs[0][0] == out:     # one label file: written under a temporary name, then renamed
+        with claim_output(out, args.overwrite, folder=False, inputs=[src]):
+            _segment(jobs, segmenter, lambda path: path, args.probability)
+        return 0
+    # a folder OUT is built in a staging folder beside it and put in place at the end, so that an
+    # interrupted run never leaves a partial set of labels that looks complete (nor deletes an old one)
+    with staged_folder(out, args.overwrite, inputs=[src]) as staging:
+        _segment(jobs, segmenter, lambda path: staging / path.relative_to(out), args.probability)
     return 0
 
 
-def _staging_folder(out):
-    """A fresh hidden folder beside OUT (same file system, so moving the labels in is a rename)."""
-    import tempfile
-    from pathlib import Path
+def _segment(jobs, segmenter, where, probability: bool) -> None:
+    """Segment every ``(label path, load volume)`` job, writing the label at ``where(label path)``."""
+    import sys
+    import time
 
-    out.parent.mkdir(parents=True, exist_ok=True)
-    return Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.parent))
+    from echofusion.io.volume import write_volume
+
+    t0 = time.perf_counter()
+    for n, (path, load) in enumerate(jobs, 1):
+        volume = load()
+        result = segmenter.segment(volume)
+        target = where(path)
+        write_volume(volume.with_array(result.mask), target)
+        if probability:
+            write_volume(volume.with_array(result.probability), target.parent / "probability" / target.name)
+        rate = n / (time.perf_counter() - t0)
+        print(f"segment: {n}/{len(jobs)} volumes, {rate:.2f} volumes/s, foreground "
+              f"{result.foreground_fraction:.1%} ({segmenter.backend})", file=sys.stderr, flush=True)
 
 
 def _is_single_volume(path) -> bool:

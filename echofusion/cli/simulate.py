@@ -63,15 +63,14 @@ def run(args) -> int:
     import sys
     from pathlib import Path
 
-    from echofusion.errors import InputError
+    from echofusion.io.output import claim_output
     from echofusion.simulate import simulate_sequence
 
     out = Path(args.out)
-    if out.exists() and not args.overwrite:
-        raise InputError(f"{out} exists already (use --overwrite to replace it)")
     cfg = config_from_args(args, args.seed)
-    simulate_sequence(cfg, out, overwrite=args.overwrite, progress=True)
-    if args.preview:
-        write_preview(out, out / "preview.png")
+    with claim_output(out, args.overwrite, folder=True):
+        simulate_sequence(cfg, out, overwrite=True, progress=True)   # the old OUT goes once the new one is complete
+        if args.preview:
+            write_preview(out, out / "preview.png")
     print(f"wrote {out} ({cfg.frames} frames, {cfg.size}^3 at {cfg.spacing_mm} mm)", file=sys.stderr)
     return 0

@@ -15,29 +15,32 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    import json
-    import shutil
-    import sys
-    import time
     from pathlib import Path
 
     from echofusion.cli.simulate import config_from_args
     from echofusion.errors import InputError
+    from echofusion.io.output import staged_folder
+
+    out = Path(args.out)
+    if not 1 <= args.sequences <= 100_000:
+        raise InputError(f"--sequences must be in [1, 100000], got {args.sequences}")
+    seeds = list(range(args.first_seed, args.first_seed + args.sequences))
+    configs = [config_from_args(args, s) for s in seeds]     # validate everything before writing
+    # built beside OUT and put in place when complete: a failing rerun never deletes the old dataset
+    with staged_folder(out, args.overwrite) as staging:
+        _simulate_all(args, seeds, configs, staging)
+    print(f"wrote {len(seeds)} sequences to {out}")
+    return 0
+
+
+def _simulate_all(args, seeds, configs, out) -> None:
+    import json
+    import sys
+    import time
+
     from echofusion.io.atomic import write_text
     from echofusion.simulate import simulate_sequence
 
-    out = Path(args.out)
-    if args.sequences < 1:
-        raise InputError(f"--sequences must be at least 1, got {args.sequences}")
-    if out.exists() and not args.overwrite:
-        raise InputError(f"{out} exists already (use --overwrite to replace it)")
-    seeds = list(range(args.first_seed, args.first_seed + args.sequences))
-    configs = [config_from_args(args, s) for s in seeds]     # validate everything before writing
-    if out.exists():
-        if not out.is_dir():
-            raise InputError(f"{out} is a file, not an output folder")
-        shutil.rmtree(out)
-    out.mkdir(parents=True)
     entries = []
     started = time.perf_counter()
     for n, (seed, cfg) in enumerate(zip(seeds, configs)):
@@ -51,5 +54,3 @@ def run(args) -> int:
     doc = {"format": "echofusion-dataset", "version": 1, "preset": args.preset, "frames": args.frames,
            "size": args.size, "spacing_mm": args.spacing_mm, "probe": args.probe, "sequences": entries}
     write_text(out / "dataset.json", json.dumps(doc, indent=1))
-    print(f"wrote {len(entries)} sequences to {out}", file=sys.stderr)
-    return 0

@@ -107,6 +107,7 @@ def test_cli_bad_input_exits_2_with_one_line(tmp_path, capsys, argv):
 
 def test_cli_refuses_existing_output(tmp_path, capsys):
     (tmp_path / "x").mkdir()
+    (tmp_path / "x" / "notes.txt").write_text("the user's")   # an empty folder counts as free
     assert main(["simulate", str(tmp_path / "x"), "--frames", "1"]) == 2
     assert "exists" in capsys.readouterr().err
     assert main(["simulate-dataset", str(tmp_path / "x"), "--sequences", "1", "--frames", "1"]) == 2
