@@ -100,7 +100,7 @@ def _memory(frames: int, size: int, image_px: int, folder: Path) -> float:
             "from echofusion.pipeline import PipelineConfig, run_pipeline\n"
             "from echofusion.segment.oracle import OracleSegmenter\n"
             "s = read_sequence(%r)\n"
-            "run_pipeline(s, %r, PipelineConfig(image_size_px=%d, report=False, progress=False), OracleSegmenter(s))\n"
+            "run_pipeline(s, %r, PipelineConfig(image_size_px=%d, report=False, progress=False), OracleSegmenter(s), overwrite=True)\n"
             "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)\n"
             % (str(ROOT), str(seq), str(folder / "memory_run"), image_px))
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

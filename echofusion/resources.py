@@ -15,9 +15,10 @@ from echofusion.errors import ResourceError
 GIB = 2**30
 
 # `run`: peak bytes per pixel of the virtual camera's image (rays, depth renderer buffers, Open3D's
-# raycast and ICP pyramid), measured as peak RSS growth between image sizes (docs/faults.md).
-RUN_BYTES_PER_PIXEL = 2048
-RUN_BASE_BYTES = 1 * GIB          # libraries, the TSDF model and one volume, as measured at 96 px
+# raycast and ICP pyramid). Measured: peak RSS 476 MiB at 96 px, 491 at 480, 513 at 960, 592 at
+# 1440 (a 64^3 sequence, oracle labels), i.e. about 60 bytes per pixel; twice that as the bound.
+RUN_BYTES_PER_PIXEL = 128
+RUN_BASE_BYTES = 512 * 2**20      # libraries, the TSDF model and one volume (476 MiB measured at 96 px)
 
 # `train`: bytes per input voxel of a patch for every float32 activation the U-Net keeps for the
 # backward pass (about 24 tensors per level, each level `channels[l] / 8**l` feature maps per voxel).
