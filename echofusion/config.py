@@ -66,15 +66,16 @@ def one_of(*choices) -> Limit:
     return Limit(choices=tuple(choices))
 
 
-def check(config: Any, where: str = "config") -> None:
+def check(config: Any, where: str = "config", _prefix: str = "") -> None:
     """Check every field of the (nested) dataclass ``config`` against its declared type and its
-    declared ``LIMITS``; raise :class:`ConfigError` naming the first bad setting."""
+    declared ``LIMITS``; raise :class:`ConfigError` naming the first bad setting
+    (``"WHERE: tracking.icp.iterations: expected a list, got 'abc'"``)."""
     hints = get_type_hints(type(config))
     limits = getattr(type(config), "LIMITS", {})
     for f in dataclasses.fields(config):
-        value, key = getattr(config, f.name), f"{where}.{f.name}"
+        value, key = getattr(config, f.name), f"{where}: {_prefix}{f.name}"
         if dataclasses.is_dataclass(value):
-            check(value, key)
+            check(value, where, f"{_prefix}{f.name}.")
             continue
         items = _check_type(value, hints.get(f.name, Any), key)
         limit = limits.get(f.name)
