@@ -1,6 +1,6 @@
 """The hostile-input sweep: every fault of issue 13 as one ``echofusion`` command, and a table.
 
-    python scripts/fuzz.py [--keep DIR] [--json PATH]
+    python scripts/fuzz.py [--keep DIR] [--json PATH] [--code CHECKOUT]
 
 Builds a small simulated sequence, a complete run of it and one hostile input per case (a full
 disk, paths out of the sequence folder, oversized options, bad config values, killed and repeated
@@ -9,7 +9,8 @@ one row per case: exit status, whether a traceback was printed, and the files th
 (new or changed files anywhere in the scratch folder, temporary ones included). A case is ``ok``
 when it ended with exit status 2, one error line, no traceback and no file left. The exit status of
 the script is 1 when any case is not ok. The full-disk and read-only cases need root (a tmpfs);
-without it they are listed as skipped.
+without it they are listed as skipped. ``--code`` runs another checkout's echofusion (e.g. an older
+main, to see what the sweep caught).
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[1]     # the checkout whose echofusion is run (--code)
 
 
 def echofusion(*args, timeout=600) -> tuple[int, str]:
@@ -154,8 +155,10 @@ def build(work: Path) -> tuple[list, list]:
     skip = None if have_full else "needs root (tmpfs)"
 
     def second_writer():
-        from echofusion.io.output import claim_output
-
+        try:
+            from echofusion.io.output import claim_output
+        except ImportError:      # a checkout without output claims: nothing holds OUT
+            return echofusion("run", seq, work / "locked", *oracle)
         with claim_output(work / "locked", folder=True):
             return echofusion("run", seq, work / "locked", *oracle)
 
@@ -234,7 +237,13 @@ def main_(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--keep", type=Path, default=None, help="build the cases in this folder and keep it")
     parser.add_argument("--json", type=Path, default=None, help="also write the table as JSON here")
+    parser.add_argument("--code", type=Path, default=None, help="the checkout to run (default: this one)")
+    parser.add_argument("--skip", action="append", default=[], metavar="TEXT",
+                        help="skip the cases whose name contains TEXT (e.g. 'patch-size' on a checkout that "
+                             "would grow without bound)")
     args = parser.parse_args(argv)
+    global ROOT
+    ROOT = (args.code or ROOT).resolve()
     sys.path.insert(0, str(ROOT))
     work = args.keep or Path(tempfile.mkdtemp(prefix="echofusion-fuzz-"))
     work.mkdir(parents=True, exist_ok=True)
@@ -243,6 +252,7 @@ def main_(argv=None) -> int:
     try:
         cases, mounts = build(work)
         for name, command, skip in cases:
+            skip = skip or next((f"--skip {t}" for t in args.skip if t in name), None)
             if skip:
                 rows.append({"case": name, "exit": None, "traceback": None, "files_left": None, "ok": None,
                              "note": skip})
