@@ -20,9 +20,12 @@ GIB = 2**30
 RUN_BYTES_PER_PIXEL = 128
 RUN_BASE_BYTES = 512 * 2**20      # libraries, the TSDF model and one volume (476 MiB measured at 96 px)
 
-# `train`: bytes per input voxel of a patch for every float32 activation the U-Net keeps for the
-# backward pass (about 24 tensors per level, each level `channels[l] / 8**l` feature maps per voxel).
-TRAIN_TENSORS_PER_LEVEL = 24
+# `train`: float32 activations the U-Net keeps for the backward pass, per level l with
+# `channels[l] / 8**l` feature maps per input voxel. Measured (CPU, Adam, the default network):
+# peak RSS grew 233 MiB for a 2 x 64^3 batch, 466 bytes per voxel; 12 tensors per level give
+# 1020 bytes per voxel for the default channels, about twice that, as the bound.
+TRAIN_TENSORS_PER_LEVEL = 12
+TRAIN_BASE_BYTES = 512 * 2**20    # libraries and the network (481 MiB measured before the first step)
 
 
 def available_memory_bytes() -> int:
@@ -58,4 +61,4 @@ def train_memory_bytes(patch_size: int, batch_size: int, channels) -> float:
     """Estimated memory of one training step: activations of the U-Net for ``batch_size`` patches
     of ``patch_size``^3 voxels (float32), kept for the backward pass."""
     per_voxel = sum(c / 8.0**level for level, c in enumerate(channels)) * TRAIN_TENSORS_PER_LEVEL * 4
-    return float(batch_size) * float(patch_size) ** 3 * per_voxel
+    return TRAIN_BASE_BYTES + float(batch_size) * float(patch_size) ** 3 * per_voxel

@@ -62,8 +62,9 @@ def edited(seq: Path, dst: Path, change) -> Path:
     return dst
 
 
-def build(work: Path) -> tuple[list, list]:
-    """The inputs in ``work`` and the cases: (name, args or a callable returning (rc, stderr))."""
+def build(work: Path, mounts: list) -> list:
+    """The inputs in ``work`` and the cases: (name, args or a callable returning (rc, stderr), why
+    skipped or None); the tmpfs mounted are appended to ``mounts``."""
     import numpy as np
     import SimpleITK as sitk
 
@@ -141,7 +142,7 @@ def build(work: Path) -> tuple[list, list]:
     (truncated / "mesh.ply").write_bytes(mesh[: len(mesh) // 3])
     unfinished = work / "unfinished"
     shutil.copytree(done, unfinished)
-    (unfinished / "run.json").unlink()
+    (unfinished / "run.json").unlink(missing_ok=True)      # (a checkout without run records has none)
     (work / "afile").write_text("a file, not a folder")
     sparse = np.zeros((64, 64, 64), np.uint8)
     sparse[:, 10:54:8] = 1
@@ -152,6 +153,7 @@ def build(work: Path) -> tuple[list, list]:
     readonly = work / "readonly"
     have_full = mount_tmpfs(full, "size=256k")
     have_ro = mount_tmpfs(readonly, "ro,size=64k")
+    mounts += [m for m, ok in ((full, have_full), (readonly, have_ro)) if ok]
     skip = None if have_full else "needs root (tmpfs)"
 
     def second_writer():
@@ -230,7 +232,7 @@ def build(work: Path) -> tuple[list, list]:
         ("evaluate a run killed before its record", killed_then_evaluate, None),
         ("second writer into one OUT", second_writer, None),
     ]
-    return cases, [full, readonly]
+    return cases
 
 
 def main_(argv=None) -> int:
@@ -250,7 +252,7 @@ def main_(argv=None) -> int:
     mounts = []
     rows = []
     try:
-        cases, mounts = build(work)
+        cases = build(work, mounts)
         for name, command, skip in cases:
             skip = skip or next((f"--skip {t}" for t in args.skip if t in name), None)
             if skip:

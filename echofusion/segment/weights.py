@@ -15,7 +15,7 @@ import subprocess
 from pathlib import Path
 from typing import Any
 
-from echofusion.errors import WeightsError
+from echofusion.errors import OutputError, WeightsError
 from echofusion.io.atomic import atomic_path, write_text
 from echofusion.segment.network import NetworkConfig, Normalisation
 
@@ -91,8 +91,27 @@ def save_tensors(path: str | Path, tensors: dict, metadata: dict[str, str] | Non
     from safetensors.torch import save_file
 
     tensors = {k: v.detach().contiguous().cpu() for k, v in tensors.items()}
-    with atomic_path(path) as tmp:
-        save_file(tensors, str(tmp), metadata=metadata)
+    def verify(tmp: Path) -> None:   # read the written file back: a short write (full disk) fails here
+        from safetensors import SafetensorError, safe_open
+
+        try:
+            with safe_open(str(tmp), framework="pt") as f:
+                keys = set(f.keys())
+                for key in keys:
+                    f.get_slice(key)
+            size_ok = tmp.stat().st_size >= sum(t.numel() * t.element_size() for t in tensors.values())
+        except (SafetensorError, OSError, ValueError) as exc:
+            raise OutputError(f"cannot write {path}: the written file does not read back ({exc})") from None
+        if keys != set(tensors) or not size_ok:
+            raise OutputError(f"cannot write {path}: the written file is incomplete (disk full?)")
+
+    from safetensors import SafetensorError
+
+    with atomic_path(path, verify=verify) as tmp:
+        try:
+            save_file(tensors, str(tmp), metadata=metadata)
+        except SafetensorError as exc:   # e.g. "I/O error: No space left on device"
+            raise OutputError(f"cannot write {path}: {str(exc)[:200]}") from None
 
 
 def load_tensors(path: str | Path) -> dict:

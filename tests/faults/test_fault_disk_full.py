@@ -83,3 +83,13 @@ def test_run_on_a_full_disk(full, sequence, small_config):
     rc, _, err = run_cli("run", sequence, full / "run", "--segmenter", "oracle", "--config", small_config, "--quiet")
     assert one_line_error(rc, err), err
     assert not (full / "run").exists() and not partials(full)
+
+
+def test_weights_short_write_is_refused(full):
+    import torch
+
+    from echofusion.segment.weights import save_tensors
+
+    with pytest.raises(OutputError, match="w.safetensors"):
+        save_tensors(full / "w.safetensors", {"w": torch.rand(128, 1024)})   # 512 KB
+    assert list(full.iterdir()) == []

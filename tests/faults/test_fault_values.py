@@ -74,7 +74,9 @@ def test_memory_estimates_refuse_what_does_not_fit():
         require_memory(run_memory_bytes(4096), "image_size_px = 4096", available_bytes=GIB)
     require_memory(run_memory_bytes(480), "image_size_px = 480", available_bytes=GIB)
     # the U-Net's activations grow with the cube of the patch edge
-    assert train_memory_bytes(128, 2, (16, 32, 64, 128)) == pytest.approx(8 * train_memory_bytes(64, 2, (16, 32, 64, 128)))
+    base = train_memory_bytes(0, 2, (16, 32, 64, 128))
+    assert train_memory_bytes(128, 2, (16, 32, 64, 128)) - base == pytest.approx(
+        8 * (train_memory_bytes(64, 2, (16, 32, 64, 128)) - base))
     with pytest.raises(ResourceError, match="patch_size 512"):
         require_memory(train_memory_bytes(512, 2, (16, 32, 64, 128)), "patch_size 512", available_bytes=64 * GIB)
 
