@@ -245,8 +245,8 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     from echofusion.segment.weights import WeightsInfo, git_commit, save_weights
 
     config = config or TrainConfig()
-    check(config, "train config")
     _check_config(config)
+    check(config, "train config")
     _check_memory(config)
     out = Path(out)
     world = int(os.environ.get("WORLD_SIZE", "1"))
