@@ -51,21 +51,12 @@ def _remove(path: Path) -> None:
             path.unlink()
 
 
-def _fsync(path: Path) -> None:
-    """Flush a written file to the disk, so that a full disk shows now (delayed allocation) and not later."""
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
 @contextlib.contextmanager
 def atomic_path(path: str | Path, verify: Callable[[Path], None] | None = None):
-    """Yield a temporary path beside ``path``; when the block succeeds, flush the file, call
-    ``verify(tmp)`` (which raises when the file is not what was meant, e.g. a writer that did not
-    report a full disk) and rename it to ``path``; on any error delete it. OS errors become
-    :class:`OutputError`."""
+    """Yield a temporary path beside ``path``; when the block succeeds, call ``verify(tmp)`` (which
+    raises when the file is not what was meant, e.g. from a writer that did not report a full disk)
+    and rename it to ``path``; on any error delete it. OS errors become :class:`OutputError`.
+    (No ``fsync``: the promise is against full disks, kills and errors, not power loss.)"""
     path = Path(path)
     tmp = partial_path(path)
     try:
@@ -74,8 +65,6 @@ def atomic_path(path: str | Path, verify: Callable[[Path], None] | None = None):
             yield tmp
             if not tmp.exists():
                 raise OutputError(f"cannot write {path}: the writer produced no file")
-            if tmp.is_file():
-                _fsync(tmp)
             if verify is not None:
                 verify(tmp)
             os.replace(tmp, path)

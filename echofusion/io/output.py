@@ -138,7 +138,10 @@ def staged_folder(out: str | Path, overwrite: bool = False, inputs=()):
         try:
             with os_errors(out):
                 staging.mkdir()
-            yield staging
+            try:
+                yield staging
+            except OutputError as exc:   # name the file by where it was meant to go, not the staging folder
+                raise OutputError(str(exc).replace(str(staging), str(out))) from None
             replace_path(staging, out)
         finally:
             _remove(staging)

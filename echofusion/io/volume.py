@@ -8,6 +8,7 @@ order as the array axes; ``origin_xyz_mm`` and ``direction`` are physical (x, y,
 from __future__ import annotations
 
 import dataclasses
+import os
 from pathlib import Path
 
 import numpy as np
@@ -178,22 +179,61 @@ def _nifti_header(path: Path):
                 header = f.read(352)
     except (OSError, zlib.error, gzip.BadGzipFile) as exc:
         raise InputError(f"cannot read image {path}: {exc}") from None
+    parsed = _parse_nifti_header(header, path)
+    if parsed is None:
+        return None  # NIfTI-2 or not NIfTI at all: let ITK decide
+    endian, datatype, vox_offset, n, expected, _ = parsed
+    if n and length < expected:
+        raise InputError(f"cannot read image {path}: truncated ({length} of {expected} bytes)")
+    return endian, datatype, vox_offset, n
+
+
+def _parse_nifti_header(header: bytes, path: Path):
+    """``(endian, datatype, vox_offset, voxel count, data end in bytes, size (x, y, z, ...))`` of a
+    NIfTI-1 header; None when it is not one."""
+    import struct
+
     if len(header) < 348:
         raise InputError(f"cannot read image {path}: shorter than a NIfTI header")
     for endian in "<>":
         if struct.unpack(endian + "i", header[:4])[0] == 348:
             break
     else:
-        return None  # NIfTI-2 or not NIfTI at all: let ITK decide
+        return None
     dims = struct.unpack(endian + "8h", header[40:56])
     datatype = struct.unpack(endian + "h", header[70:72])[0]
     bitpix = struct.unpack(endian + "h", header[72:74])[0]
     vox_offset = struct.unpack(endian + "f", header[108:112])[0]
-    n = int(np.prod([max(d, 1) for d in dims[1 : dims[0] + 1]])) if 0 < dims[0] <= 7 else 0
-    expected = int(vox_offset) + n * bitpix // 8
-    if n and length < expected:
-        raise InputError(f"cannot read image {path}: truncated ({length} of {expected} bytes)")
-    return endian, datatype, vox_offset, n
+    size = tuple(max(d, 1) for d in dims[1 : dims[0] + 1]) if 0 < dims[0] <= 7 else ()
+    n = int(np.prod(size)) if size else 0
+    return endian, datatype, vox_offset, n, int(vox_offset) + n * bitpix // 8, size
+
+
+def _written_nifti_size(path: Path) -> tuple[int, ...]:
+    """The size (x, y, z, ...) of a NIfTI-1 file just written, checked whole without decompressing it:
+    the data length the header promises against the file's length, or for ``.nii.gz`` against the
+    gzip trailer's ISIZE (ITK writes one gzip member), which a short file does not end with."""
+    import struct
+    import zlib
+
+    with open(path, "rb") as f:
+        head = f.read(1 << 16)
+        f.seek(-4, os.SEEK_END)
+        isize = struct.unpack("<I", f.read(4))[0]
+    gz = path.name.lower().endswith(".gz")
+    try:
+        header = zlib.decompressobj(16 + zlib.MAX_WBITS).decompress(head, 352) if gz else head[:352]
+    except zlib.error as exc:
+        raise InputError(f"not a gzip file ({exc})") from None
+    parsed = _parse_nifti_header(header, path)
+    if parsed is None:
+        raise InputError("not a NIfTI-1 file")
+    expected, size = parsed[4], parsed[5]
+    if gz and isize != expected % 2**32:
+        raise InputError(f"the compressed data does not end with its {expected} bytes")
+    if not gz and path.stat().st_size < expected:
+        raise InputError(f"holds {path.stat().st_size} of {expected} bytes")
+    return size
 
 
 def read_volume(path: str | Path) -> Volume:
@@ -221,19 +261,19 @@ def _itk_reason(exc: RuntimeError) -> str:
 def verify_image_file(path: Path, shape_zyx: tuple[int, ...], final: str | Path | None = None) -> None:
     """Check that the image file just written at ``path`` is whole: SimpleITK's writers do not report a
     short write (a full disk), so read it back (a NIfTI: the data length against its header, which
-    ITK does not check) and compare its size (Z, Y, X[, T]) with ``shape_zyx``. Raises :class:`OutputError`."""
+    ITK does not check; other formats: a full read) and compare its size ((T,) Z, Y, X) with
+    ``shape_zyx``. Raises :class:`OutputError`."""
     final = final or path
     try:
         if path.name.lower().endswith((".nii", ".nii.gz")):
-            if _nifti_header(path) is None:
-                raise InputError("not a NIfTI-1 file")
-        reader = sitk.ImageFileReader()
-        reader.SetFileName(str(path))
-        reader.ReadImageInformation()
-        size = tuple(reader.GetSize())[::-1]
-        if not path.name.lower().endswith((".nii", ".nii.gz")):
+            size = _written_nifti_size(path)[::-1]
+        else:
+            reader = sitk.ImageFileReader()
+            reader.SetFileName(str(path))
+            reader.ReadImageInformation()
+            size = tuple(reader.GetSize())[::-1]
             reader.Execute()      # reads (and decompresses) the data: a short file fails here
-    except (InputError, RuntimeError) as exc:
+    except (InputError, RuntimeError, OSError) as exc:
         raise OutputError(f"cannot write {final}: the written file does not read back whole (disk full?): "
                           f"{str(exc).splitlines()[0][:160] if str(exc) else ''}") from None
     if size != tuple(shape_zyx):

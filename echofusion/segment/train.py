@@ -67,7 +67,7 @@ class TrainConfig:
               "lr_schedule": one_of("constant", "cosine"), "min_lr_fraction": FRACTION, "weight_decay": NON_NEGATIVE,
               "noise_std": NON_NEGATIVE, "flip_prob": FRACTION, "pos": NON_NEGATIVE, "neg": NON_NEGATIVE,
               "labels": one_of("weak", "full"), "val_fraction": FRACTION, "max_steps": between(1, 10**9),
-              "max_minutes": POSITIVE, "val_every": between(1, 10**9), "max_empty_foreground": FRACTION,
+              "max_minutes": POSITIVE, "val_every": between(1, 10**9), "max_empty_foreground": Limit(high=1.0),
               "log_every": between(1, 10**9), "checkpoint_every": between(1, 10**9), "seed": NON_NEGATIVE,
               "spacing_mm": POSITIVE, "max_frames_per_sequence": between(1, 10**9)}
 
