@@ -4,7 +4,9 @@ from __future__ import annotations
 
 HELP = "track and reconstruct the target in a sequence (trajectory, mesh, compounded volume, report)"
 DESCRIPTION = (HELP + ". Writes into OUT: trajectory.tum, fragments.json, fragments/, mesh.ply, "
-               "compounded.nii.gz, metrics.json, report.html.")
+               "compounded.nii.gz, metrics.json, report.html and, last, the completion record run.json. "
+               "The run is built beside OUT and put in place only when complete; an existing OUT is "
+               "replaced only with --overwrite.")
 
 
 def add_arguments(p) -> None:
