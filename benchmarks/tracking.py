@@ -60,7 +60,7 @@ def _ours(seq_path: Path, policy: str, image_px: int, folder: Path, volumetric: 
     tracking.volumetric.enabled = volumetric
     config = PipelineConfig(tracking=tracking, image_size_px=image_px, report=False, progress=False)
     out = folder / f"run_{seq_path.name}_{name or policy}"
-    metrics = run_pipeline(sequence, out, config, OracleSegmenter(sequence))
+    metrics = run_pipeline(sequence, out, config, OracleSegmenter(sequence), overwrite=True)
     ev = evaluate_run(sequence, out)
     spf = metrics["seconds_per_frame"]
     return {
@@ -100,7 +100,7 @@ def _memory(frames: int, size: int, image_px: int, folder: Path) -> float:
             "from echofusion.pipeline import PipelineConfig, run_pipeline\n"
             "from echofusion.segment.oracle import OracleSegmenter\n"
             "s = read_sequence(%r)\n"
-            "run_pipeline(s, %r, PipelineConfig(image_size_px=%d, report=False, progress=False), OracleSegmenter(s))\n"
+            "run_pipeline(s, %r, PipelineConfig(image_size_px=%d, report=False, progress=False), OracleSegmenter(s), overwrite=True)\n"
             "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)\n"
             % (str(ROOT), str(seq), str(folder / "memory_run"), image_px))
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

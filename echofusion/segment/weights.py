@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import subprocess
 from pathlib import Path
 from typing import Any
 
-from echofusion.errors import WeightsError
+from echofusion.errors import OutputError, WeightsError
 from echofusion.io.atomic import atomic_path, write_text
 from echofusion.segment.network import NetworkConfig, Normalisation
 
@@ -44,9 +45,19 @@ class WeightsInfo:
     def from_json(cls, d: dict, where: str = "weights config") -> "WeightsInfo":
         if not isinstance(d, dict) or d.get("format") != FORMAT:
             raise WeightsError(f"{where} is not an {FORMAT} config")
-        return cls(network=NetworkConfig.from_json(d.get("network", {})), spacing_mm=float(d.get("spacing_mm", 1.0)),
-                   normalisation=Normalisation.from_json(d.get("normalisation", {})),
-                   target=str(d.get("target", "fetal-head")), training=dict(d.get("training", {})))
+        try:
+            spacing_mm = float(d.get("spacing_mm", 1.0))
+            normalisation = Normalisation.from_json(d.get("normalisation", {}))
+            training = dict(d.get("training", {}))
+        except (TypeError, ValueError, AttributeError) as exc:
+            raise WeightsError(f"{where}: malformed entry ({exc})") from None
+        if not (math.isfinite(spacing_mm) and spacing_mm > 0) or not (
+                math.isfinite(normalisation.scale) and normalisation.scale != 0 and math.isfinite(normalisation.offset)):
+            raise WeightsError(f"{where}: spacing_mm must be a positive number and the normalisation finite, "
+                               f"got {d.get('spacing_mm')!r} and {d.get('normalisation')!r}")
+        return cls(network=NetworkConfig.from_json(d.get("network", {}), where=f"{where}: network"),
+                   spacing_mm=spacing_mm, normalisation=normalisation,
+                   target=str(d.get("target", "fetal-head")), training=training)
 
 
 def config_path(weights_path: str | Path) -> Path:
@@ -102,8 +113,27 @@ def save_tensors(path: str | Path, tensors: dict, metadata: dict[str, str] | Non
     from safetensors.torch import save_file
 
     tensors = {k: v.detach().contiguous().cpu() for k, v in tensors.items()}
-    with atomic_path(path) as tmp:
-        save_file(tensors, str(tmp), metadata=metadata)
+    def verify(tmp: Path) -> None:   # read the written file back: a short write (full disk) fails here
+        from safetensors import SafetensorError, safe_open
+
+        try:
+            with safe_open(str(tmp), framework="pt") as f:
+                keys = set(f.keys())
+                for key in keys:
+                    f.get_slice(key)
+            size_ok = tmp.stat().st_size >= sum(t.numel() * t.element_size() for t in tensors.values())
+        except (SafetensorError, OSError, ValueError) as exc:
+            raise OutputError(f"cannot write {path}: the written file does not read back ({exc})") from None
+        if keys != set(tensors) or not size_ok:
+            raise OutputError(f"cannot write {path}: the written file is incomplete (disk full?)")
+
+    from safetensors import SafetensorError
+
+    with atomic_path(path, verify=verify) as tmp:
+        try:
+            save_file(tensors, str(tmp), metadata=metadata)
+        except SafetensorError as exc:   # e.g. "I/O error: No space left on device"
+            raise OutputError(f"cannot write {path}: {str(exc)[:200]}") from None
 
 
 def load_tensors(path: str | Path) -> dict:
@@ -141,7 +171,7 @@ def read_info(path: str | Path) -> WeightsInfo:
         raise WeightsError(f"the weights {path} have no config {cfg.name} beside them")
     try:
         doc = json.loads(cfg.read_text())
-    except (ValueError, UnicodeDecodeError) as exc:
+    except (ValueError, UnicodeDecodeError, RecursionError) as exc:
         raise WeightsError(f"{cfg} is not valid JSON: {exc}") from None
     return WeightsInfo.from_json(doc, where=str(cfg))
 
