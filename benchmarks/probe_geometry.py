@@ -1,12 +1,26 @@
-"""Accuracy of the sector detection over random sectors: apex error (mm) and field-of-view errors (deg).
+"""Accuracy of the sector detection over sectors of known geometry: apex error (lateral and along the
+beam, mm), field-of-view and face-angle errors (deg), beam-direction error (deg) and the overlap of
+the detected fan with the data's non-zero region.
 
-Settings: realistic sectors of the simulator (``echofusion.simulate.config.draw_sector``, pyramid and
-curvilinear, 128^3 at 1 mm) voxelised exactly as the simulator does (its non-zero region is
-``SectorGeometry.contains`` at the voxel centres) with speckle and a dark fluid ball cutting an edge;
-off-centre apexes and other beam axes; and a few whole frames of the simulator itself. Baseline in
-the same run: the paper's plain Hough lines, without the least-squares refinement.
+Settings (synthetic speckle, some cases with a dark fluid ball cutting a face; the non-zero region
+is ``SectorGeometry.contains`` at the voxel centres, cut by the volume box):
 
-    .venv/bin/python benchmarks/probe_geometry.py [--cases 12] [--sim-frames 2] [--size 128]
+- pyramid, curvilinear: the simulator's realistic sectors (``draw_sector``), 1 mm, beam +y;
+- other-axes: beams along the other five volume axes;
+- tilted: both fans tilted 1-5 deg from the beam;  asymmetric: faces 5-12 deg apart in their angle
+  from the beam (tilt 2.5-6 deg), on one fan or both;
+- oblique: beams 5-30 deg off each of the six volume axes, any roll;
+- voxels: spacing 0.3-6 mm (anisotropic by up to 15 %), sector scaled to the field;
+- directions: flipped and permuted direction matrices and arbitrary rotations;
+- iE33-like: the issue's Philips iE33 export (56x52x56 at 3.78/3.72/3.29 mm and 38x35x38 at
+  5.57/5.53/4.84 mm, direction diag(-1, -1, 1), beam +z, azimuth faces at 37.0 and 39.2 deg,
+  elevation faces at +-34.16 deg, far surface 175 mm on the axis and 184 mm at the corners);
+- simulator frames: whole frames of the simulator (pyramid and curvilinear).
+
+Methods in the same run: ours (each face fitted in 3D, ``method="faces"``), the previous refined
+central-slice Hough fit, and the paper's plain Hough step (the baseline).
+
+    .venv/bin/python benchmarks/probe_geometry.py [--cases 6] [--sim-frames 1] [--methods faces,hough-refined,hough]
 
 Prints a table and writes it to benchmarks/results/probe_geometry.json.
 """
@@ -16,6 +30,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -31,97 +46,250 @@ from sector_helpers import fill_sector, sector_grid  # noqa: E402  (the tests' s
 from run_all import machine  # noqa: E402  (CPU, cores, library versions)
 from echofusion.errors import SectorNotFoundError  # noqa: E402
 from echofusion.geometry.sector import SectorGeometry  # noqa: E402
-from echofusion.geometry.sector_detect import SectorDetectConfig, detect_sector  # noqa: E402
+from echofusion.geometry.sector_detect import SectorDetectConfig, detect_sector, fan_overlap  # noqa: E402
+from echofusion.io.volume import Volume  # noqa: E402
 
-APEX_TOL_MM, FOV_TOL_DEG = 1.0, 1.0
+APEX_TOL_MM, ANGLE_TOL_DEG, MIN_OVERLAP = 1.0, 1.0, 0.95
+METHODS = {"faces": ("faces (ours)", SectorDetectConfig()),
+           "hough-refined": ("Hough refined (prev.)", SectorDetectConfig(method="hough")),
+           "hough": ("Hough only (paper)", SectorDetectConfig(method="hough", refine=False))}
+SETTINGS = ("pyramid", "curvilinear", "other-axes", "tilted", "asymmetric", "oblique", "voxels", "directions",
+            "iE33-like")
 
 
-def draw(setting: str, size: int, rng: np.random.Generator) -> SectorGeometry:
+def rotation(axis, angle_rad: float) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    axis = np.asarray(axis, float)
+    return Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle_rad).as_matrix()
+
+
+def fan_grid(sector: SectorGeometry, spacing_xyz, direction=np.eye(3), depth_mm: float | None = None,
+             cut: float = 0.04) -> Volume:
+    """An empty grid (index axes along ``direction``'s columns) around the sector's fan up to
+    ``depth_mm`` (default radius_max): the bounding box of the fan, cut by ``cut`` of its size on
+    every side, so that the box cuts the sector as an export does."""
+    depth = sector.radius_max_mm if depth_mm is None else depth_mm
+    angles = np.radians(sector.face_angles_deg())
+    az = np.linspace(angles[0], angles[1], 9)
+    el = np.linspace(angles[2], angles[3], 9)
+    A, E = np.meshgrid(az, el)
+    pts = np.concatenate([sector.points_from_beam(A.ravel(), E.ravel(), np.full(A.size, r))
+                          for r in (sector.radius_min_mm, depth)])
+    direction = np.asarray(direction, float)
+    local = pts @ direction  # coordinates along the index axes
+    lo, hi = local.min(axis=0), local.max(axis=0)
+    lo, hi = lo + cut * (hi - lo), hi - cut * (hi - lo)
+    spacing = np.asarray(spacing_xyz, float)
+    size_xyz = np.maximum(np.ceil((hi - lo) / spacing).astype(int) + 1, 8)
+    origin = direction @ lo
+    return Volume(np.zeros(tuple(size_xyz[::-1]), np.uint8), spacing_zyx_mm=tuple(spacing[::-1]),
+                  origin_xyz_mm=tuple(origin), direction=direction)
+
+
+def draw_sim(probe: str, rng) -> SectorGeometry:
     from echofusion.simulate.config import SimulationConfig, draw_sector
 
-    probe = "curvilinear" if setting.startswith("curvilinear") else "pyramid"
-    sector = draw_sector(SimulationConfig(size=size, probe=probe), rng)
-    if setting in ("off-centre", "other-axes"):
-        sector = dataclasses.replace(sector, apex_mm=(rng.uniform(-6, 6), sector.apex_mm[1], rng.uniform(-6, 6)),
-                                     azimuth_fov_deg=rng.uniform(45, 85), elevation_fov_deg=rng.uniform(40, 80))
+    return draw_sector(SimulationConfig(size=128, probe=probe), rng)
+
+
+def signed_axis_rotation(name: str) -> np.ndarray:
+    """A rotation taking the +y beam to the named axis."""
+    target = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1),
+              "-z": (0, 0, -1)}[name]
+    y, t = np.array([0.0, 1.0, 0.0]), np.array(target, float)
+    axis = np.cross(y, t)
+    if np.linalg.norm(axis) < 1e-9:
+        return np.eye(3) if t[1] > 0 else rotation([0, 0, 1], math.pi)
+    return rotation(axis, math.acos(np.clip(y @ t, -1, 1)))
+
+
+def turned(sector: SectorGeometry, R: np.ndarray) -> SectorGeometry:
+    """The sector rotated by R about the origin (its apex, beam and azimuth axis turn with it)."""
+    b, u, _ = sector.axes()
+    return dataclasses.replace(sector, apex_mm=tuple(R @ np.asarray(sector.apex_mm)), beam_direction=tuple(R @ b),
+                               azimuth_direction=tuple(R @ u))
+
+
+def make_case(setting: str, i: int, rng) -> tuple[SectorGeometry, Volume, str]:
+    """(truth, volume, description) of case ``i`` of a setting."""
+    blob = float(rng.uniform(4, 8)) if i % 2 else 0.0
+    probe = "curvilinear" if setting == "curvilinear" or (setting != "pyramid" and i % 3 == 2) else "pyramid"
+    base = draw_sim(probe, rng)
+    base = dataclasses.replace(base, apex_mm=(rng.uniform(-5, 5), base.apex_mm[1], rng.uniform(-5, 5)),
+                               radius_max_mm=float(rng.uniform(100, 140)))
+    spacing, direction, depth, cut = (1.0, 1.0, 1.0), np.eye(3), None, 0.04
+    note = probe
     if setting == "other-axes":
-        axis = ["+x", "-x", "+z", "-z", "-y"][rng.integers(5)]
-        b = np.array({"+x": (1, 0, 0), "-x": (-1, 0, 0), "+z": (0, 0, 1), "-z": (0, 0, -1), "-y": (0, -1, 0)}[axis])
-        k = int(np.argmax(np.abs(b)))
-        # the same sector turned so that it enters the box through its face at 0 along the beam
-        lateral = [a for a in range(3) if a != k]
-        apex = np.zeros(3)
-        apex[lateral[0]], apex[lateral[1]] = sector.apex_mm[0], sector.apex_mm[2]
-        apex[k] = sector.apex_mm[1] * b[k]
-        sector = dataclasses.replace(sector, beam_axis=axis, apex_mm=tuple(apex))
-    return sector
+        name = ["+x", "-x", "+z", "-z", "-y"][i % 5]
+        base = turned(base, signed_axis_rotation(name))
+        base = dataclasses.replace(base, beam_direction=None, azimuth_direction=None, beam_axis=name)
+        note += f" beam {name}"
+    elif setting == "tilted":
+        ta, te = rng.choice([-1, 1], 2) * rng.uniform(1, 5, 2)
+        base = dataclasses.replace(base, azimuth_tilt_deg=float(ta), elevation_tilt_deg=float(te))
+        note += f" tilt {ta:+.1f}/{te:+.1f} deg"
+    elif setting == "asymmetric":
+        ta = float(rng.choice([-1, 1]) * rng.uniform(2.5, 6))
+        te = float(rng.choice([-1, 1]) * rng.uniform(2.5, 6)) if i % 2 else 0.0
+        base = dataclasses.replace(base, azimuth_tilt_deg=ta, elevation_tilt_deg=te)
+        note += f" faces {abs(2 * ta):.1f}/{abs(2 * te):.1f} deg apart"
+    elif setting == "oblique":
+        name = ["+x", "-x", "+y", "-y", "+z", "-z"][i % 6]
+        off = float(rng.uniform(5, 30))
+        axis = np.cross(rng.normal(size=3), [0.0, 1.0, 0.0])
+        # any roll up to 35 deg: the azimuth fan stays the one whose u lies nearest the named axis's u
+        R = signed_axis_rotation(name) @ rotation(axis, math.radians(off)) @ rotation([0, 1, 0], rng.uniform(-0.6, 0.6))
+        base = turned(base, R)
+        note += f" {off:.0f} deg off {name}"
+    elif setting == "voxels":
+        s = float(np.exp(rng.uniform(np.log(0.3), np.log(6.0)))) if i > 1 else (0.3, 6.0)[i]
+        spacing = tuple(s * rng.uniform(0.87, 1.15, 3))
+        scale = float(np.clip(s / 1.2, 0.3, 3.0))  # the field grows with the voxel: 40-120 voxels across
+        # (a curvilinear fan keeps 90 mm of depth beyond its near radius: its faces must be long
+        # against the distance to its apexes for any method to see them)
+        depth = max(base.radius_max_mm * scale, base.radius_min_mm * scale + (90.0 if probe == "curvilinear" else 0))
+        base = dataclasses.replace(base, apex_mm=tuple(scale * np.asarray(base.apex_mm)),
+                                   radius_min_mm=base.radius_min_mm * scale, radius_max_mm=depth,
+                                   azimuth_offset_mm=base.azimuth_offset_mm * scale,
+                                   elevation_offset_mm=base.elevation_offset_mm * scale)
+        blob *= scale
+        depth = None
+        note += f" voxels {s:.2f} mm"
+    elif setting == "directions":
+        if i % 3 == 2:
+            from scipy.spatial.transform import Rotation
+
+            direction = Rotation.random(random_state=int(rng.integers(1 << 31))).as_matrix()
+            depth, cut = None, 0.0  # a rotated box cut at its sides could cut a whole face off
+            note += " rotated direction"
+        else:
+            perm = rng.permutation(3)
+            direction = np.eye(3)[:, perm] * rng.choice([-1.0, 1.0], 3)
+            note += f" direction {np.round(direction).astype(int).tolist()}"
+    elif setting == "iE33-like":
+        return ie33_case(i, rng)
+    volume = fill_sector(fan_grid(base, spacing, direction, depth, cut), base, rng, blob_mm=blob)
+    return base, volume, note
 
 
-def errors(found: SectorGeometry, truth: SectorGeometry) -> dict:
-    return {"apex_mm": float(np.linalg.norm(np.subtract(found.apex_mm, truth.apex_mm))),
+def ie33_case(i: int, rng) -> tuple[SectorGeometry, Volume, str]:
+    """The issue's iE33 export: beam +z, direction diag(-1, -1, 1), azimuth faces 37.0 / 39.2 deg,
+    elevation +-34.16 deg, far surface 175 mm on the axis and 184 mm at the corners (a sphere of
+    radius 203.6 mm about a point 28.6 mm behind the apex), the box the fan's bounding box."""
+    fine = i % 2 == 0
+    shape_xyz, spacing = ((56, 52, 56), (3.78, 3.72, 3.29)) if fine else ((38, 35, 38), (5.57, 5.53, 4.84))
+    truth = SectorGeometry(apex_mm=(float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), -4.0), beam_axis="+z",
+                           azimuth_fov_deg=76.2, azimuth_tilt_deg=1.1, elevation_fov_deg=68.32,
+                           radius_min_mm=6.0, radius_max_mm=190.0)
+    direction = np.diag([-1.0, -1.0, 1.0])
+    extent = (np.array(shape_xyz) - 1) * np.array(spacing)
+    # lateral: centred on the beam; along the beam: from the apex's plane to 184 mm below it
+    origin = np.array([extent[0] / 2, extent[1] / 2, truth.apex_mm[2]])
+    grid = Volume(np.zeros(tuple(shape_xyz[::-1]), np.uint8), spacing_zyx_mm=tuple(spacing[::-1]),
+                  origin_xyz_mm=tuple(origin), direction=direction)
+    volume = fill_sector(grid, truth, rng, blob_mm=0.0)
+    nz, ny, nx = grid.shape
+    idx = np.argwhere(np.ones(grid.shape, bool))[:, ::-1].astype(float)
+    pts = grid.physical_points(idx)
+    centre = np.asarray(truth.apex_mm) - 28.6 * np.array([0.0, 0.0, 1.0])
+    beyond = (np.linalg.norm(pts - centre, axis=1) > 203.6).reshape(grid.shape)
+    array = volume.array.copy()
+    array[beyond] = 0
+    _, _, r = truth.beam_coordinates(pts[~beyond.ravel() & (array.ravel() > 0)])
+    truth = dataclasses.replace(truth, radius_max_mm=float(np.quantile(r, 0.999)))
+    return truth, volume.with_array(array), f"iE33 {'56x52x56' if fine else '38x35x38'} frame {i // 2}"
+
+
+def errors(found: SectorGeometry, truth: SectorGeometry, overlap: float) -> dict:
+    b = truth.axes()[0]
+    d = np.subtract(found.apex_mm, truth.apex_mm)
+    along = float(d @ b)
+    faces_found, faces_true = np.array(found.face_angles_deg()), np.array(truth.face_angles_deg())
+    beam = math.degrees(math.acos(np.clip(found.axes()[0] @ b, -1, 1)))
+    return {"apex_lateral_mm": float(np.linalg.norm(d - along * b)), "apex_along_mm": abs(along),
             "azimuth_deg": abs(found.azimuth_fov_deg - truth.azimuth_fov_deg),
             "elevation_deg": abs(found.elevation_fov_deg - truth.elevation_fov_deg),
-            "axis_ok": found.beam_axis == truth.beam_axis}
+            "face_deg": float(np.abs(faces_found - faces_true).max()), "beam_deg": beam,
+            "offset_mm": max(abs(found.azimuth_offset_mm - truth.azimuth_offset_mm),
+                             abs(found.elevation_offset_mm - truth.elevation_offset_mm)),
+            "overlap": overlap}
 
 
-def summarise(name: str, method: str, rows: list[dict], seconds: list[float]) -> dict:
-    ok = [r for r in rows if r is not None]
-    def stat(key, fn):
-        return float(fn([r[key] for r in ok])) if ok else float("nan")
-    within = sum(1 for r in ok if r["apex_mm"] <= APEX_TOL_MM and r["azimuth_deg"] <= FOV_TOL_DEG
-                 and r["elevation_deg"] <= FOV_TOL_DEG and r["axis_ok"])
-    return {"setting": name, "method": method, "cases": len(rows), "found": len(ok), "within_tolerance": within,
-            "apex_err_median_mm": stat("apex_mm", np.median), "apex_err_max_mm": stat("apex_mm", np.max),
-            "az_err_median_deg": stat("azimuth_deg", np.median), "az_err_max_deg": stat("azimuth_deg", np.max),
-            "el_err_median_deg": stat("elevation_deg", np.median), "el_err_max_deg": stat("elevation_deg", np.max),
-            "seconds_median": float(np.median(seconds)) if seconds else float("nan")}
+def passes(e: dict | None) -> bool:
+    return (e is not None and e["apex_lateral_mm"] <= APEX_TOL_MM and e["apex_along_mm"] <= APEX_TOL_MM
+            and e["offset_mm"] <= APEX_TOL_MM and e["azimuth_deg"] <= ANGLE_TOL_DEG
+            and e["elevation_deg"] <= ANGLE_TOL_DEG and e["face_deg"] <= ANGLE_TOL_DEG and e["overlap"] >= MIN_OVERLAP)
 
 
-def measure(volume, truth, config, beam_axis="auto"):
+def measure(volume, truth, config) -> tuple[dict | None, float]:
     t0 = time.perf_counter()
     try:
-        found = detect_sector(volume, beam_axis, config)
+        found = detect_sector(volume, "auto", config)
     except SectorNotFoundError:
         return None, time.perf_counter() - t0
-    return errors(found, truth), time.perf_counter() - t0
+    seconds = time.perf_counter() - t0
+    return errors(found, truth, fan_overlap(volume, found)), seconds
+
+
+KEYS = ("apex_lateral_mm", "apex_along_mm", "offset_mm", "azimuth_deg", "elevation_deg", "face_deg", "beam_deg")
+
+
+def summarise(setting: str, method: str, rows: list, seconds: list[float]) -> dict:
+    ok = [r for r in rows if r is not None]
+    out = {"setting": setting, "method": method, "cases": len(rows), "found": len(ok),
+           "within_tolerance": int(sum(bool(passes(r)) for r in rows)),
+           "overlap_min": float(min(r["overlap"] for r in ok)) if ok else float("nan"),
+           "seconds_median": float(np.median(seconds)) if seconds else float("nan")}
+    for key in KEYS:
+        out[f"{key}_max"] = float(max(r[key] for r in ok)) if ok else float("nan")
+    return out
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cases", type=int, default=12, help="random sectors per setting (12)")
-    parser.add_argument("--size", type=int, default=128, help="volume size in voxels (128)")
-    parser.add_argument("--sim-frames", type=int, default=2, help="whole simulator frames per probe (2; 0: none)")
+    parser.add_argument("--cases", type=int, default=6, help="sectors per setting (6)")
+    parser.add_argument("--sim-frames", type=int, default=1, help="whole simulator frames per probe (1; 0: none)")
+    parser.add_argument("--settings", default=",".join(SETTINGS), help="comma-separated settings (all)")
+    parser.add_argument("--methods", default=",".join(METHODS), help="comma-separated methods (all)")
     args = parser.parse_args()
-
-    methods = {"refined (ours)": SectorDetectConfig(), "Hough only (paper)": SectorDetectConfig(refine=False)}
-    table = []
+    methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    table, cases_out = [], []
     rng = np.random.default_rng(2026)
-    for setting in ("pyramid", "curvilinear", "off-centre", "other-axes"):
-        cases = []
-        for i in range(args.cases):
-            truth = draw(setting, args.size, rng)
-            volume = fill_sector(sector_grid(args.size, 1.0, truth.beam_axis), truth, rng,
-                                 blob_mm=float(rng.uniform(3, 9)) if i % 2 else 0.0)
-            cases.append((truth, volume))
-        for method, config in methods.items():
-            rows, secs = zip(*(measure(v, t, config) for t, v in cases))
-            table.append(summarise(f"{setting} (synthetic speckle)", method, list(rows), list(secs)))
+    print(_header(), flush=True)
+    for setting in [s.strip() for s in args.settings.split(",") if s.strip()]:
+        cases = [make_case(setting, i, rng) for i in range(args.cases)]
+        for key in methods:
+            label, config = METHODS[key]
+            rows, secs = zip(*(measure(v, t, config) for t, v, _ in cases))
+            table.append(summarise(setting, label, list(rows), list(secs)))
             print(_row(table[-1]), flush=True)
+            cases_out += [{"setting": setting, "method": label, "case": note, "errors": r}
+                          for (_, _, note), r in zip(cases, rows)]
     if args.sim_frames > 0:
         from echofusion.simulate import SimulationConfig, iter_frames
 
         for probe in ("pyramid", "curvilinear"):
             cases = []
             for seed in range(args.sim_frames):
-                frame = next(iter(iter_frames(SimulationConfig(frames=1, seed=100 + seed, size=args.size, probe=probe))))
+                frame = next(iter(iter_frames(SimulationConfig(frames=1, seed=100 + seed, size=128, probe=probe))))
                 cases.append((frame.sector, frame.volume))
-            for method, config in methods.items():
+            for key in methods:
+                label, config = METHODS[key]
                 rows, secs = zip(*(measure(v, t, config) for t, v in cases))
-                table.append(summarise(f"{probe} (simulator frames)", method, list(rows), list(secs)))
+                table.append(summarise(f"{probe} (simulator)", label, list(rows), list(secs)))
                 print(_row(table[-1]), flush=True)
+    ours = [r for r in table if r["method"] == METHODS["faces"][0]]
+    if ours:
+        total, passed = sum(r["cases"] for r in ours), sum(r["within_tolerance"] for r in ours)
+        print(f"ours: {passed} of {total} cases within {APEX_TOL_MM:g} mm / {ANGLE_TOL_DEG:g} deg and overlap >= "
+              f"{MIN_OVERLAP:g}; worst apex {max(max(r['apex_lateral_mm_max'], r['apex_along_mm_max']) for r in ours):.2f}"
+              f" mm, worst angle {max(r['face_deg_max'] for r in ours):.2f} deg, lowest overlap "
+              f"{min(r['overlap_min'] for r in ours):.3f}")
     result = {"benchmark": "probe_geometry", "command": "python benchmarks/probe_geometry.py " + " ".join(sys.argv[1:]),
-              "machine": machine(), "size": args.size, "spacing_mm": 1.0,
-              "tolerances": {"apex_mm": APEX_TOL_MM, "fov_deg": FOV_TOL_DEG}, "rows": table}
+              "machine": machine(), "tolerances": {"apex_mm": APEX_TOL_MM, "angle_deg": ANGLE_TOL_DEG,
+                                                   "overlap": MIN_OVERLAP},
+              "rows": table, "cases": cases_out}
     out = ROOT / "benchmarks" / "results" / "probe_geometry.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1))
@@ -129,11 +297,15 @@ def main() -> int:
     return 0
 
 
+def _header() -> str:
+    return (f"{'setting':<22} {'method':<22} found  ok  apex lat/along  offs   az/el fov  face   beam  overlap  s")
+
+
 def _row(r: dict) -> str:
-    return (f"{r['setting']:<32} {r['method']:<19} found {r['found']:>2}/{r['cases']:<2} ok {r['within_tolerance']:>2} "
-            f"apex med/max {r['apex_err_median_mm']:.2f}/{r['apex_err_max_mm']:.2f} mm  "
-            f"az {r['az_err_median_deg']:.2f}/{r['az_err_max_deg']:.2f}  el {r['el_err_median_deg']:.2f}/"
-            f"{r['el_err_max_deg']:.2f} deg  {r['seconds_median']:.2f} s")
+    return (f"{r['setting']:<22} {r['method']:<22} {r['found']:>2}/{r['cases']:<2} {r['within_tolerance']:>2}  "
+            f"{r['apex_lateral_mm_max']:5.2f}/{r['apex_along_mm_max']:5.2f}  {r['offset_mm_max']:5.2f}  "
+            f"{r['azimuth_deg_max']:4.2f}/{r['elevation_deg_max']:4.2f}  {r['face_deg_max']:5.2f} "
+            f"{r['beam_deg_max']:5.2f}  {r['overlap_min']:.3f}  {r['seconds_median']:.2f}")
 
 
 if __name__ == "__main__":

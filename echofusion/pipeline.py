@@ -40,12 +40,15 @@ def _compound_config():
 @dataclasses.dataclass
 class PipelineConfig:
     """Settings of ``echofusion run``. ``sector``: ``"auto"`` (the sequence's probe geometry when
-    ``sequence.json`` has one, else detected) or ``"detect"`` (always detected from the volumes)."""
+    ``sequence.json`` has one, else detected), ``"detect"`` (always detected from the volumes) or
+    the path of a sector JSON file (``probe-geometry --json``). ``beam_axis``: the beam for the
+    detection: ``"auto"``, ``+x`` ... ``-z`` or a direction ``X,Y,Z`` (volume frame)."""
 
     tracking: TrackingConfig = dataclasses.field(default_factory=TrackingConfig)
     image_size_px: int = 480
     sector: str = "auto"
     sector_frames: int = 3
+    beam_axis: str = "auto"
     compound: object = dataclasses.field(default_factory=_compound_config)
     compound_enabled: bool = True
     write_segmentations: bool = True    # the network's label of every frame into OUT/segmentations/ (not the oracle's)
@@ -58,13 +61,11 @@ STAGES = ("segment", "geometry", "depth", "label", "track", "integrate", "raycas
 
 
 def _sector(sequence: Sequence, config: PipelineConfig):
-    if config.sector == "auto" and sequence.probe is not None:
-        return sequence.probe
-    if config.sector not in ("auto", "detect"):
-        raise InputError(f"pipeline sector must be 'auto' or 'detect', got '{config.sector}'")
-    from echofusion.geometry.sector_detect import estimate_sequence_sector, spread_indices
+    from echofusion.geometry.sector import parse_beam_direction
+    from echofusion.geometry.sector_detect import choose_sector
 
-    return estimate_sequence_sector(sequence.volume(i) for i in spread_indices(len(sequence), config.sector_frames))
+    return choose_sector(config.sector, sequence.probe, sequence.volume, len(sequence),
+                         parse_beam_direction(config.beam_axis), config.sector_frames)
 
 
 def _peak_memory_mb() -> float:

@@ -13,6 +13,8 @@ VOLUME_SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".mha", ".mhd")
 
 
 def add_arguments(p) -> None:
+    from echofusion.cli.sector_options import FRAME_INTERVAL_HELP, add_sector_arguments
+
     p.add_argument("sequence", metavar="SEQ", help="a sequence folder/file, or a PLUS .igs.mha")
     p.add_argument("out", metavar="OUT", help="output volume (.nii.gz, .nrrd, .mha) or a folder "
                    "(then OUT/compounded.nii.gz)")
@@ -27,10 +29,10 @@ def add_arguments(p) -> None:
     p.add_argument("--interpolation", choices=("linear", "nearest"), default="linear")
     p.add_argument("--grid", metavar="VOLUME", help="use this volume's grid (origin, spacing, size) as the output grid")
     p.add_argument("--max-diff-s", type=float, default=0.01, help="timestamp tolerance matching poses to frames")
-    p.add_argument("--sector", choices=("auto", "detect", "none"), default="auto",
-                   help="the US sector that masks and weights each volume: auto = sequence.json's probe, else "
-                        "detected in the first frames (whole volumes when none is found); detect = always "
-                        "detect; none = whole volumes")
+    # --sector auto|detect|none|FILE.json and --beam-axis: the US sector that masks and weights each volume
+    add_sector_arguments(p, extra_policies=("none",), extra_help="; none = whole volumes. With auto, "
+                         "whole volumes when no sector is found")
+    p.add_argument("--frame-interval-s", type=float, default=None, metavar="S", help=FRAME_INTERVAL_HELP)
 
 
 def _out_path(out):
@@ -42,21 +44,20 @@ def _out_path(out):
     return out / "compounded.nii.gz"
 
 
-def _choose_sector(frames, sequence, policy: str) -> None:
-    """Set every frame's sector by ``--sector`` (sequence.json's probe, detected, or none)."""
+def _choose_sector(frames, sequence, policy: str, beam_axis="auto") -> None:
+    """Set every frame's sector by ``--sector`` (sequence.json's probe, detected, a file, or none)."""
     import sys
 
     from echofusion.errors import SectorNotFoundError
+    from echofusion.geometry.sector_detect import choose_sector
 
-    sector = sequence.probe if policy == "auto" else None
-    if policy == "detect" or (policy == "auto" and sector is None):
-        from echofusion.geometry.sector_detect import estimate_sequence_sector, spread_indices
-
+    sector = None
+    if policy != "none":
         try:
             # one sector per sequence: detected on a few frames spread over it (as `run` does)
-            sector = estimate_sequence_sector(frames[k].volume() for k in spread_indices(len(frames), 3))
+            sector = choose_sector(policy, sequence.probe, lambda k: frames[k].volume(), len(frames), beam_axis)
         except SectorNotFoundError as exc:
-            if policy == "detect":
+            if policy != "auto":
                 raise
             print(f"compound: no sector found ({exc}); compounding whole volumes", file=sys.stderr)
     for f in frames:
@@ -64,6 +65,7 @@ def _choose_sector(frames, sequence, policy: str) -> None:
 
 
 def run(args) -> int:
+    from echofusion.cli.sector_options import beam_axis_of, sector_policy_of
     from echofusion.compound import CompoundConfig
     from echofusion.compound.sources import compound_frames, plus_frames, sequence_frames, target_points_model
     from echofusion.errors import InputError
@@ -84,8 +86,8 @@ def run(args) -> int:
     else:
         if not args.poses:
             raise InputError("--poses TRAJECTORY.tum is required for a sequence")
-        frames, sequence = sequence_frames(args.sequence, args.poses, args.max_diff_s)
-        _choose_sector(frames, sequence, args.sector)
+        frames, sequence = sequence_frames(args.sequence, args.poses, args.max_diff_s, args.frame_interval_s)
+        _choose_sector(frames, sequence, sector_policy_of(args, ("none",)), beam_axis_of(args))
         spacing = args.spacing_mm if args.spacing_mm is not None else defaults.spacing_mm
         mode = args.mode or defaults.mode
         target_pts = target_points_model(sequence, frames)

@@ -8,6 +8,8 @@ HELP = "print what a volume or sequence holds"
 def add_arguments(p) -> None:
     p.add_argument("path", help="a volume file, a sequence folder, a 4D NIfTI/NRRD or a .seq.nrrd")
     p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--frame-interval-s", type=float, default=None, metavar="S",
+                   help="seconds between frames, replacing the file's own times")
 
 
 def run(args) -> int:
@@ -15,7 +17,7 @@ def run(args) -> int:
 
     from echofusion.io.sequence import read_sequence
 
-    seq = read_sequence(args.path)
+    seq = read_sequence(args.path, args.frame_interval_s)
     first = seq.volume(0)
     summary = {
         "frames": len(seq),

@@ -6,7 +6,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import importlib.util
+import re
 import sys
+import warnings
 
 # command name -> module under echofusion.cli (order = order in --help)
 COMMANDS = {
@@ -47,18 +49,41 @@ def main(argv: list[str] | None = None) -> int:
     from echofusion.errors import EchoFusionError
 
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_join_signed_values(sys.argv[1:] if argv is None else list(argv)))
     if not getattr(args, "_run", None):
         parser.print_help()
         return 2
     try:
-        return int(args._run(args) or 0)
+        with warnings.catch_warnings():
+            # a warning (e.g. a file's unset time unit) is one line on stderr, like an error
+            warnings.showwarning = lambda message, *_, **__: print(
+                f"echofusion {args.command}: warning: {message}", file=sys.stderr)
+            return int(args._run(args) or 0)
     except EchoFusionError as exc:
         print(f"echofusion {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"echofusion {args.command}: interrupted", file=sys.stderr)
         return 130
+
+
+# Options whose values may start with '-' (a beam axis "-z", a direction "-0.1,0,1"): argparse takes
+# such a value for an option unless it is attached with '='.
+_SIGNED_VALUE_OPTIONS = ("--beam-axis",)
+_SIGNED_VALUE = re.compile(r"^-([xyz]|[\d.eE+-]+,[\d.eE+-]+,[\d.eE+-]+)$")
+
+
+def _join_signed_values(argv: list[str]) -> list[str]:
+    """``--beam-axis -z`` -> ``--beam-axis=-z`` (what argparse needs), other arguments unchanged."""
+    out, i = [], 0
+    while i < len(argv):
+        if argv[i] in _SIGNED_VALUE_OPTIONS and i + 1 < len(argv) and _SIGNED_VALUE.match(argv[i + 1]):
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+        else:
+            out.append(argv[i])
+            i += 1
+    return out
 
 
 if __name__ == "__main__":

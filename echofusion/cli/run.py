@@ -8,6 +8,8 @@ DESCRIPTION = (HELP + ". Writes into OUT: trajectory.tum, fragments.json, fragme
 
 
 def add_arguments(p) -> None:
+    from echofusion.cli.sector_options import FRAME_INTERVAL_HELP, add_sector_arguments
+
     p.add_argument("sequence", help="a sequence folder, a folder of volumes, a 4D NIfTI/NRRD or a .seq.nrrd")
     p.add_argument("out", help="output folder (created; files in it are replaced)")
     p.add_argument("--segmenter", choices=("unet", "oracle"), default="unet",
@@ -18,12 +20,15 @@ def add_arguments(p) -> None:
                    help="after a tracking loss: keep the model and relocalise (default) or start a new fragment")
     p.add_argument("--image-size", type=int, default=None, help="depth image width and height in pixels (default 480)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    add_sector_arguments(p)
+    p.add_argument("--frame-interval-s", type=float, default=None, metavar="S", help=FRAME_INTERVAL_HELP)
 
 
 def run(args) -> int:
     import dataclasses
     from pathlib import Path
 
+    from echofusion.cli.sector_options import beam_axis_of, sector_policy_of
     from echofusion.config import load_config
     from echofusion.errors import InputError
     from echofusion.io.sequence import read_sequence
@@ -38,7 +43,12 @@ def run(args) -> int:
         config = dataclasses.replace(config, image_size_px=args.image_size)
     if args.quiet:
         config = dataclasses.replace(config, progress=False)
-    sequence = read_sequence(args.sequence)
+    if args.sector is not None:
+        config = dataclasses.replace(config, sector=sector_policy_of(args))
+    if args.beam_axis is not None:
+        beam_axis_of(args)  # checked here, so that an error names the option
+        config = dataclasses.replace(config, beam_axis=args.beam_axis)
+    sequence = read_sequence(args.sequence, args.frame_interval_s)
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"{out} exists and is not a folder")

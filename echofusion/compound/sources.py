@@ -41,10 +41,11 @@ def trajectory_frames(sequence: Sequence, times_s: np.ndarray, T_model_from_volu
             for i, j in zip(i_frame[order], i_pose[order])]
 
 
-def sequence_frames(sequence_path: str | Path, poses_path: str | Path,
-                    max_diff_s: float = 0.01) -> tuple[list[FrameSource], Sequence]:
-    """The frames of a sequence that have a pose in a TUM file (matched by timestamp)."""
-    sequence = read_sequence(sequence_path)
+def sequence_frames(sequence_path: str | Path, poses_path: str | Path, max_diff_s: float = 0.01,
+                    frame_interval_s: float | None = None) -> tuple[list[FrameSource], Sequence]:
+    """The frames of a sequence that have a pose in a TUM file (matched by timestamp);
+    ``frame_interval_s`` as in :func:`~echofusion.io.sequence.read_sequence`."""
+    sequence = read_sequence(sequence_path, frame_interval_s)
     times, poses = read_tum(poses_path)
     return trajectory_frames(sequence, times, poses, max_diff_s), sequence
 

@@ -92,22 +92,25 @@ class VirtualCamera:
                    T_volume_from_camera=np.array(d["T_volume_from_camera"], dtype=np.float64))
 
 
-def camera_rotation(beam_axis: str) -> np.ndarray:
-    """3x3 rotation ``R_volume_from_camera`` for a beam axis: columns x = u, y = b x u, z = b."""
-    b, u, _ = SectorGeometry(beam_axis=beam_axis).axes()
+def camera_rotation(beam_axis: "str | SectorGeometry") -> np.ndarray:
+    """3x3 rotation ``R_volume_from_camera`` for a beam axis name or a sector (any beam direction):
+    columns x = u, y = b x u, z = b."""
+    sector = beam_axis if isinstance(beam_axis, SectorGeometry) else SectorGeometry(beam_axis=beam_axis)
+    b, u, _ = sector.axes()
     return np.stack([u, np.cross(b, u), b], axis=1)
 
 
 def camera_from_sector(sector: SectorGeometry, width_px: int = DEFAULT_IMAGE_SIZE_PX) -> VirtualCamera:
     """The paper's virtual camera of a sector: at ``sector.apex_mm`` looking along the beam, view
     angle the wider of the two fields of view, square ``width_px`` x ``width_px`` image,
-    ``f = (w / 2) / tan(alpha / 2)``."""
+    ``f = (w / 2) / tan(alpha / 2)``. A fan tilted from the beam widens the view angle to twice the
+    largest face angle, so that the camera still sees the whole fan."""
     if int(width_px) < 2:
         raise InputError("the camera image must be at least 2 pixels wide")
     width_px = int(width_px)
-    alpha = max(sector.azimuth_fov_deg, sector.elevation_fov_deg)
+    alpha = max(sector.azimuth_fov_deg, sector.elevation_fov_deg, 2.0 * sector.max_half_angle_deg())
     focal = (width_px / 2.0) / math.tan(math.radians(alpha) / 2.0)
-    T = se3.make_pose(camera_rotation(sector.beam_axis), sector.apex_mm)
+    T = se3.make_pose(camera_rotation(sector), sector.apex_mm)
     c = (width_px - 1) / 2.0
     return VirtualCamera(width_px=width_px, height_px=width_px, focal_px=focal, cx=c, cy=c,
                          view_angle_deg=alpha, T_volume_from_camera=T)

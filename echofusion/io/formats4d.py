@@ -2,11 +2,14 @@
 (NRRD with a ``list`` axis and per-item index values, read and written with pynrrd).
 
 Every frame must share one grid. Times: the index values of a ``.seq.nrrd``; the 4th spacing of a
-4D NIfTI (``pixdim[4]``, seconds per frame) otherwise.
+4D NIfTI otherwise (``pixdim[4]`` in the unit of ``xyzt_units``: s, ms or us, which SimpleITK turns
+into seconds; an unset unit is taken as seconds with a :class:`TimeUnitWarning`), unless the caller
+gives the frame interval (``--frame-interval-s``).
 """
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -23,9 +26,23 @@ def is_nrrd(path: Path) -> bool:
     return path.name.lower().endswith((".nrrd", ".nhdr"))
 
 
-def read_4d(path: str | Path) -> tuple[list[Volume], np.ndarray]:
-    """Read a one-file sequence: ``(volumes, times_s)``. A 3D file is a sequence of one frame."""
+class TimeUnitWarning(UserWarning):
+    """A file's frame times have no unit; they were taken as seconds."""
+
+
+def read_4d(path: str | Path, frame_interval_s: float | None = None) -> tuple[list[Volume], np.ndarray]:
+    """Read a one-file sequence: ``(volumes, times_s)``. A 3D file is a sequence of one frame.
+    ``frame_interval_s``: the time between frames (s), replacing the file's own times."""
     path = Path(path)
+    if frame_interval_s is not None and not (np.isfinite(frame_interval_s) and frame_interval_s > 0):
+        raise InputError(f"the frame interval must be a positive number of seconds, got {frame_interval_s}")
+    volumes, times = _read_any(path, frame_interval_s is None)
+    if frame_interval_s is not None:
+        times = np.arange(len(volumes)) * float(frame_interval_s)
+    return volumes, times
+
+
+def _read_any(path: Path, warn_unit: bool) -> tuple[list[Volume], np.ndarray]:
     if is_nrrd(path):
         return _read_nrrd(path)
     image = read_sitk_image(path)
@@ -39,7 +56,32 @@ def read_4d(path: str | Path) -> tuple[list[Volume], np.ndarray]:
     volumes = [_checked(Volume(array[t], tuple(reversed(spacing[:3])), origin[:3], direction), path, t)
                for t in range(array.shape[0])]
     dt = spacing[3] if spacing[3] > 0 else 1.0
+    if warn_unit and array.shape[0] > 1 and nifti_time_unit(path) == "unset":
+        warnings.warn(f"{path}: the NIfTI time unit (xyzt_units) is unset; frames taken as {dt:g} s apart "
+                      "(give the interval with --frame-interval-s)", TimeUnitWarning, stacklevel=3)
     return volumes, origin[3] + np.arange(array.shape[0]) * dt
+
+
+# NIfTI-1 xyzt_units, bits 3-5: the unit of pixdim[4]
+_NIFTI_TIME_UNITS = {0: "unset", 8: "s", 16: "ms", 24: "us", 32: "Hz", 40: "ppm", 48: "rad/s"}
+
+
+def nifti_time_unit(path: str | Path) -> str | None:
+    """The time unit a NIfTI-1 file's ``xyzt_units`` declares (``"unset"``, ``"s"``, ``"ms"``,
+    ``"us"``, ...), or None when the file is no NIfTI-1."""
+    import gzip
+
+    path = Path(path)
+    if not path.name.lower().endswith((".nii", ".nii.gz")):
+        return None
+    try:
+        with (gzip.open(path, "rb") if path.name.lower().endswith(".gz") else open(path, "rb")) as f:
+            header = f.read(348)
+    except OSError:
+        return None
+    if len(header) < 348 or 348 not in (int.from_bytes(header[:4], "little"), int.from_bytes(header[:4], "big")):
+        return None
+    return _NIFTI_TIME_UNITS.get(header[123] & 0x38, "unset")
 
 
 def _checked(volume: Volume, path: Path, t: int) -> Volume:

@@ -108,14 +108,22 @@ class Sequence:
         return self.root / relative
 
 
-def read_sequence(path: str | Path) -> Sequence:
+def read_sequence(path: str | Path, frame_interval_s: float | None = None) -> Sequence:
     """Read a sequence: an ``echofusion-sequence`` folder, a plain folder of volumes (sorted by
-    name), a 4D NIfTI/NRRD file or a 3D Slicer ``.seq.nrrd``."""
+    name), a 4D NIfTI/NRRD file or a 3D Slicer ``.seq.nrrd``. ``frame_interval_s``: the time
+    between frames (s), replacing the times the files give (``--frame-interval-s``)."""
     path = Path(path)
     if not path.exists():
         raise InputError(f"no such sequence: {path}")
+    if frame_interval_s is not None and not path.is_file():
+        if not (np.isfinite(frame_interval_s) and frame_interval_s > 0):
+            raise InputError(f"the frame interval must be a positive number of seconds, got {frame_interval_s}")
+        seq = read_sequence(path)
+        for i, frame in enumerate(seq.frames):
+            frame.time_s = i * float(frame_interval_s)
+        return seq
     if path.is_file():
-        volumes, times = formats4d.read_4d(path)
+        volumes, times = formats4d.read_4d(path, frame_interval_s)
         frames = [Frame(index=i, time_s=float(t)) for i, t in enumerate(times)]
         return Sequence(frames=frames, root=path.parent, target="target", _in_memory=volumes)
     if (path / "sequence.json").is_file():

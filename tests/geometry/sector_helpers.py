@@ -32,9 +32,10 @@ def fill_sector(grid: Volume, sector: SectorGeometry, rng: np.random.Generator, 
     if blob_mm > 0:
         b, u, _ = sector.axes()
         centre_of_box = grid.physical_points([[(nx - 1) / 2, (ny - 1) / 2, (nz - 1) / 2]])[0]
-        depth = (centre_of_box - np.asarray(sector.apex_mm)) @ b / np.cos(np.radians(sector.azimuth_fov_deg / 2))
+        face = np.radians(sector.face_angles_deg()[1])  # the +u azimuth face
+        depth = (centre_of_box - np.asarray(sector.apex_mm)) @ b / np.cos(face)
         depth = float(np.clip(depth, sector.radius_min_mm + blob_mm, sector.radius_max_mm - blob_mm))
-        centre = sector.points_from_beam(np.radians(sector.azimuth_fov_deg / 2), 0.0, depth)
+        centre = sector.points_from_beam(face, np.radians(sector.elevation_tilt_deg), depth)
         centre = centre - 0.5 * blob_mm * u   # half inside the sector: it cuts the edge
         ball = np.linalg.norm(pts - centre, axis=-1) <= blob_mm
         array[ball] = 0
