@@ -10,6 +10,8 @@ DESCRIPTION = (HELP + ". Writes into OUT: trajectory.tum, fragments.json, fragme
 
 
 def add_arguments(p) -> None:
+    from echofusion.cli.sector_options import FRAME_INTERVAL_HELP, add_sector_arguments
+
     p.add_argument("sequence", help="a sequence folder, a folder of volumes, a 4D NIfTI/NRRD or a .seq.nrrd")
     p.add_argument("out", help="output run folder (built beside it, put in place when complete)")
     p.add_argument("--segmenter", choices=("unet", "oracle"), default="unet",
@@ -24,12 +26,15 @@ def add_arguments(p) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p.add_argument("--overwrite", action="store_true",
                    help="replace OUT if it exists (the old run stays until the new one is complete)")
+    add_sector_arguments(p)
+    p.add_argument("--frame-interval-s", type=float, default=None, metavar="S", help=FRAME_INTERVAL_HELP)
 
 
 def run(args) -> int:
     import dataclasses
     from pathlib import Path
 
+    from echofusion.cli.sector_options import beam_axis_of, sector_policy_of
     from echofusion.config import check, load_config, overlay
     from echofusion.io.sequence import read_sequence
     from echofusion.pipeline import PipelineConfig, make_segmenter, run_pipeline
@@ -41,8 +46,13 @@ def run(args) -> int:
         config = overlay(config, {"image_size_px": args.image_size}, where="--image-size")
     if args.quiet:
         config = dataclasses.replace(config, progress=False)
+    if args.sector is not None:
+        config = dataclasses.replace(config, sector=sector_policy_of(args))
+    if args.beam_axis is not None:
+        beam_axis_of(args)  # checked here, so that an error names the option
+        config = dataclasses.replace(config, beam_axis=args.beam_axis)
     check(config, "pipeline config")     # every setting checked before the sequence is read
-    sequence = read_sequence(args.sequence)
+    sequence = read_sequence(args.sequence, args.frame_interval_s)
     out = Path(args.out)
     metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights, args.target),
                            overwrite=args.overwrite)
