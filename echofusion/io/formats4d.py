@@ -1,6 +1,13 @@
 """Sequences stored in one file: 4D NIfTI / NRRD / MHA (SimpleITK) and 3D Slicer ``.seq.nrrd``
 (NRRD with a ``list`` axis and per-item index values, read and written with pynrrd).
 
+A ``.seq.nrrd`` is written as Slicer's ``vtkMRMLVolumeSequenceStorageNode`` writes one: sizes
+(I, J, K, frames), ``kinds: domain domain domain list``, the list axis's ``labels`` entry is the
+index name (``time``) and its ``units`` entry the unit (``s``) -- Slicer's
+``vtkITKImageSequenceReader`` takes the index name and unit from exactly these two fields --
+``axis 3 index type:=numeric``, ``axis 3 index values:=t0 t1 ...`` and ``DataNodeClassName:=``
+``vtkMRMLScalarVolumeNode`` (``vtkMRMLLabelMapVolumeNode`` for a label-map sequence).
+
 Every frame must share one grid. Times: the index values of a ``.seq.nrrd``; the 4th spacing of a
 4D NIfTI (``pixdim[4]``, seconds per frame) otherwise.
 """
@@ -92,9 +99,16 @@ def _read_nrrd(path: Path) -> tuple[list[Volume], np.ndarray]:
     return volumes, times
 
 
-def write_4d(volumes: list[Volume], times_s, path: str | Path) -> None:
+SCALAR_NODE = "vtkMRMLScalarVolumeNode"
+LABELMAP_NODE = "vtkMRMLLabelMapVolumeNode"
+
+
+def write_4d(volumes: list[Volume], times_s, path: str | Path, labelmap: bool = False) -> None:
     """Write frames that share one grid as a 4D file: ``.seq.nrrd`` (3D Slicer), other ``.nrrd``
-    the same way, or a 4D NIfTI/MHA through SimpleITK (time step = mean frame interval)."""
+    the same way, or a 4D NIfTI/MHA through SimpleITK (evenly spaced times only).
+
+    labelmap: mark a ``.seq.nrrd`` as a label-map sequence (Slicer shows it as a segmentation
+    overlay, not as a grey-scale volume)."""
     path = Path(path)
     if not volumes:
         raise InputError("refusing to write an empty sequence")
@@ -104,7 +118,7 @@ def write_4d(volumes: list[Volume], times_s, path: str | Path) -> None:
             raise InputError("frames of a 4D file must share one grid; write a sequence folder instead")
     times_s = np.asarray(times_s, dtype=float)
     if is_nrrd(path):
-        _write_seq_nrrd(volumes, times_s, path)
+        _write_seq_nrrd(volumes, times_s, path, LABELMAP_NODE if labelmap else SCALAR_NODE)
         return
     steps = np.diff(times_s)
     if len(steps) and np.ptp(steps) > 1e-6 * max(1.0, float(np.abs(steps).max())):
@@ -120,7 +134,7 @@ def write_4d(volumes: list[Volume], times_s, path: str | Path) -> None:
         sitk.WriteImage(image, str(tmp), True)
 
 
-def _write_seq_nrrd(volumes: list[Volume], times_s: np.ndarray, path: Path) -> None:
+def _write_seq_nrrd(volumes: list[Volume], times_s: np.ndarray, path: Path, node_class: str) -> None:
     import nrrd
 
     first = volumes[0]
@@ -129,15 +143,14 @@ def _write_seq_nrrd(volumes: list[Volume], times_s: np.ndarray, path: Path) -> N
     header = {
         "space": "left-posterior-superior",
         "kinds": ["domain", "domain", "domain", "list"],
-        "labels": ["", "", "", "frame"],
+        "labels": ["", "", "", "time"],
+        "units": ["", "", "", "s"],
         "space directions": np.vstack([directions, np.full((1, 3), np.nan)]),
         "space origin": np.asarray(first.origin_xyz_mm, float),
         "encoding": "gzip",
         "axis 3 index type": "numeric",
-        "axis 3 index values": " ".join(f"{t:g}" for t in times_s),
-        "axis 3 quantity": "time",
-        "axis 3 unit": "s",
-        "DataNodeClassName": "vtkMRMLScalarVolumeNode",
+        "axis 3 index values": " ".join(f"{t:.9g}" for t in times_s),
+        "DataNodeClassName": node_class,
     }
     with atomic_path(path) as tmp:
         nrrd.write(str(tmp), np.asfortranarray(data), header, index_order="F")

@@ -19,8 +19,8 @@ import numpy as np
 from echofusion.conventions import SEQUENCE_FORMAT, SEQUENCE_VERSION
 from echofusion.errors import InputError
 from echofusion.geometry.sector import SectorGeometry
-from echofusion.io import formats4d
-from echofusion.io.trajectory import format_tum, read_tum
+from echofusion.io.sequence_file import read_format_json, read_sequence_file
+from echofusion.io.trajectory import check_units, format_tum, read_tum
 from echofusion.io.volume import Volume, read_volume, write_volume
 
 VOLUME_SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".dcm", ".vtk", ".tif", ".tiff")
@@ -50,6 +50,8 @@ class Sequence:
 
     ``groundtruth`` maps a frame index to ``T_target_from_volume`` (4x4, mm); frames whose target
     is not visible have no entry. ``meta`` keeps every other key of ``sequence.json``.
+    A sequence read from one 4D file holds its volumes (and its companions' per-frame volumes,
+    key -> one volume or None per frame) in memory.
     """
 
     frames: list[Frame]
@@ -59,6 +61,7 @@ class Sequence:
     groundtruth: dict[int, np.ndarray] = dataclasses.field(default_factory=dict)
     meta: dict[str, Any] = dataclasses.field(default_factory=dict)
     _in_memory: list[Volume] | None = None
+    _in_memory_frame_volumes: dict[str, list[Volume | None]] = dataclasses.field(default_factory=dict)
 
     def __len__(self) -> int:
         return len(self.frames)
@@ -75,14 +78,29 @@ class Sequence:
 
     def label(self, i: int) -> Volume | None:
         """The i-th target label (uint8, 1 = target), or None when the sequence has none."""
-        return self._optional(self.frames[i].label)
+        return self._frame_volume(i, "label", self.frames[i].label)
 
     def extra_volume(self, i: int, key: str) -> Volume | None:
         """A per-frame volume named by an extra key of ``sequence.json`` (e.g. ``weak_label``)."""
-        return self._optional(self.frames[i].extra.get(key))
+        return self._frame_volume(i, key, self.frames[i].extra.get(key))
 
     def has_labels(self) -> bool:
+        if "label" in self._in_memory_frame_volumes:
+            return all(v is not None for v in self._in_memory_frame_volumes["label"])
         return all(f.label is not None for f in self.frames)
+
+    def frame_volume_keys(self) -> list[str]:
+        """Keys of the per-frame volumes beside each frame's own: ``label`` and extras such as
+        ``weak_label``, in first-seen order (a key may be absent in some frames)."""
+        keys = list(self._in_memory_frame_volumes)
+        for f in self.frames:
+            named = ([("label", f.label)] if f.label is not None else []) + list(f.extra.items())
+            keys += [k for k, v in named if k not in keys and isinstance(v, str) and v.lower().endswith(VOLUME_SUFFIXES)]
+        return keys
+
+    def _frame_volume(self, i: int, key: str, relative: str | None) -> Volume | None:
+        held = self._in_memory_frame_volumes.get(key)
+        return held[i] if held is not None else self._optional(relative)
 
     def groundtruth_pose(self, i: int) -> np.ndarray | None:
         return self.groundtruth.get(self.frames[i].index)
@@ -115,9 +133,12 @@ def read_sequence(path: str | Path) -> Sequence:
     if not path.exists():
         raise InputError(f"no such sequence: {path}")
     if path.is_file():
-        volumes, times = formats4d.read_4d(path)
-        frames = [Frame(index=i, time_s=float(t)) for i, t in enumerate(times)]
-        return Sequence(frames=frames, root=path.parent, target="target", _in_memory=volumes)
+        held = read_sequence_file(path)
+        frames = [Frame(index=int(f.pop("index", i)), time_s=float(t), extra={k: v for k, v in f.items() if k != "time_s"})
+                  for i, (f, t) in enumerate(zip(held.frames, held.times_s))]
+        return Sequence(frames=frames, root=path.parent, target=held.target, probe=held.probe,
+                        groundtruth=held.groundtruth, meta=held.meta, _in_memory=held.volumes,
+                        _in_memory_frame_volumes=held.frame_volumes)
     if (path / "sequence.json").is_file():
         return _read_sequence_json(path)
     files = sorted(p for p in path.iterdir() if p.is_file() and p.name.lower().endswith(VOLUME_SUFFIXES))
@@ -135,14 +156,7 @@ def _read_sequence_json(root: Path) -> Sequence:
 
 
 def _parse_sequence_json(root: Path) -> Sequence:
-    try:
-        doc = json.loads((root / "sequence.json").read_text())
-    except (ValueError, UnicodeDecodeError) as exc:
-        raise InputError(f"{root / 'sequence.json'} is not valid JSON: {exc}") from None
-    if not isinstance(doc, dict) or doc.get("format") != SEQUENCE_FORMAT:
-        raise InputError(f"{root / 'sequence.json'} is not an {SEQUENCE_FORMAT} file")
-    if int(doc.get("version", 0)) > SEQUENCE_VERSION:
-        raise InputError(f"{root / 'sequence.json'}: version {doc['version']} is newer than this EchoFusion reads")
+    doc = read_format_json(root / "sequence.json", SEQUENCE_FORMAT, SEQUENCE_VERSION)
     raw_frames = doc.get("frames") or []
     if not raw_frames:
         raise InputError(f"{root / 'sequence.json'} lists no frames")
@@ -185,12 +199,15 @@ class SequenceWriter:
     """
 
     def __init__(self, out: str | Path, target: str = "target", probe: SectorGeometry | None = None,
-                 meta: dict[str, Any] | None = None, overwrite: bool = False, suffix: str = ".nii.gz"):
+                 meta: dict[str, Any] | None = None, overwrite: bool = False, suffix: str = ".nii.gz",
+                 trajectory_units: str = "mm"):
         self.out = Path(out)
         if self.out.exists() and not overwrite:
             raise InputError(f"{self.out} exists already (pass overwrite to replace it)")
         self.target, self.probe, self.meta, self.suffix = target, probe, dict(meta or {}), suffix
         self.overwrite = overwrite
+        check_units(trajectory_units)
+        self.trajectory_units = trajectory_units  # of groundtruth.tum: "mm" (default) or "m" (for evo)
         self.tmp = self.out.parent / f".{self.out.name}.partial-{uuid.uuid4().hex[:8]}"
         self.frames: list[Frame] = []
         self.gt_times: list[float] = []
@@ -248,7 +265,7 @@ class SequenceWriter:
         doc: dict[str, Any] = {"format": SEQUENCE_FORMAT, "version": SEQUENCE_VERSION, "target": self.target,
                                "frames": [f.to_json() for f in self.frames]}
         if self.gt_times:
-            (self.tmp / "groundtruth.tum").write_text(format_tum(self.gt_times, self.gt_poses))
+            (self.tmp / "groundtruth.tum").write_text(format_tum(self.gt_times, self.gt_poses, self.trajectory_units))
             doc["groundtruth"] = "groundtruth.tum"
         if self.probe is not None:
             doc["probe"] = self.probe.to_json()
@@ -262,19 +279,21 @@ class SequenceWriter:
         os.replace(self.tmp, self.out)
 
 
-def write_sequence(sequence: Sequence, out: str | Path, overwrite: bool = False) -> None:
-    """Write any :class:`Sequence` (e.g. one read from a 4D file) as an ``echofusion-sequence`` folder."""
+def write_sequence(sequence: Sequence, out: str | Path, overwrite: bool = False, trajectory_units: str = "mm") -> None:
+    """Write any :class:`Sequence` (e.g. one read from a 4D file) as an ``echofusion-sequence`` folder,
+    with every per-frame volume, the ground truth, probe geometry, metadata and sequence-level files."""
     meta = dict(sequence.meta)
     files = {key: value for key, value in meta.items() if isinstance(value, str) and sequence.root is not None
              and value != "groundtruth.tum" and (sequence.root / value).is_file()}
     with SequenceWriter(out, target=sequence.target, probe=sequence.probe,
                         meta={k: v for k, v in meta.items() if k not in files and k != "groundtruth"},
-                        overwrite=overwrite) as writer:
+                        overwrite=overwrite, trajectory_units=trajectory_units) as writer:
+        volume_keys = [k for k in sequence.frame_volume_keys() if k != "label"]
         for i, frame in enumerate(sequence.frames):
-            volume_keys = [k for k, v in frame.extra.items() if isinstance(v, str) and v.lower().endswith(VOLUME_SUFFIXES)]
+            extra_volumes = {k: sequence.extra_volume(i, k) for k in volume_keys}
             writer.add_frame(sequence.volume(i), frame.time_s, label=sequence.label(i),
                              T_target_from_volume=sequence.groundtruth_pose(i),
-                             extra_volumes={k: sequence.extra_volume(i, k) for k in volume_keys},
+                             extra_volumes={k: v for k, v in extra_volumes.items() if v is not None},
                              extra={k: v for k, v in frame.extra.items() if k not in volume_keys})
         for key, relative in files.items():  # sequence-level files, e.g. the true target surface
             writer.add_file(relative, lambda path, src=sequence.root / relative: shutil.copyfile(src, path), key=key)

@@ -114,6 +114,11 @@ def test_seq_nrrd_is_slicer_layout(tmp_path, oblique_volume):
     assert list(header["sizes"]) == [8, 7, 6, 3]
     assert header["axis 3 index values"].split() == ["0", "1", "2.5"]
     assert header["DataNodeClassName"] == "vtkMRMLScalarVolumeNode"
+    # Slicer's vtkITKImageSequenceReader takes the index name and unit from the list axis's
+    # standard `labels` and `units` entries, and the index type from `axis 3 index type`
+    assert list(header["labels"]) == ["", "", "", "time"] and list(header["units"]) == ["", "", "", "s"]
+    assert header["axis 3 index type"] == "numeric"
+    assert not any("quantity" in key for key in header)
 
 
 def test_old_slicer_layout_list_axis_first(tmp_path, oblique_volume):
