@@ -26,7 +26,7 @@ from echofusion.errors import ConfigError, InputError
 from echofusion.geometry import se3
 from echofusion.io.atomic import write_text
 from echofusion.io.sequence import Sequence
-from echofusion.io.trajectory import write_tum
+from echofusion.io.trajectory import check_units, write_tum
 from echofusion.segment.base import Segmenter
 from echofusion.slam.config import TrackingConfig
 
@@ -51,6 +51,7 @@ class PipelineConfig:
     write_segmentations: bool = True    # the network's label of every frame into OUT/segmentations/ (not the oracle's)
     report: bool = True
     progress: bool = True
+    trajectory_units: str = "mm"        # of trajectory.tum and fragments/*.tum: "mm" or "m" (TUM's and evo's metres)
 
 
 STAGES = ("segment", "geometry", "depth", "label", "track", "integrate", "raycast", "relocalise", "volumetric",
@@ -102,6 +103,7 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
     from echofusion.compound.compounder import _check_config as check_compound_config
 
     check_compound_config(config.compound)  # a bad setting fails now, not after tracking
+    check_units(config.trajectory_units)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     _clear_previous_run(out)
@@ -156,11 +158,11 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
         indices = sorted(fragment.poses)
         poses = [fragment.poses[i] @ T_camera_from_volume for i in indices]
         path = out / ("trajectory.tum" if fragment.id == 0 else f"fragments/fragment_{fragment.id}.tum")
-        write_tum(path, times[indices], poses)
+        write_tum(path, times[indices], poses, units=config.trajectory_units)
         if fragment.id == 0:
             T_model_from_volume = dict(zip(indices, poses))
     if not tracker.fragments:
-        write_tum(out / "trajectory.tum", [], [])
+        write_tum(out / "trajectory.tum", [], [], units=config.trajectory_units)
     write_text(out / "fragments.json", json.dumps(fragments_doc, indent=1))
     vertices, triangles = tracker.model_engine.extract_mesh()
     from echofusion.io.mesh import write_mesh

@@ -54,11 +54,12 @@ def test_run_reset_policy(small_sequence, tmp_path):
     config = tmp_path / "config.toml"
     config.write_text("image_size_px = 96\ncompound_enabled = false\nreport = false\n")
     assert main(["run", str(small_sequence), str(out), "--segmenter", "oracle", "--on-loss", "reset",
-                 "--config", str(config), "--quiet"]) == 0
+                 "--config", str(config), "--quiet", "--trajectory-units", "m"]) == 0
     fragments = json.loads((out / "fragments.json").read_text())
     assert fragments["policy"] == "reset"
     for fragment in fragments["fragments"]:
         assert (out / fragment["trajectory"]).is_file()
+        assert "translation unit: m" in (out / fragment["trajectory"]).read_text().splitlines()[0]
         if fragment["id"] != 0:
             assert fragment["trajectory"] == f"fragments/fragment_{fragment['id']}.tum"
 

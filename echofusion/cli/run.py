@@ -17,6 +17,9 @@ def add_arguments(p) -> None:
     p.add_argument("--on-loss", choices=("relocalise", "reset"), default=None,
                    help="after a tracking loss: keep the model and relocalise (default) or start a new fragment")
     p.add_argument("--image-size", type=int, default=None, help="depth image width and height in pixels (default 480)")
+    p.add_argument("--trajectory-units", choices=("mm", "m"), default=None,
+                   help="units of trajectory.tum: mm (default) or m, the TUM convention evo assumes "
+                        "(a comment line marks metres; EchoFusion reads both)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
@@ -36,6 +39,8 @@ def run(args) -> int:
         if args.image_size < 16:
             raise InputError("--image-size must be at least 16 pixels")
         config = dataclasses.replace(config, image_size_px=args.image_size)
+    if args.trajectory_units:
+        config = dataclasses.replace(config, trajectory_units=args.trajectory_units)
     if args.quiet:
         config = dataclasses.replace(config, progress=False)
     sequence = read_sequence(args.sequence)

@@ -27,6 +27,8 @@ def add_arguments(p) -> None:
     p.add_argument("out", help="output sequence folder")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     add_simulation_arguments(p)
+    p.add_argument("--trajectory-units", choices=("mm", "m"), default="mm",
+                   help="units of groundtruth.tum: mm (default) or m, the TUM convention evo assumes")
     p.add_argument("--preview", action="store_true",
                    help="also write OUT/preview.png: central slices of a few frames with the label contour")
 
@@ -70,7 +72,7 @@ def run(args) -> int:
     if out.exists() and not args.overwrite:
         raise InputError(f"{out} exists already (use --overwrite to replace it)")
     cfg = config_from_args(args, args.seed)
-    simulate_sequence(cfg, out, overwrite=args.overwrite, progress=True)
+    simulate_sequence(cfg, out, overwrite=args.overwrite, progress=True, trajectory_units=args.trajectory_units)
     if args.preview:
         write_preview(out, out / "preview.png")
     print(f"wrote {out} ({cfg.frames} frames, {cfg.size}^3 at {cfg.spacing_mm} mm)", file=sys.stderr)

@@ -56,3 +56,15 @@ def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
                 return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
         raise InputError(f"{path} holds no mesh vertices (not a mesh, or unreadable)")
     return vertices, np.asarray(mesh.triangles, np.int64)
+
+
+def is_watertight(vertices_mm: np.ndarray, triangles: np.ndarray) -> bool:
+    """True when the mesh is closed: every edge is shared by exactly two triangles and every vertex
+    is manifold (Open3D's edge- and vertex-manifold tests). Self-intersection is not tested (Open3D's
+    ``is_watertight`` adds it, which takes minutes on a 300k-triangle surface). Empty: False."""
+    if len(vertices_mm) == 0 or len(triangles) == 0:
+        return False
+    o3d = _o3d()
+    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(np.asarray(vertices_mm, np.float64)),
+                                     o3d.utility.Vector3iVector(np.asarray(triangles, np.int32)))
+    return bool(mesh.is_edge_manifold(allow_boundary_edges=False) and mesh.is_vertex_manifold())

@@ -12,7 +12,8 @@ from echofusion.simulate.config import SimulationConfig
 from echofusion.simulate.simulator import build_scene, frames_of_scene, target_surface_of_scene
 
 
-def simulate_sequence(cfg: SimulationConfig, out: str | Path, overwrite: bool = False, progress: bool = True) -> Path:
+def simulate_sequence(cfg: SimulationConfig, out: str | Path, overwrite: bool = False, progress: bool = True,
+                      trajectory_units: str = "mm") -> Path:
     """Simulate ``cfg`` and write the sequence folder ``out`` (atomically: it appears when complete).
 
     Writes ``sequence.json`` (``probe`` = the sector, per-frame ``weak_label`` and ``target_visible``,
@@ -27,7 +28,8 @@ def simulate_sequence(cfg: SimulationConfig, out: str | Path, overwrite: bool = 
                            "gestational_age_weeks": round(scene.gestational_age_weeks, 3),
                            "bpd_mm": round(scene.fetus.bpd_mm, 3), "ofd_mm": round(scene.fetus.ofd_mm, 3)}}
     started = time.perf_counter()
-    with SequenceWriter(out, target=cfg.preset, probe=scene.sector, meta=meta, overwrite=overwrite) as writer:
+    with SequenceWriter(out, target=cfg.preset, probe=scene.sector, meta=meta, overwrite=overwrite,
+                        trajectory_units=trajectory_units) as writer:
         for frame in frames_of_scene(scene):
             writer.add_frame(frame.volume, frame.time_s, label=frame.label,
                              T_target_from_volume=frame.T_target_from_volume if frame.target_visible else None,

@@ -31,6 +31,21 @@ def test_evo_reads_our_tum(tmp_path, rng):
     np.testing.assert_allclose(np.array(traj.poses_se3), poses, atol=1e-7)
 
 
+def test_metres_for_evo_read_back_in_mm(tmp_path, rng):
+    """units='m': evo (which assumes metres) reads metres; read_tum returns mm again."""
+    from evo.tools import file_interface
+
+    poses = np.array([se3.from_rotvec_deg(rng.normal(0, 30, 3), rng.normal(0, 40, 3)) for _ in range(5)])
+    write_tum(tmp_path / "m.tum", np.arange(5.0), poses, units="m")
+    traj = file_interface.read_tum_trajectory_file(str(tmp_path / "m.tum"))
+    np.testing.assert_allclose(np.array(traj.positions_xyz), poses[:, :3, 3] / 1000.0, atol=1e-9)
+    np.testing.assert_allclose(np.array(traj.poses_se3)[:, :3, :3], poses[:, :3, :3], atol=1e-7)
+    _, back = read_tum(tmp_path / "m.tum")
+    np.testing.assert_allclose(back, poses, atol=1e-6)
+    with pytest.raises(InputError, match="units"):
+        write_tum(tmp_path / "x.tum", [0.0], [np.eye(4)], units="cm")
+
+
 @pytest.mark.parametrize("text", ["0 1 2 3\n", "0 a b c d e f g\n", "0 0 0 0 0 0 0 0\n", "0 nan 0 0 0 0 0 1\n"])
 def test_bad_tum(tmp_path, text):
     (tmp_path / "t.tum").write_text(text)
