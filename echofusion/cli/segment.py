@@ -14,7 +14,7 @@ _SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd")
 
 def add_arguments(p) -> None:
     p.add_argument("input", help="a volume file, a sequence folder, a folder of volumes or a 4D file")
-    p.add_argument("out", help="output label file (for one volume) or folder")
+    p.add_argument("out", help="output label file (for one volume; .seg.nrrd: a 3D Slicer segmentation) or folder")
     p.add_argument("--weights", default=None, help="a .safetensors file (JSON beside it) or a training OUT folder; "
                                                    "default: the shipped weights for --target")
     p.add_argument("--target", default="fetal-head", help="shipped weights to use: fetal-head or phantom")
@@ -78,7 +78,12 @@ def run(args) -> int:
             volume = load()
             result = segmenter.segment(volume)
             where = path if staging is None else staging / path.relative_to(out)
-            write_volume(volume.with_array(result.mask), where)
+            if where.name.lower().endswith(".seg.nrrd"):  # a Slicer segmentation (slicerio), one segment
+                from echofusion.io.slicer import write_seg_nrrd
+
+                write_seg_nrrd(where, volume.with_array(result.mask), name=args.target)
+            else:
+                write_volume(volume.with_array(result.mask), where)
             if args.probability:
                 write_volume(volume.with_array(result.probability), where.parent / "probability" / where.name)
             rate = n / (time.perf_counter() - t0)

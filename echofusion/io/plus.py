@@ -7,6 +7,15 @@ XML (``CoordinateDefinitions/Transform From="Image" To="Probe"``). The pose of e
 in the reference frame is ``T_reference_from_image = inv(ReferenceToTracker) @ ProbeToTracker @
 ImageToProbe``, where the image frame is in pixels (x = column, y = row, z = 0 on the frame).
 
+A file that holds ``Seq_FrameKKKK_ImageToReferenceTransform`` (as :func:`write_plus_sequence`
+writes) is read without a calibration: pass ``T_probe_from_image=None``.
+
+:func:`write_plus_sequence` writes EchoFusion's volumes and poses as such a file (``.igs.mha``, or
+``.igs.nrrd`` with the same fields as NRRD ``key:=value`` pairs): every z-slice of every volume is
+one 2D frame, ``ImageToReference`` = ``T_model_from_volume @ T_volume_from_index @ shift(z)``
+(pixels -> mm), so PLUS's VolumeReconstructor compounds them in the model frame;
+:func:`write_volume_reconstructor_config` writes the configuration it needs beside it.
+
 Each frame is returned as a :class:`Volume` one voxel thick whose grid is its exact place in the
 reference frame: spacing = the calibration's pixel size (mm), direction = the calibrated image axes
 (unit length; the calibration is not exactly orthogonal, so neither is the direction), origin = the
@@ -23,6 +32,7 @@ import numpy as np
 import SimpleITK as sitk
 
 from echofusion.errors import InputError
+from echofusion.io.atomic import atomic_path
 from echofusion.io.volume import Volume, read_sitk_image
 
 
@@ -120,11 +130,12 @@ def _field(image: sitk.Image, key: str) -> str | None:
     return image.GetMetaData(key) if image.HasMetaDataKey(key) else None
 
 
-def read_plus_sequence(path: str | Path, T_probe_from_image: np.ndarray, slab_thickness_mm: float = 0.5,
+def read_plus_sequence(path: str | Path, T_probe_from_image: np.ndarray | None, slab_thickness_mm: float = 0.5,
                        reference: str = "Reference", tool: str = "Probe", shrink: int = 1) -> PlusSequence:
     """Read a PLUS ``.igs.mha`` / ``.seq.mha``: frames as thin volumes placed in the reference frame.
 
-    T_probe_from_image: the calibration (4x4, pixels -> mm), e.g. ``read_plus_config(xml).T_probe_from_image``.
+    T_probe_from_image: the calibration (4x4, pixels -> mm), e.g. ``read_plus_config(xml).T_probe_from_image``;
+    None for a file with ``ImageTo<reference>Transform`` per frame (pixels -> mm, already calibrated).
     slab_thickness_mm: the thickness given to each 2D frame (one voxel). reference / tool: the
     frame names of ``<tool>ToTracker`` and ``<reference>ToTracker`` (``Tracker`` as reference uses
     ``ProbeToTracker`` alone). shrink: average ``shrink x shrink`` pixel blocks first (SimpleITK
@@ -132,43 +143,43 @@ def read_plus_sequence(path: str | Path, T_probe_from_image: np.ndarray, slab_th
     """
     path = Path(path)
     image = read_sitk_image(path)
-    if image.GetDimension() != 3:
+    if image.GetDimension() == 2 and image.GetNumberOfComponentsPerPixel() > 1:  # NRRD: ITK takes the list axis as pixel
+        array = np.moveaxis(sitk.GetArrayFromImage(image), -1, 0)
+    elif image.GetDimension() == 3:
+        array = sitk.GetArrayFromImage(image)  # (frames, rows, columns)
+    else:
         raise InputError(f"{path}: a PLUS sequence is a 3D MetaImage (frames along the last axis)")
-    T_probe_from_image = np.asarray(T_probe_from_image, float)
-    if T_probe_from_image.shape != (4, 4):
-        raise InputError("T_probe_from_image must be 4x4")
+    calibrated = T_probe_from_image is None
+    if not calibrated:
+        T_probe_from_image = np.asarray(T_probe_from_image, float)
+        if T_probe_from_image.shape != (4, 4):
+            raise InputError("T_probe_from_image must be 4x4")
+        scale_xyz = np.linalg.norm(T_probe_from_image[:3, :3], axis=0)  # mm per pixel along image x, y, z
+        if not np.all(scale_xyz > 0):
+            raise InputError("the Image-to-Probe calibration has a zero column")
     if shrink < 1:
         raise InputError("shrink must be >= 1")
-    n_frames = image.GetSize()[2]
-    array = sitk.GetArrayFromImage(image)  # (frames, rows, columns)
-    scale_xyz = np.linalg.norm(T_probe_from_image[:3, :3], axis=0)  # mm per pixel along image x, y, z
-    if not np.all(scale_xyz > 0):
-        raise InputError("the Image-to-Probe calibration has a zero column")
+    n_frames = array.shape[0]
     volumes, times, poses, numbers = [], [], [], []
     worst = 0.0
     for k in range(n_frames):
         prefix = f"Seq_Frame{k:04d}_"
         if (_field(image, prefix + "ImageStatus") or "OK") != "OK":
             continue
-        tool_key = f"{prefix}{tool}ToTrackerTransform"
-        ref_key = f"{prefix}{reference}ToTrackerTransform"
-        if _field(image, tool_key) is None:
-            raise InputError(f"{path}: frame {k} has no {tool}ToTrackerTransform")
-        if (_field(image, tool_key + "Status") or "OK") != "OK":
-            continue
-        T_tracker_from_probe = _matrix(_field(image, tool_key), f"{path} {tool_key}")
-        if reference == "Tracker":
-            T_tracker_from_reference = np.eye(4)
-        else:
-            if _field(image, ref_key) is None:
-                raise InputError(f"{path}: frame {k} has no {reference}ToTrackerTransform")
-            if (_field(image, ref_key + "Status") or "OK") != "OK":
+        if calibrated:
+            key = f"{prefix}ImageTo{reference}Transform"
+            if _field(image, key) is None:
+                raise InputError(f"{path}: frame {k} has no ImageTo{reference}Transform (give the calibration)")
+            if (_field(image, key + "Status") or "OK") != "OK":
                 continue
-            T_tracker_from_reference = _matrix(_field(image, ref_key), f"{path} {ref_key}")
-        try:
-            T_reference_from_image = np.linalg.inv(T_tracker_from_reference) @ T_tracker_from_probe @ T_probe_from_image
-        except np.linalg.LinAlgError:
-            raise InputError(f"{path}: frame {k}'s {ref_key} is singular") from None
+            T_reference_from_image = _matrix(_field(image, key), f"{path} {key}")
+            scale_xyz = np.linalg.norm(T_reference_from_image[:3, :3], axis=0)
+            if not np.all(scale_xyz > 0):
+                raise InputError(f"{path}: frame {k}'s {key} has a zero column")
+        else:
+            T_reference_from_image = _calibrated_pose(image, path, k, prefix, reference, tool, T_probe_from_image)
+            if T_reference_from_image is None:
+                continue
         frame = array[k].astype(np.float32)
         if shrink > 1:
             frame = sitk.GetArrayFromImage(sitk.BinShrink(sitk.GetImageFromArray(frame), [shrink, shrink]))
@@ -185,7 +196,110 @@ def read_plus_sequence(path: str | Path, T_probe_from_image: np.ndarray, slab_th
     return PlusSequence(volumes, np.array(times), np.stack(poses), numbers, worst)
 
 
+def _calibrated_pose(image, path: Path, k: int, prefix: str, reference: str, tool: str,
+                     T_probe_from_image: np.ndarray) -> np.ndarray | None:
+    """``inv(ReferenceToTracker) @ ToolToTracker @ ImageToProbe`` of frame k; None when a status is not OK."""
+    tool_key = f"{prefix}{tool}ToTrackerTransform"
+    ref_key = f"{prefix}{reference}ToTrackerTransform"
+    if _field(image, tool_key) is None:
+        raise InputError(f"{path}: frame {k} has no {tool}ToTrackerTransform")
+    if (_field(image, tool_key + "Status") or "OK") != "OK":
+        return None
+    T_tracker_from_probe = _matrix(_field(image, tool_key), f"{path} {tool_key}")
+    if reference == "Tracker":
+        T_tracker_from_reference = np.eye(4)
+    else:
+        if _field(image, ref_key) is None:
+            raise InputError(f"{path}: frame {k} has no {reference}ToTrackerTransform")
+        if (_field(image, ref_key + "Status") or "OK") != "OK":
+            return None
+        T_tracker_from_reference = _matrix(_field(image, ref_key), f"{path} {ref_key}")
+    try:
+        return np.linalg.inv(T_tracker_from_reference) @ T_tracker_from_probe @ T_probe_from_image
+    except np.linalg.LinAlgError:
+        raise InputError(f"{path}: frame {k}'s {ref_key} is singular") from None
+
+
 def is_plus_sequence(path: str | Path) -> bool:
     """True for a file named like a PLUS sequence (``.igs.mha``, ``.seq.mha``, ``.igs.mhd``...)."""
     name = Path(path).name.lower()
-    return name.endswith((".igs.mha", ".igs.mhd", ".seq.mha", ".seq.mhd"))
+    return name.endswith((".igs.mha", ".igs.mhd", ".igs.nrrd", ".seq.mha", ".seq.mhd"))
+
+
+def plus_frames_of_volumes(volumes: list[Volume], T_model_from_volume: list[np.ndarray], times_s,
+                           slice_step: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every ``slice_step``-th z-slice of every volume as PLUS 2D frames.
+
+    Returns ``(frames (F, rows=Y, columns=X), T_reference_from_image (F, 4, 4) pixels -> mm,
+    times_s (F,))``: image pixel (x, y, 0) of slice z is index (x, y, z) of its volume, so
+    ``T_reference_from_image = T_model_from_volume @ T_volume_from_index @ shift(0, 0, z)``.
+    Slices of one volume share its time.
+    """
+    if slice_step < 1:
+        raise InputError("slice_step must be >= 1")
+    if len(volumes) != len(T_model_from_volume) or len(volumes) != len(times_s):
+        raise InputError("one pose and one time per volume")
+    frames, poses, times = [], [], []
+    for volume, T, t in zip(volumes, T_model_from_volume, times_s):
+        if volume.shape[1:] != volumes[0].shape[1:]:
+            raise InputError("a PLUS sequence needs one frame size: the volumes' (y, x) sizes differ")
+        base = np.asarray(T, float) @ volume.T_volume_from_index()
+        for z in range(0, volume.shape[0], slice_step):
+            shift = np.eye(4)
+            shift[2, 3] = z
+            frames.append(volume.array[z])
+            poses.append(base @ shift)
+            times.append(float(t))
+    return np.stack(frames), np.stack(poses), np.array(times)
+
+
+def write_plus_sequence(path: str | Path, frames: np.ndarray, T_reference_from_image: np.ndarray, times_s,
+                        reference: str = "Reference") -> None:
+    """Write a PLUS tracked sequence: ``frames`` (F, rows, columns), ``T_reference_from_image``
+    (F, 4, 4; pixels -> mm) as ``Seq_FrameKKKK_ImageTo<reference>Transform``, ``times_s`` (F,) as
+    ``Seq_FrameKKKK_Timestamp``. ``.igs.mha`` (MetaImage, SimpleITK) or ``.igs.nrrd`` (pynrrd,
+    fields as ``key:=value``); atomic."""
+    path = Path(path)
+    frames = np.asarray(frames)
+    T_reference_from_image = np.asarray(T_reference_from_image, float)
+    if frames.ndim != 3 or T_reference_from_image.shape != (len(frames), 4, 4) or len(times_s) != len(frames):
+        raise InputError("write_plus_sequence needs frames (F, rows, columns), F 4x4 transforms and F times")
+    fields = {"UltrasoundImageOrientation": "MF", "UltrasoundImageType": "BRIGHTNESS"}
+    for k, (T, t) in enumerate(zip(T_reference_from_image, times_s)):
+        prefix = f"Seq_Frame{k:04d}_"
+        fields[f"{prefix}ImageTo{reference}Transform"] = " ".join(f"{v:.10g}" for v in T.flatten())
+        fields[f"{prefix}ImageTo{reference}TransformStatus"] = "OK"
+        fields[f"{prefix}Timestamp"] = f"{float(t):.6f}"
+        fields[f"{prefix}ImageStatus"] = "OK"
+    with atomic_path(path) as tmp:
+        if path.name.lower().endswith(".nrrd"):
+            import nrrd
+
+            nrrd.write(str(tmp), np.ascontiguousarray(frames.transpose(2, 1, 0)),
+                       {"kinds": ["domain", "domain", "list"], "encoding": "gzip", **fields}, index_order="F")
+        else:
+            image = sitk.GetImageFromArray(frames)
+            image.SetMetaData("Kinds", "domain domain list")
+            for key, value in fields.items():
+                image.SetMetaData(key, value)
+            sitk.WriteImage(image, str(tmp), True)
+
+
+def write_volume_reconstructor_config(path: str | Path, output_spacing_mm: float, frame_size_px: tuple[int, int],
+                                      reference: str = "Reference", compounding: str = "MEAN",
+                                      interpolation: str = "LINEAR") -> None:
+    """A PLUS configuration for ``VolumeReconstructor --image-to-reference-transform=ImageTo<reference>``
+    on a file of :func:`write_plus_sequence` (no calibration needed: ImageToReference is given per frame).
+    frame_size_px: (columns, rows), the clip rectangle (the whole frame)."""
+    root = ET.Element("PlusConfiguration", version="2.1")
+    collection = ET.SubElement(root, "DataCollection", StartupDelaySec="1.0")
+    ET.SubElement(collection, "DeviceSet", Name="EchoFusion: reconstruction from ImageToReference",
+                  Description="Volumes and poses written by EchoFusion; each frame carries its ImageToReference transform")
+    ET.SubElement(root, "CoordinateDefinitions")
+    ET.SubElement(root, "VolumeReconstruction", ImageCoordinateFrame="Image", ReferenceCoordinateFrame=reference,
+                  OutputSpacing=" ".join([f"{output_spacing_mm:g}"] * 3), ClipRectangleOrigin="0 0",
+                  ClipRectangleSize=f"{frame_size_px[0]} {frame_size_px[1]}", Interpolation=interpolation,
+                  Optimization="FULL", CompoundingMode=compounding, FillHoles="OFF", NumberOfThreads="1")
+    ET.indent(root)
+    with atomic_path(path) as tmp:
+        ET.ElementTree(root).write(tmp, encoding="utf-8", xml_declaration=True)

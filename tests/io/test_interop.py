@@ -1,0 +1,159 @@
+"""Files for 3D Slicer, ITK and PLUS read back with SimpleITK, pynrrd, slicerio and our PLUS reader
+with the same geometry and poses."""
+
+import json
+import xml.etree.ElementTree as ET
+
+import nrrd
+import numpy as np
+import pytest
+import SimpleITK as sitk
+import slicerio
+from scipy.spatial.transform import Rotation
+
+from echofusion.cli.main import main
+from echofusion.geometry import se3
+from echofusion.io.interop import write_interop_files
+from echofusion.io.mesh import write_mesh
+from echofusion.io.plus import plus_frames_of_volumes, read_plus_sequence, write_plus_sequence
+from echofusion.io.sequence import SequenceWriter, read_sequence
+from echofusion.io.slicer import (read_itk_transform, read_seg_nrrd, read_transform_sequence, ras_from_lps,
+                                  write_itk_transform, write_seg_nrrd, write_transform_sequence)
+from echofusion.io.trajectory import write_tum
+from echofusion.io.volume import Volume
+
+GRID = dict(spacing_zyx_mm=(1.5, 0.8, 0.6), origin_xyz_mm=(-3.0, 4.0, 12.5),
+            direction=Rotation.from_euler("xyz", [10, -20, 30], degrees=True).as_matrix())
+
+
+def _poses(rng, n):
+    return [se3.from_rotvec_deg(rng.normal(0, 20, 3), rng.normal(0, 10, 3)) for _ in range(n)]
+
+
+@pytest.mark.parametrize("suffix", [".tfm", ".h5"])
+def test_itk_transform_places_the_child_in_the_parent_frame(tmp_path, rng, suffix):
+    T = _poses(rng, 1)[0]  # T_model_from_volume
+    write_itk_transform(tmp_path / f"t{suffix}", T)
+    np.testing.assert_allclose(read_itk_transform(tmp_path / f"t{suffix}"), T, atol=1e-9)
+    # ITK's resampling convention: the file maps parent (model) points to child (volume) points
+    tx = sitk.ReadTransform(str(tmp_path / f"t{suffix}"))
+    q = rng.normal(0, 30, 3)
+    np.testing.assert_allclose(tx.TransformPoint(tuple(q)), (se3.invert(T) @ [*q, 1])[:3], atol=1e-9)
+
+
+def test_itk_transform_resamples_a_volume_into_the_model_frame(tmp_path, rng):
+    """A bright voxel of a volume lands, through sitk.Resample with the .tfm, at T_model_from_volume @ p."""
+    volume = Volume(np.zeros((12, 14, 16), np.float32), **GRID)
+    volume.array[6, 7, 8] = 1.0
+    T = _poses(rng, 1)[0]
+    write_itk_transform(tmp_path / "t.tfm", T)
+    p_model = (T @ [*volume.physical_points(np.array([[8, 7, 6]]))[0], 1])[:3]
+    reference = sitk.Image(41, 41, 41, sitk.sitkFloat32)
+    reference.SetSpacing((0.5, 0.5, 0.5))
+    reference.SetOrigin(tuple(p_model - 10.0))
+    out = sitk.GetArrayFromImage(sitk.Resample(volume.to_sitk(), reference, sitk.ReadTransform(str(tmp_path / "t.tfm")),
+                                               sitk.sitkLinear, 0.0))
+    peak = np.array(np.unravel_index(np.argmax(out), out.shape))[::-1]  # (x, y, z) index
+    np.testing.assert_allclose(reference.TransformContinuousIndexToPhysicalPoint(peak.astype(float).tolist()),
+                               p_model, atol=0.5)
+
+
+def test_transform_sequence_holds_ras_to_parent_matrices(tmp_path, rng):
+    poses = _poses(rng, 4)
+    write_transform_sequence(tmp_path / "VolumeToModel.seq.mha", [0.0, 0.1, 0.25, 0.4], poses)
+    times, back = read_transform_sequence(tmp_path / "VolumeToModel.seq.mha")
+    np.testing.assert_allclose(times, [0.0, 0.1, 0.25, 0.4])
+    np.testing.assert_allclose(back, poses, atol=1e-8)
+    text = (tmp_path / "VolumeToModel.seq.mha").read_text()
+    assert "DimSize = 0 0 4" in text and text.rstrip().endswith("ElementDataFile = LOCAL")
+    line = next(l for l in text.splitlines() if l.startswith("Seq_Frame0002_VolumeToModelTransform ="))
+    ras = np.array(line.split("=")[1].split(), float).reshape(4, 4)
+    np.testing.assert_allclose(ras, ras_from_lps(poses[2]), atol=1e-8)
+    assert ras[0, 3] == pytest.approx(-poses[2][0, 3]) and ras[2, 3] == pytest.approx(poses[2][2, 3])
+
+
+def test_seg_nrrd_reads_back_with_slicerio(tmp_path, rng):
+    label = Volume((rng.random((6, 7, 8)) > 0.7).astype(np.uint8), **GRID)
+    write_seg_nrrd(tmp_path / "s.seg.nrrd", label, name="fetal-head")
+    seg = slicerio.read_segmentation(str(tmp_path / "s.seg.nrrd"))
+    assert slicerio.segment_names(seg) == ["fetal-head"]
+    np.testing.assert_allclose(seg["ijkToLPS"], label.T_volume_from_index(), atol=1e-6)
+    np.testing.assert_array_equal(slicerio.segment_mask(seg, "fetal-head"), label.array.transpose(2, 1, 0) > 0)
+    back = read_seg_nrrd(tmp_path / "s.seg.nrrd", "fetal-head")
+    np.testing.assert_array_equal(back.array, label.array)
+    assert back.same_grid(label, atol=1e-6)
+
+
+@pytest.mark.parametrize("name", ["f.igs.mha", "f.igs.nrrd"])
+def test_plus_sequence_reads_back_in_place(tmp_path, rng, name):
+    """Every slice of every volume, read by our PLUS reader, has each pixel where the volume's
+    voxel lies in the model frame (T_model_from_volume @ voxel position)."""
+    volumes = [Volume((rng.random((4, 5, 6)) * 255).astype(np.uint8), **GRID) for _ in range(3)]
+    poses, times = _poses(rng, 3), [0.0, 0.5, 1.0]
+    frames, T_ref_from_image, frame_times = plus_frames_of_volumes(volumes, poses, times)
+    assert frames.shape == (12, 5, 6)
+    write_plus_sequence(tmp_path / name, frames, T_ref_from_image, frame_times)
+    plus = read_plus_sequence(tmp_path / name, None)
+    assert len(plus.volumes) == 12 and plus.orthogonality_error < 1e-6
+    np.testing.assert_allclose(plus.times_s, np.repeat(times, 4))
+    for k, thin in enumerate(plus.volumes):
+        v, z = divmod(k, 4)
+        np.testing.assert_array_equal(thin.array[0], volumes[v].array[z])
+        idx = np.array([[0, 0, 0], [5, 4, 0], [2, 3, 0]], float)
+        expected = (np.c_[volumes[v].physical_points(idx + [0, 0, z]), np.ones(3)] @ poses[v].T)[:, :3]
+        np.testing.assert_allclose(thin.physical_points(idx), expected, atol=1e-6)
+
+
+def _sequence(tmp_path, rng, n=3):
+    out = tmp_path / "seq"
+    with SequenceWriter(out, target="fetal-head") as w:
+        for i in range(n):
+            vol = Volume((rng.random((4, 5, 6)) * 255).astype(np.uint8), **GRID)
+            w.add_frame(vol, 0.5 * i, label=vol.with_array((vol.array > 128).astype(np.uint8)),
+                        T_target_from_volume=np.eye(4))
+        w.add_file("target_surface.ply", lambda p: write_mesh(p, np.eye(3), [[0, 1, 2]]), key="target_surface")
+    return out
+
+
+def test_export_writes_every_file_and_they_agree(tmp_path, rng, capsys):
+    seq_dir = _sequence(tmp_path, rng)
+    run = tmp_path / "run"
+    poses = _poses(rng, 3)
+    write_tum(run / "trajectory.tum", [0.0, 1.0], [poses[0], poses[2]])  # frame 1 was not localised
+    write_mesh(run / "mesh.ply", np.eye(3), [[0, 1, 2]])
+    T_target_from_model = _poses(rng, 1)[0]
+    (run / "evaluation.json").write_text(json.dumps({"T_target_from_model": T_target_from_model.tolist()}))
+    assert main(["export", str(run), str(seq_dir), str(tmp_path / "x")]) == 0
+    x = tmp_path / "x"
+    names = sorted(str(p.relative_to(x)) for p in x.rglob("*") if p.is_file())
+    assert names == ["plus/VolumeReconstructor.xml", "plus/frames.igs.mha", "slicer/TargetToModel.tfm",
+                     "slicer/VolumeToModel.seq.mha", "slicer/labels.seq.nrrd", "slicer/load_in_slicer.py",
+                     "slicer/mesh.ply", "slicer/target_surface.ply", "slicer/transforms/VolumeToModel_0000.tfm",
+                     "slicer/transforms/VolumeToModel_0002.tfm", "slicer/volumes.seq.nrrd"]
+    np.testing.assert_allclose(read_itk_transform(x / "slicer/transforms/VolumeToModel_0002.tfm"), poses[2], atol=1e-6)
+    np.testing.assert_allclose(read_itk_transform(x / "slicer/TargetToModel.tfm"),
+                               np.linalg.inv(T_target_from_model), atol=1e-6)
+    times, back = read_transform_sequence(x / "slicer/VolumeToModel.seq.mha")
+    np.testing.assert_allclose(times, [0.0, 1.0])
+    np.testing.assert_allclose(back, [poses[0], poses[2]], atol=1e-6)
+    assert nrrd.read_header(str(x / "slicer/labels.seq.nrrd"))["DataNodeClassName"] == "vtkMRMLLabelMapVolumeNode"
+    assert len(read_sequence(x / "slicer/volumes.seq.nrrd")) == 3
+    plus = read_plus_sequence(x / "plus/frames.igs.mha", None)
+    assert len(plus.volumes) == 2 * 4  # the localised frames' slices
+    rec = ET.parse(x / "plus/VolumeReconstructor.xml").getroot().find("VolumeReconstruction")
+    assert rec.get("ReferenceCoordinateFrame") == "Reference" and rec.get("ImageCoordinateFrame") == "Image"
+    assert rec.get("OutputSpacing") == "0.6 0.6 0.6" and rec.get("ClipRectangleSize") == "6 5"
+    compile((x / "slicer/load_in_slicer.py").read_text(), "load_in_slicer.py", "exec")
+
+
+def test_export_without_localised_frames_is_one_clear_error(tmp_path, rng, capsys):
+    seq_dir = _sequence(tmp_path, rng)
+    write_tum(tmp_path / "run" / "trajectory.tum", [], [])
+    assert main(["export", str(tmp_path / "run"), str(seq_dir), str(tmp_path / "x")]) == 2
+    assert "no localised frame" in capsys.readouterr().err
+
+
+def test_interop_refuses_frames_outside_the_sequence(tmp_path, rng):
+    seq = read_sequence(_sequence(tmp_path, rng))
+    with pytest.raises(Exception, match="does not have"):
+        write_interop_files(tmp_path / "x", seq, {5: np.eye(4)})
