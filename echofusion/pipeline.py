@@ -199,6 +199,9 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
         "camera": camera.to_json(),
         "config": {"tracking": to_dict(config.tracking), "image_size_px": config.image_size_px,
                    "sector": config.sector, "compound": to_dict(config.compound)},
+        "input": str(sequence.root) if sequence.root is not None else None,
+        "command_line": _command_line(),
+        "segmenter": _describe_segmenter(segmenter),
     }
     write_text(out / "metrics.json", json.dumps(metrics, indent=1))
     if config.report:
@@ -240,6 +243,28 @@ def _write_segmentation(out: Path, frame_index: int, mask: np.ndarray, volume) -
 
 RUN_OUTPUTS = ("trajectory.tum", "fragments.json", "mesh.ply", "compounded.nii.gz", COVERED_FILE, "metrics.json",
                "report.html", "evaluation.json")
+
+
+def _command_line() -> str:
+    """The command that is running, as a user would type it."""
+    import shlex
+
+    argv = list(sys.argv)
+    if argv and Path(argv[0]).name in ("echofusion", "__main__.py"):
+        argv[0] = "echofusion"
+    return shlex.join(argv)
+
+
+def _describe_segmenter(segmenter) -> dict:
+    """Which segmentation a run used: the oracle, or the network's weights (target, training data,
+    commit and step from the weights' JSON) and backend."""
+    info = getattr(segmenter, "info", None)
+    if info is None:
+        return {"kind": type(segmenter).__name__.replace("Segmenter", "").lower() or "custom"}
+    training = info.training or {}
+    return {"kind": "unet", "target": info.target, "training_data": training.get("data"),
+            "git_commit": training.get("git_commit"), "step": training.get("step"),
+            "backend": getattr(segmenter, "backend", None)}
 
 
 def _clear_previous_run(out: Path) -> None:

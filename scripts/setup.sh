@@ -16,6 +16,16 @@ if ! ldconfig -p 2>/dev/null | grep -q "libusb-1.0.so.0"; then
   fi
 fi
 
+# Debian's chromium: the test that renders report.html headless (tests/report/test_report_chromium.py)
+if ! command -v chromium >/dev/null 2>&1; then
+  if [ "$(id -u)" = "0" ] && command -v apt-get >/dev/null; then
+    echo "setup: installing chromium (headless check of report.html)"
+    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+  else
+    echo "setup: warning: chromium not found; the report's browser test will not run (apt-get install chromium)" >&2
+  fi
+fi
+
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 STAMP=.venv/.echofusion-setup
 HASH=$(cat pyproject.toml scripts/setup.sh | sha256sum | cut -d' ' -f1)

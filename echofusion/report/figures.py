@@ -110,18 +110,22 @@ def surface_figure(vertices_mm: np.ndarray, triangles: np.ndarray, title: str = 
 
 
 def error_figure(per_frame: dict, title: str):
-    """Per-frame errors (``times_s``, ``trans_mm``, ``rot_deg``) against time."""
+    """Per-frame errors against time: translation (``trans_mm``, mm) and rotation (``rot_deg``,
+    deg), each on its own labelled axis."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(8, 3))
-    ax = fig.add_subplot(1, 1, 1)
-    ax.plot(per_frame["times_s"], per_frame["trans_mm"], color="tab:red", marker=".", label="translation (mm)")
-    ax.plot(per_frame["times_s"], per_frame["rot_deg"], color="tab:blue", marker=".", label="rotation (deg)")
+    fig = Figure(figsize=(8, 3.6))
+    for k, (key, label, colour) in enumerate((("trans_mm", "translation (mm)", "tab:red"),
+                                               ("rot_deg", "rotation (deg)", "tab:blue"))):
+        ax = fig.add_subplot(2, 1, k + 1)
+        ax.plot(per_frame["times_s"], per_frame[key], color=colour, marker=".")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        if k == 0:
+            ax.set_title(title)
+            ax.tick_params(labelbottom=False)
     ax.set_xlabel("time (s)")
-    ax.set_title(title)
-    ax.legend(fontsize=8)
     return fig
-
 
 
 STATUS_COLOURS = {"initial": "#2b8a3e", "tracked": "#69db7c", "relocalised": "#4dabf7", "reset": "#f59f00",
