@@ -70,3 +70,69 @@ def test_report_without_optional_files(run_dir):
 def test_report_on_missing_folder(tmp_path):
     with pytest.raises(InputError):
         write_run_report(tmp_path / "nothing")
+
+
+def test_report_answers_a_persons_questions(run_dir):
+    """Title block, percentages, the reason of each loss/relocalisation next to the status strip,
+    per-frame accuracy, and the mesh section over the compounded slices."""
+    d, seq = run_dir
+    fragments = json.loads((d / "fragments.json").read_text())
+    fragments["frames"][3]["reason"] = "ICP residual 4.2 mm > 2.0 mm"
+    fragments["frames"][4]["reason"] = "found again by the label search"
+    (d / "fragments.json").write_text(json.dumps(fragments))
+    metrics = json.loads((d / "metrics.json").read_text())
+    metrics.update({"input": "/data/seq7", "command_line": "echofusion run /data/seq7 run --segmenter unet",
+                    "segmenter": {"kind": "unet", "target": "fetal-head", "training_data": "fh_all2", "step": 2600,
+                                  "git_commit": "3417857045edcec", "backend": "torch"}})
+    (d / "metrics.json").write_text(json.dumps(metrics))
+    evaluation = json.loads((d / "evaluation.json").read_text())
+    evaluation.update({"fraction_localised_in_main_model": 0.875, "compounding_coverage": 0.5,
+                       "rpe_per_frame": {"times_s": [0.1, 0.2], "trans_mm": [0.3, 0.4], "rot_deg": [0.5, 0.6]},
+                       "dice_per_frame": {"0": 0.9, "1": 0.8}})
+    (d / "evaluation.json").write_text(json.dumps(evaluation))
+    seq.meta["simulation"] = {"seed": 42}
+    page = write_run_report(d, seq).read_text()
+    for text in ("/data/seq7", "echofusion run /data/seq7 run --segmenter unet", "fh_all2", "step 2600",
+                 "simulation seed", ">42<", "EchoFusion version", "report written"):
+        assert text in page, text
+    assert "main model (%)" in page and ">87.5<" in page and ">50<" in page  # fractions as percentages
+    assert "ICP residual 4.2 mm &gt; 2.0 mm" in page and "found again by the label search" in page
+    assert "1 lost, 1 relocalised, 0 reset" in page
+    assert "per-frame RPE, rotation and Dice" in page
+    assert "id='report-status'" in page or 'id="report-status"' in page
+
+
+def test_error_and_accuracy_figures_label_every_axis_with_its_unit():
+    from echofusion.report.figures import error_figure
+    from echofusion.report.panels import truth_over_time_figure
+
+    fig = error_figure({"times_s": [0, 1], "trans_mm": [1, 2], "rot_deg": [3, 4]}, "ATE")
+    assert [ax.get_ylabel() for ax in fig.axes] == ["translation (mm)", "rotation (deg)"]
+    assert fig.axes[-1].get_xlabel() == "time (s)"
+    fig = truth_over_time_figure({"rpe_per_frame": {"times_s": [0.1], "trans_mm": [1], "rot_deg": [2]},
+                                  "dice_per_frame": {"3": 0.5}}, {3: 0.3})
+    assert [ax.get_ylabel() for ax in fig.axes] == ["RPE translation (mm)", "RPE rotation (deg)", "Dice"]
+    assert list(fig.axes[2].lines[0].get_xdata()) == [0.3]  # Dice placed at its frame's time
+
+
+def test_model_slices_draw_the_mesh_section_on_mm_axes():
+    import open3d as o3d
+
+    from echofusion.report.panels import model_slices_figure, plane_section
+
+    sphere = o3d.geometry.TriangleMesh.create_sphere(radius=8.0, resolution=30)
+    v, t = np.asarray(sphere.vertices), np.asarray(sphere.triangles)
+    segments = plane_section(v, t, axis=2, value_mm=0.0)
+    radii = np.linalg.norm(segments[:, :, :2], axis=-1)
+    np.testing.assert_allclose(radii, 8.0, atol=0.2)  # the equator
+    np.testing.assert_allclose(segments[:, :, 2], 0.0, atol=1e-9)
+    volume = Volume(np.ones((20, 20, 20), np.float32), spacing_zyx_mm=(1.0, 1.0, 1.0), origin_xyz_mm=(-10, -10, -10))
+    fig = model_slices_figure(volume, v, t)
+    axes = [ax for ax in fig.axes if ax.get_xlabel().endswith("(mm)")]
+    assert [(ax.get_xlabel(), ax.get_ylabel()) for ax in axes] == [("x (mm)", "y (mm)"), ("x (mm)", "z (mm)"),
+                                                                   ("y (mm)", "z (mm)")]
+    assert all(len(ax.collections) == 1 for ax in axes)  # the mesh section
+    letters = {tx.get_text() for ax in axes for tx in ax.texts}
+    assert letters == set("RLAPIS")
+    assert any(ax.get_ylabel() == "compounded intensity" for ax in fig.axes)  # the colour bar
+    np.testing.assert_allclose(axes[0].get_xlim(), (-10.5, 9.5))
