@@ -13,7 +13,8 @@ slicer/transforms/VolumeToModel_KKKK.tfm   the same, one ITK transform file per 
 slicer/TargetToModel.tfm         T_model_from_target (ground truth known): puts the true surface in place
 slicer/mesh.ply, compounded.nii.gz         copies of the run's mesh and compounded volume (model frame)
 slicer/target_surface.ply        copy of the true surface (target frame; under TargetToModel.tfm)
-slicer/load_in_slicer.py         loads all of it in place from Slicer's Python console
+slicer/scene.mrml                a Slicer scene: compounded volume, mesh, true surface under TargetToModel
+slicer/load_in_slicer.py         loads all of it in place, sequences included, from Slicer's Python console
 plus/frames.igs.mha              every slice of every localised frame with ImageToReferenceTransform
 plus/VolumeReconstructor.xml     the PLUS configuration for VolumeReconstructor
 ```
@@ -30,7 +31,7 @@ from echofusion.errors import InputError
 from echofusion.io import formats4d
 from echofusion.io.atomic import atomic_path, write_text
 from echofusion.io.plus import plus_frames_of_volumes, write_plus_sequence, write_volume_reconstructor_config
-from echofusion.io.slicer import write_itk_transform, write_transform_sequence
+from echofusion.io.slicer import write_itk_transform, write_scene, write_transform_sequence
 
 _LOADER = '''"""Load an EchoFusion run in place in 3D Slicer: paste into Slicer's Python console, or
 exec(open(r"PATH/load_in_slicer.py").read())."""
@@ -114,6 +115,12 @@ def write_interop_files(folder: str | Path, sequence, T_model_from_volume: dict[
             written.append(_copy(Path(src), slicer / name))
     write_text(slicer / "load_in_slicer.py", _LOADER)
     written.append(slicer / "load_in_slicer.py")
+    there = {p.name for p in written}
+    models = {name: (f"{name}.ply", parent) for name, parent in (("mesh", None), ("target_surface", "TargetToModel"))
+              if f"{name}.ply" in there and (parent is None or "TargetToModel.tfm" in there)}
+    write_scene(slicer / "scene.mrml", {"compounded": "compounded.nii.gz"} if "compounded.nii.gz" in there else {},
+                models, {"TargetToModel": "TargetToModel.tfm"} if "TargetToModel.tfm" in there else {})
+    written.append(slicer / "scene.mrml")
 
     localised_volumes = [volumes[i] for i in localised]
     frames, T_reference_from_image, frame_times = plus_frames_of_volumes(localised_volumes, poses, times[localised],

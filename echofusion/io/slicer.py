@@ -150,3 +150,48 @@ def _slicerio():
     except ImportError:
         raise MissingDependencyError("slicerio is needed for .seg.nrrd files: pip install slicerio") from None
     return slicerio
+
+
+def write_scene(path: str | Path, volumes: dict[str, str], models: dict[str, tuple[str, str | None]],
+                transforms: dict[str, str]) -> None:
+    """A minimal 3D Slicer scene (``.mrml``) that loads files beside it (names relative to the scene's
+    folder, as Slicer writes them): ``volumes`` name -> image file; ``models`` name -> (mesh file in
+    LPS, name of its parent transform or None); ``transforms`` name -> ITK transform file. Node tags,
+    ids and references (``storageNodeRef``, ``displayNodeRef``, ``transformNodeRef``) follow
+    Slicer's MRML readers (``vtkMRMLScalarVolumeNode`` "Volume", ``vtkMRMLModelNode`` "Model",
+    ``vtkMRMLLinearTransformNode`` "LinearTransform" and their storage/display nodes)."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.Element("MRML", version="Slicer4.4.0", userTags="")
+    transform_ids = {}
+    for k, (name, file_name) in enumerate(transforms.items(), 1):
+        storage = f"vtkMRMLTransformStorageNode{k}"
+        ET.SubElement(root, "TransformStorage", id=storage, name=f"{name}_storage", fileName=file_name)
+        transform_ids[name] = f"vtkMRMLLinearTransformNode{k}"
+        ET.SubElement(root, "LinearTransform", id=transform_ids[name], name=name, storageNodeRef=storage,
+                      references=f"storage:{storage};")
+    for k, (name, file_name) in enumerate(volumes.items(), 1):
+        storage, display = f"vtkMRMLVolumeArchetypeStorageNode{k}", f"vtkMRMLScalarVolumeDisplayNode{k}"
+        ET.SubElement(root, "VolumeArchetypeStorage", id=storage, name=f"{name}_storage", fileName=file_name,
+                      UseOrientationFromFile="1")
+        ET.SubElement(root, "VolumeDisplay", id=display, name=f"{name}_display", colorNodeRef="vtkMRMLColorTableNodeGrey",
+                      autoWindowLevel="1", visibility="true")
+        ET.SubElement(root, "Volume", id=f"vtkMRMLScalarVolumeNode{k}", name=name, storageNodeRef=storage,
+                      displayNodeRef=display, references=f"display:{display};storage:{storage};")
+    colours = ("0.85 0.7 0.55", "0.3 0.8 0.4", "0.4 0.6 0.9")
+    for k, (name, (file_name, parent)) in enumerate(models.items(), 1):
+        storage, display = f"vtkMRMLModelStorageNode{k}", f"vtkMRMLModelDisplayNode{k}"
+        ET.SubElement(root, "ModelStorage", id=storage, name=f"{name}_storage", fileName=file_name, coordinateSystem="LPS")
+        ET.SubElement(root, "ModelDisplay", id=display, name=f"{name}_display", color=colours[(k - 1) % len(colours)],
+                      opacity="1" if parent is None else "0.6", visibility="true", sliceIntersectionVisibility="true")
+        attributes = {"id": f"vtkMRMLModelNode{k}", "name": name, "storageNodeRef": storage, "displayNodeRef": display}
+        references = f"display:{display};storage:{storage};"
+        if parent is not None:
+            if parent not in transform_ids:
+                raise InputError(f"model {name}: no transform called {parent}")
+            attributes["transformNodeRef"] = transform_ids[parent]
+            references += f"transform:{transform_ids[parent]};"
+        ET.SubElement(root, "Model", **attributes, references=references)
+    ET.indent(root)
+    with atomic_path(path) as tmp:
+        ET.ElementTree(root).write(tmp, encoding="utf-8", xml_declaration=True)

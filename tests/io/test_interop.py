@@ -128,7 +128,8 @@ def test_export_writes_every_file_and_they_agree(tmp_path, rng, capsys):
     names = sorted(str(p.relative_to(x)) for p in x.rglob("*") if p.is_file())
     assert names == ["plus/VolumeReconstructor.xml", "plus/frames.igs.mha", "slicer/TargetToModel.tfm",
                      "slicer/VolumeToModel.seq.mha", "slicer/labels.seq.nrrd", "slicer/load_in_slicer.py",
-                     "slicer/mesh.ply", "slicer/target_surface.ply", "slicer/transforms/VolumeToModel_0000.tfm",
+                     "slicer/mesh.ply", "slicer/scene.mrml", "slicer/target_surface.ply",
+                     "slicer/transforms/VolumeToModel_0000.tfm",
                      "slicer/transforms/VolumeToModel_0002.tfm", "slicer/volumes.seq.nrrd"]
     np.testing.assert_allclose(read_itk_transform(x / "slicer/transforms/VolumeToModel_0002.tfm"), poses[2], atol=1e-6)
     np.testing.assert_allclose(read_itk_transform(x / "slicer/TargetToModel.tfm"),
@@ -144,6 +145,29 @@ def test_export_writes_every_file_and_they_agree(tmp_path, rng, capsys):
     assert rec.get("ReferenceCoordinateFrame") == "Reference" and rec.get("ImageCoordinateFrame") == "Image"
     assert rec.get("OutputSpacing") == "0.6 0.6 0.6" and rec.get("ClipRectangleSize") == "6 5"
     compile((x / "slicer/load_in_slicer.py").read_text(), "load_in_slicer.py", "exec")
+    _check_scene(x / "slicer" / "scene.mrml")
+
+
+def _check_scene(path):
+    """Every node reference resolves, every storage node names a file beside the scene that our
+    readers read, and the true surface sits under the TargetToModel transform."""
+    root = ET.parse(path).getroot()
+    assert root.tag == "MRML"
+    ids = {node.get("id"): node for node in root}
+    for node in root:
+        for key, value in node.attrib.items():
+            if key.endswith("NodeRef") and key != "colorNodeRef":
+                assert value in ids, (node.get("id"), key, value)
+        for reference in filter(None, node.get("references", "").split(";")):
+            assert reference.split(":")[1] in ids
+        if node.tag.endswith("Storage"):
+            assert (path.parent / node.get("fileName")).is_file(), node.get("fileName")
+    models = {n.get("name"): n for n in root.iter("Model")}
+    assert set(models) == {"mesh", "target_surface"} and "transformNodeRef" not in models["mesh"].attrib
+    parent = ids[models["target_surface"].get("transformNodeRef")]
+    assert parent.tag == "LinearTransform" and parent.get("name") == "TargetToModel"
+    assert ids[parent.get("storageNodeRef")].get("fileName") == "TargetToModel.tfm"
+    assert all(ids[m.get("storageNodeRef")].get("coordinateSystem") == "LPS" for m in models.values())
 
 
 def test_export_without_localised_frames_is_one_clear_error(tmp_path, rng, capsys):
