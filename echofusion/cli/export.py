@@ -22,10 +22,12 @@ def run(args) -> int:
 
     import numpy as np
 
+    from echofusion.conventions import SEGMENTATION_FOLDER
     from echofusion.errors import InputError
     from echofusion.io.interop import write_interop_files
     from echofusion.io.sequence import read_sequence
     from echofusion.io.trajectory import read_tum
+    from echofusion.io.volume import read_volume
 
     run_dir, out = Path(args.run), Path(args.out)
     if not (run_dir / "trajectory.tum").is_file():
@@ -45,9 +47,11 @@ def run(args) -> int:
         except ValueError:
             raise InputError(f"{run_dir / 'evaluation.json'} is not valid JSON") from None
         T_target_from_model = np.array(matrix, float) if matrix is not None else None
+    labels = [run_dir / SEGMENTATION_FOLDER / f"{f.index:04d}.nii.gz" for f in sequence.frames]
+    segmentations = [read_volume(p) for p in labels] if all(p.is_file() for p in labels) else None
     names = write_interop_files(out, sequence, T_model_from_volume, run_dir / "mesh.ply", run_dir / "compounded.nii.gz",
                                 T_target_from_model, plus_slice_step=args.plus_slice_step,
-                                plus_spacing_mm=args.plus_spacing_mm)
+                                plus_spacing_mm=args.plus_spacing_mm, segmentations=segmentations)
     print(f"wrote {len(names)} files into {out}: slicer/ (load_in_slicer.py, VolumeToModel.seq.mha, transforms/), "
           f"plus/ (frames.igs.mha, VolumeReconstructor.xml)")
     return 0

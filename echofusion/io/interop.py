@@ -8,6 +8,7 @@ folder's owner can call it when a run completes. It writes:
 ```
 slicer/volumes.seq.nrrd          the frames (Slicer volume sequence, time index in s)
 slicer/labels.seq.nrrd           the sequence's labels, as a Slicer label-map sequence (when it has them)
+slicer/segmentations.seq.nrrd    the run's own segmentations (the network's), label-map sequence
 slicer/VolumeToModel.seq.mha     T_model_from_volume of each localised frame (Slicer transform sequence)
 slicer/transforms/VolumeToModel_KKKK.tfm   the same, one ITK transform file per localised frame K
 slicer/TargetToModel.tfm         T_model_from_target (ground truth known): puts the true surface in place
@@ -70,14 +71,15 @@ if browser is not None:
 def write_interop_files(folder: str | Path, sequence, T_model_from_volume: dict[int, np.ndarray],
                         mesh_path: str | Path | None = None, compounded_path: str | Path | None = None,
                         T_target_from_model: np.ndarray | None = None, plus_slice_step: int = 1,
-                        plus_spacing_mm: float | None = None) -> list[str]:
+                        plus_spacing_mm: float | None = None, segmentations: list | None = None) -> list[str]:
     """Write the Slicer/ITK and PLUS files of a run into ``folder``; return their paths relative to it.
 
     sequence: the :class:`~echofusion.io.sequence.Sequence` that was run. T_model_from_volume: frame
     position in the sequence (0..N-1) -> 4x4 pose (mm) of each localised frame. T_target_from_model:
     the alignment of the model to the ground truth (``evaluation.json``), or None.
     plus_slice_step: write every k-th z-slice to the PLUS file; plus_spacing_mm: the reconstruction's
-    output spacing (default: the finest voxel spacing of the frames).
+    output spacing (default: the finest voxel spacing of the frames). segmentations: the run's label
+    of each frame (one :class:`~echofusion.io.volume.Volume` per frame), or None.
     """
     folder = Path(folder)
     if not T_model_from_volume:
@@ -98,6 +100,11 @@ def write_interop_files(folder: str | Path, sequence, T_model_from_volume: dict[
         if sequence.has_labels():
             formats4d.write_4d([sequence.label(i) for i in range(n)], times, slicer / "labels.seq.nrrd", labelmap=True)
             written.append(slicer / "labels.seq.nrrd")
+        if segmentations is not None:
+            if len(segmentations) != n or any(s is None or not s.same_grid(v) for s, v in zip(segmentations, volumes)):
+                raise InputError("one segmentation per frame, on the frame's grid")
+            formats4d.write_4d(segmentations, times, slicer / "segmentations.seq.nrrd", labelmap=True)
+            written.append(slicer / "segmentations.seq.nrrd")
     write_transform_sequence(slicer / "VolumeToModel.seq.mha", times[localised], poses)
     written.append(slicer / "VolumeToModel.seq.mha")
     for i, T in zip(localised, poses):

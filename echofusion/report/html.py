@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from echofusion.errors import InputError
-from echofusion.io.atomic import write_text
+from echofusion.io.atomic import atomic_path
 from echofusion.io.sequence import Sequence
 
 STYLE = """body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1100px;color:#222}
@@ -294,5 +294,6 @@ def write_run_report(run_dir: str | Path, sequence: Sequence | None = None) -> P
             f"<style>{STYLE}</style>{interactive.plotly_script() if figure_ids else ''}</head>"
             f"<body>{''.join(parts)}</body></html>\n")
     out = run_dir / "report.html"
-    write_text(out, page)
+    with atomic_path(out) as tmp:  # UTF-8 whatever the locale: plotly.js is not ASCII
+        Path(tmp).write_text(page, encoding="utf-8")
     return out

@@ -20,7 +20,7 @@ from echofusion.io.sequence import SequenceWriter, read_sequence
 from echofusion.io.slicer import (read_itk_transform, read_seg_nrrd, read_transform_sequence, ras_from_lps,
                                   write_itk_transform, write_seg_nrrd, write_transform_sequence)
 from echofusion.io.trajectory import write_tum
-from echofusion.io.volume import Volume
+from echofusion.io.volume import Volume, write_volume
 
 GRID = dict(spacing_zyx_mm=(1.5, 0.8, 0.6), origin_xyz_mm=(-3.0, 4.0, 12.5),
             direction=Rotation.from_euler("xyz", [10, -20, 30], degrees=True).as_matrix())
@@ -121,6 +121,10 @@ def test_export_writes_every_file_and_they_agree(tmp_path, rng, capsys):
     poses = _poses(rng, 3)
     write_tum(run / "trajectory.tum", [0.0, 1.0], [poses[0], poses[2]])  # frame 1 was not localised
     write_mesh(run / "mesh.ply", np.eye(3), [[0, 1, 2]])
+    seq = read_sequence(seq_dir)
+    for i in range(3):  # the network's labels of the run
+        write_volume(seq.volume(i).with_array((seq.volume(i).array > 200).astype(np.uint8)),
+                     run / "segmentations" / f"{i:04d}.nii.gz")
     T_target_from_model = _poses(rng, 1)[0]
     (run / "evaluation.json").write_text(json.dumps({"T_target_from_model": T_target_from_model.tolist()}))
     assert main(["export", str(run), str(seq_dir), str(tmp_path / "x")]) == 0
@@ -128,7 +132,7 @@ def test_export_writes_every_file_and_they_agree(tmp_path, rng, capsys):
     names = sorted(str(p.relative_to(x)) for p in x.rglob("*") if p.is_file())
     assert names == ["plus/VolumeReconstructor.xml", "plus/frames.igs.mha", "slicer/TargetToModel.tfm",
                      "slicer/VolumeToModel.seq.mha", "slicer/labels.seq.nrrd", "slicer/load_in_slicer.py",
-                     "slicer/mesh.ply", "slicer/scene.mrml", "slicer/target_surface.ply",
+                     "slicer/mesh.ply", "slicer/scene.mrml", "slicer/segmentations.seq.nrrd", "slicer/target_surface.ply",
                      "slicer/transforms/VolumeToModel_0000.tfm",
                      "slicer/transforms/VolumeToModel_0002.tfm", "slicer/volumes.seq.nrrd"]
     np.testing.assert_allclose(read_itk_transform(x / "slicer/transforms/VolumeToModel_0002.tfm"), poses[2], atol=1e-6)
@@ -139,6 +143,8 @@ def test_export_writes_every_file_and_they_agree(tmp_path, rng, capsys):
     np.testing.assert_allclose(back, [poses[0], poses[2]], atol=1e-6)
     assert nrrd.read_header(str(x / "slicer/labels.seq.nrrd"))["DataNodeClassName"] == "vtkMRMLLabelMapVolumeNode"
     assert len(read_sequence(x / "slicer/volumes.seq.nrrd")) == 3
+    segs = read_sequence(x / "slicer/segmentations.seq.nrrd")
+    np.testing.assert_array_equal(segs.volume(2).array, (seq.volume(2).array > 200).astype(np.uint8))
     plus = read_plus_sequence(x / "plus/frames.igs.mha", None)
     assert len(plus.volumes) == 2 * 4  # the localised frames' slices
     rec = ET.parse(x / "plus/VolumeReconstructor.xml").getroot().find("VolumeReconstruction")

@@ -48,7 +48,7 @@ def test_report_embeds_every_figure_and_table(run_dir):
     d, seq = run_dir
     path = write_run_report(d, seq)
     assert path == d / "report.html"
-    page = path.read_text()
+    page = path.read_text(encoding="utf-8")
     images = re.findall(r"src='data:image/png;base64,([A-Za-z0-9+/=]+)'", page)
     assert len(images) == 5  # status strip, trajectory, per-frame error, surface, slices
     for b64 in images:
@@ -62,7 +62,7 @@ def test_report_without_optional_files(run_dir):
     d, _ = run_dir
     for name in ("mesh.ply", "compounded.nii.gz", "evaluation.json", "metrics.json"):
         (d / name).unlink()
-    page = write_run_report(d).read_text()
+    page = write_run_report(d).read_text(encoding="utf-8")
     assert "no mesh.ply" in page and "no compounded.nii.gz" in page and "no metrics.json" in page
     assert page.count("data:image/png") == 2  # the status strip and the trajectory
 
@@ -76,22 +76,22 @@ def test_report_answers_a_persons_questions(run_dir):
     """Title block, percentages, the reason of each loss/relocalisation next to the status strip,
     per-frame accuracy, and the mesh section over the compounded slices."""
     d, seq = run_dir
-    fragments = json.loads((d / "fragments.json").read_text())
+    fragments = json.loads((d / "fragments.json").read_text(encoding="utf-8"))
     fragments["frames"][3]["reason"] = "ICP residual 4.2 mm > 2.0 mm"
     fragments["frames"][4]["reason"] = "found again by the label search"
     (d / "fragments.json").write_text(json.dumps(fragments))
-    metrics = json.loads((d / "metrics.json").read_text())
+    metrics = json.loads((d / "metrics.json").read_text(encoding="utf-8"))
     metrics.update({"input": "/data/seq7", "command_line": "echofusion run /data/seq7 run --segmenter unet",
                     "segmenter": {"kind": "unet", "target": "fetal-head", "training_data": "fh_all2", "step": 2600,
                                   "git_commit": "3417857045edcec", "backend": "torch"}})
     (d / "metrics.json").write_text(json.dumps(metrics))
-    evaluation = json.loads((d / "evaluation.json").read_text())
+    evaluation = json.loads((d / "evaluation.json").read_text(encoding="utf-8"))
     evaluation.update({"fraction_localised_in_main_model": 0.875, "compounding_coverage": 0.5,
                        "rpe_per_frame": {"times_s": [0.1, 0.2], "trans_mm": [0.3, 0.4], "rot_deg": [0.5, 0.6]},
                        "dice_per_frame": {"0": 0.9, "1": 0.8}})
     (d / "evaluation.json").write_text(json.dumps(evaluation))
     seq.meta["simulation"] = {"seed": 42}
-    page = write_run_report(d, seq).read_text()
+    page = write_run_report(d, seq).read_text(encoding="utf-8")
     for text in ("/data/seq7", "echofusion run /data/seq7 run --segmenter unet", "fh_all2", "step 2600",
                  "simulation seed", ">42<", "EchoFusion version", "report written"):
         assert text in page, text

@@ -43,7 +43,7 @@ def _chromium():
 
 
 def test_report_has_no_network_references(report):
-    page = report.read_text()
+    page = report.read_text(encoding="utf-8")
     assert page.count("<script") >= 2 and "Plotly" in page  # plotly.js embedded, not referenced
     markup = re.sub(r"<script>.*?</script>", "", page, flags=re.S)  # the page itself, without the JS library
     assert "<link" not in markup and "<script src" not in markup
@@ -53,7 +53,8 @@ def test_report_has_no_network_references(report):
 def test_report_loads_in_headless_chromium(report, tmp_path):
     chromium = _chromium()
     result = subprocess.run([chromium, *FLAGS, f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=30000",
-                             "--dump-dom", report.as_uri()], capture_output=True, text=True, timeout=300)
+                             "--dump-dom", report.as_uri()], capture_output=True, encoding="utf-8", errors="replace",
+                            timeout=300)
     assert result.returncode == 0, result.stderr[-2000:]
     match = re.search(r'<pre id="report-status">(.*?)</pre>', result.stdout, re.S)
     assert match, "the page's status block is missing"

@@ -198,3 +198,20 @@ def test_segment_cli_interrupted_sequence_leaves_no_partial_output(weights_file,
     name = read_sequence(seq_dir).frames[0].volume.split("/")[-1]
     (out / "probability" / name).write_bytes(b"old")
     assert main(["segment", str(seq_dir), str(out), "--weights", str(weights_file), "--probability"]) == 2
+
+
+def test_segment_cli_writes_a_slicer_segmentation(weights_file, tmp_path):
+    """OUT ending in .seg.nrrd: one segment named after the target, the same mask and grid as the
+    plain label file, read back with slicerio."""
+    import slicerio
+
+    data = write_synthetic_dataset(tmp_path / "d", sequences=1, frames=1, n=40)
+    volume = data / "seq_00" / read_sequence(data / "seq_00").frames[0].volume
+    for out in ("one.nii.gz", "one.seg.nrrd"):
+        assert main(["segment", str(volume), str(tmp_path / out), "--weights", str(weights_file),
+                     "--backend", "torch"]) == 0
+    plain = read_volume(tmp_path / "one.nii.gz")
+    seg = slicerio.read_segmentation(str(tmp_path / "one.seg.nrrd"))
+    assert slicerio.segment_names(seg) == ["fetal-head"]
+    np.testing.assert_array_equal(slicerio.segment_mask(seg, "fetal-head"), plain.array.transpose(2, 1, 0) > 0)
+    np.testing.assert_allclose(seg["ijkToLPS"], plain.T_volume_from_index(), atol=1e-6)
