@@ -28,7 +28,7 @@ from echofusion.geometry import se3
 from echofusion.io.atomic import write_text
 from echofusion.io.run_folder import RunFolder, seal, write_run
 from echofusion.io.sequence import Sequence
-from echofusion.io.trajectory import write_tum
+from echofusion.io.trajectory import check_units, write_tum
 from echofusion.resources import require_memory, run_memory_bytes
 from echofusion.segment.base import Segmenter
 from echofusion.slam.config import TrackingConfig
@@ -57,6 +57,7 @@ class PipelineConfig:
     write_segmentations: bool = True    # the network's label of every frame into OUT/segmentations/ (not the oracle's)
     report: bool = True
     progress: bool = True
+    trajectory_units: str = "mm"        # of trajectory.tum and fragments/*.tum: "mm" or "m" (TUM's and evo's metres)
 
     # sector: auto, detect or a JSON file, checked by geometry.sector_detect.choose_sector
     LIMITS = {"image_size_px": between(16, 4096), "sector_frames": between(1, 100)}
@@ -110,6 +111,7 @@ def run_pipeline(sequence: Sequence, out: str | Path, config: PipelineConfig | N
     from echofusion.compound.compounder import _check_config as check_compound_config
 
     check_compound_config(config.compound)
+    check_units(config.trajectory_units)
     with write_run(out, overwrite=overwrite, inputs=[sequence.root]) as run:
         metrics = _run_into(run, sequence, config, segmenter)
         if config.report:
@@ -175,11 +177,12 @@ def _run_into(run: RunFolder, sequence: Sequence, config: PipelineConfig, segmen
     for fragment in tracker.fragments:
         indices = sorted(fragment.poses)
         poses = [fragment.poses[i] @ T_camera_from_volume for i in indices]
-        write_tum(run.path / run.fragment_trajectory_name(fragment.id), times[indices], poses)
+        write_tum(run.path / run.fragment_trajectory_name(fragment.id), times[indices], poses,
+                  units=config.trajectory_units)
         if fragment.id == 0:
             T_model_from_volume = dict(zip(indices, poses))
     if not tracker.fragments:
-        write_tum(run.trajectory, [], [])
+        write_tum(run.trajectory, [], [], units=config.trajectory_units)
     write_text(run.fragments, json.dumps(fragments_doc, indent=1))
     vertices, triangles = tracker.model_engine.extract_mesh()
     from echofusion.io.mesh import write_mesh
@@ -216,6 +219,9 @@ def _run_into(run: RunFolder, sequence: Sequence, config: PipelineConfig, segmen
         "camera": camera.to_json(),
         "config": {"tracking": to_dict(config.tracking), "image_size_px": config.image_size_px,
                    "sector": config.sector, "compound": to_dict(config.compound)},
+        "input": str(sequence.root) if sequence.root is not None else None,
+        "command_line": _command_line(),
+        "segmenter": _describe_segmenter(segmenter),
     }
     write_text(run.metrics, json.dumps(metrics, indent=1))
     seal(run, frame_indices=[f.index for f in sequence.frames], mesh_vertices=len(vertices),
@@ -250,6 +256,28 @@ def _write_segmentation(run: RunFolder, frame_index: int, mask: np.ndarray, volu
     from echofusion.io.volume import write_volume
 
     write_volume(volume.with_array((np.asarray(mask) > 0).astype(np.uint8)), run.segmentation(frame_index))
+
+
+def _command_line() -> str:
+    """The command that is running, as a user would type it."""
+    import shlex
+
+    argv = list(sys.argv)
+    if argv and Path(argv[0]).name in ("echofusion", "__main__.py"):
+        argv[0] = "echofusion"
+    return shlex.join(argv)
+
+
+def _describe_segmenter(segmenter) -> dict:
+    """Which segmentation a run used: the oracle, or the network's weights (target, training data,
+    commit and step from the weights' JSON) and backend."""
+    info = getattr(segmenter, "info", None)
+    if info is None:
+        return {"kind": type(segmenter).__name__.replace("Segmenter", "").lower() or "custom"}
+    training = info.training or {}
+    return {"kind": "unet", "target": info.target, "training_data": training.get("data"),
+            "git_commit": training.get("git_commit"), "step": training.get("step"),
+            "backend": getattr(segmenter, "backend", None)}
 
 
 def _fragments_doc(tracker, times: np.ndarray, policy: str, frame_index: list[int]) -> dict:

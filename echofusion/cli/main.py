@@ -26,6 +26,7 @@ COMMANDS = {
     "run": "run",
     "compound": "compound",
     "evaluate": "evaluate",
+    "export": "export",
 }
 
 

@@ -14,7 +14,7 @@ _SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd")
 
 def add_arguments(p) -> None:
     p.add_argument("input", help="a volume file, a sequence folder, a folder of volumes or a 4D file")
-    p.add_argument("out", help="output label file (for one volume) or folder")
+    p.add_argument("out", help="output label file (for one volume; .seg.nrrd: a 3D Slicer segmentation) or folder")
     p.add_argument("--weights", default=None, help="a .safetensors file (JSON beside it) or a training OUT folder; "
                                                    "default: the shipped weights for --target")
     p.add_argument("--target", default=None,
@@ -74,17 +74,19 @@ def run(args) -> int:
                                postprocess="none" if args.all_components else args.postprocess)
     if len(jobs) == 1 and jobs[0][0] == out:     # one label file: written under a temporary name, then renamed
         with claim_output(out, args.overwrite, folder=False, inputs=[src]):
-            _segment(jobs, segmenter, lambda path: path, args.probability)
+            _segment(jobs, segmenter, lambda path: path, args.probability, weights_target)
         return 0
     # a folder OUT is built in a staging folder beside it and put in place at the end, so that an
     # interrupted run never leaves a partial set of labels that looks complete (nor deletes an old one)
     with staged_folder(out, args.overwrite, inputs=[src]) as staging:
-        _segment(jobs, segmenter, lambda path: staging / path.relative_to(out), args.probability)
+        _segment(jobs, segmenter, lambda path: staging / path.relative_to(out), args.probability,
+                 weights_target)
     return 0
 
 
-def _segment(jobs, segmenter, where, probability: bool) -> None:
-    """Segment every ``(label path, load volume)`` job, writing the label at ``where(label path)``."""
+def _segment(jobs, segmenter, where, probability: bool, target_name: str) -> None:
+    """Segment every ``(label path, load volume)`` job, writing the label at ``where(label path)``
+    (a ``.seg.nrrd`` path: a Slicer segmentation with one segment named ``target_name``)."""
     import sys
     import time
 
@@ -95,7 +97,12 @@ def _segment(jobs, segmenter, where, probability: bool) -> None:
         volume = load()
         result = segmenter.segment(volume)
         target = where(path)
-        write_volume(volume.with_array(result.mask), target)
+        if target.name.lower().endswith(".seg.nrrd"):
+            from echofusion.io.slicer import write_seg_nrrd
+
+            write_seg_nrrd(target, volume.with_array(result.mask), name=target_name)
+        else:
+            write_volume(volume.with_array(result.mask), target)
         if probability:
             write_volume(volume.with_array(result.probability), target.parent / "probability" / target.name)
         rate = n / (time.perf_counter() - t0)

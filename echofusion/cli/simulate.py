@@ -33,6 +33,8 @@ def add_arguments(p) -> None:
     p.add_argument("out", help="output sequence folder")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     add_simulation_arguments(p)
+    p.add_argument("--trajectory-units", choices=("mm", "m"), default="mm",
+                   help="units of groundtruth.tum: mm (default) or m, the TUM convention evo assumes")
     p.add_argument("--preview", action="store_true",
                    help="also write OUT/preview.png: central slices of a few frames with the label contour")
 
@@ -76,7 +78,8 @@ def run(args) -> int:
     out = Path(args.out)
     cfg = config_from_args(args, args.seed)
     with claim_output(out, args.overwrite, folder=True):
-        simulate_sequence(cfg, out, overwrite=True, progress=True)   # the old OUT goes once the new one is complete
+        # the old OUT goes once the new one is complete
+        simulate_sequence(cfg, out, overwrite=True, progress=True, trajectory_units=args.trajectory_units)
         if args.preview:
             write_preview(out, out / "preview.png")
     print(f"wrote {out} ({cfg.frames} frames, {cfg.size}^3 at {cfg.spacing_mm} mm)", file=sys.stderr)
