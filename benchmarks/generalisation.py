@@ -228,14 +228,14 @@ def main() -> None:
         for style, seqs in sets.items():
             kind = "in-style" if style == args.train_style else "cross-style"
             row = {"row": f"{args.train_style} -> {style} ({kind})", "style": style, "kind": kind}
-            row["segmentation"], cache = segmentation_figures(segmenter, seqs)
+            row["segmentation"], results = segmentation_figures(segmenter, seqs)
             print(f"generalisation: {style}: Dice {row['segmentation']['dice_mean']:.3f}", file=sys.stderr, flush=True)
             if not args.no_end_to_end:
-                row["end_to_end"] = end_to_end(seqs, lambda p, s: CachedSegmenter(cache[p]), Path(tmp))
+                row["end_to_end"] = end_to_end(seqs, lambda p, s, r=results: CachedSegmenter(r[p]), Path(tmp))
                 print(f"generalisation: {style}: ATE {row['end_to_end']['ate_mm']:.2f} mm / "
                       f"{row['end_to_end']['ate_deg']:.2f} deg", file=sys.stderr, flush=True)
             rows.append(row)
-            del cache
+            results = None                     # the cached labels of a set hold a few GB
             if not args.no_oracle and not args.no_end_to_end:
                 rows.append({"row": f"oracle labels, {style}", "style": style, "kind": "oracle",
                              "end_to_end": end_to_end(seqs, lambda p, s: OracleSegmenter(s), Path(tmp))})
