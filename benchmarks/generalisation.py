@@ -60,13 +60,17 @@ def test_set(folder: Path, style: str, appearance: str, sequences: int, frames: 
 
 
 class CachedSegmenter:
-    """A segmenter's results per frame index, computed once and reused by the pipeline."""
+    """A segmenter's results per frame index, computed once and reused by the pipeline (held as
+    float16 probability and uint8 mask)."""
 
     def __init__(self, results: dict):
         self.results = results
 
     def segment(self, volume, frame_index=None):
-        return self.results[frame_index]
+        from echofusion.segment.base import SegmentationResult
+
+        probability, mask = self.results[frame_index]
+        return SegmentationResult(probability=probability.astype(np.float32), mask=mask)
 
 
 def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
@@ -88,7 +92,7 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
             result = segmenter.segment(volume, frame_index=i)
             seconds += time.perf_counter() - t
             n += 1
-            cache[path][i] = result
+            cache[path][i] = (result.probability.astype(np.float16), result.mask)
             pred = result.mask > 0
             if truth.sum() < 2000 or not seq.frames[i].extra.get("target_visible", True):
                 if not truth.any():
