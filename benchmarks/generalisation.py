@@ -4,10 +4,12 @@ Test sets are simulated on held-out seeds (never used in training) in each image
 ``beam`` (the style the network was trained on, with the randomised appearance family) and ``psf``
 (the second, separately written image-formation model: cross-style). For each set:
 
-* segmentation: Dice against the full labels (frames showing the head), symmetric boundary
-  distances (median and 90th percentile, mm) on the probe-facing side, the flanks and the far side
-  (``segment.accuracy.boundary_distances_by_side``; the sector's cut excluded), and the predicted
-  foreground on frames without the head (fraction of the volume);
+* segmentation: Dice against the full labels (frames showing the head); symmetric sub-voxel
+  distances (median and 90th percentile, mm) between the network's 0.5 iso-surface and the true
+  head surface (the simulator's ``target_surface.ply`` at the ground-truth pose) on the
+  probe-facing side, the flanks and the far side (``segment.accuracy.surface_distances_by_side``;
+  the sector's cut excluded); the predicted foreground on frames without the head (fraction of the
+  volume);
 * the five intensity encodings (uint8, 12-bit uint16, int16 with an offset and a constant outside,
   float32 in [0, 1] and in [0, 255]) of the in-style frames: Dice against the truth and the lowest
   Dice against the uint8 labels;
@@ -74,17 +76,20 @@ class CachedSegmenter:
 
 
 def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
-    """Dice, boundary distances per side and foreground on frames without the head, over every frame
-    of ``sequences``; returns (figures, {sequence path: {frame: SegmentationResult}})."""
+    """Dice, surface distances per side and foreground on frames without the head, over every frame
+    of ``sequences``; returns (figures, {sequence path: {frame: (probability float16, mask)}})."""
     from echofusion.evaluate.segmentation import dice
+    from echofusion.geometry import se3
+    from echofusion.io.mesh import read_mesh
     from echofusion.io.sequence import read_sequence
-    from echofusion.segment.accuracy import SIDES, boundary_distances_by_side
+    from echofusion.segment.accuracy import SIDES, surface_distances_by_side
     from echofusion.segment.intensity import sector_mask
 
     dices, empty, sides = [], [], {s: [] for s in SIDES}
     cache, seconds, n = {}, 0.0, 0
     for path in sequences:
         seq = read_sequence(path)
+        surface_v, surface_t = read_mesh(seq.file(seq.meta["target_surface"]))
         cache[path] = {}
         for i in range(len(seq)):
             volume, truth = seq.volume(i), seq.label(i).array > 0
@@ -94,12 +99,15 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
             n += 1
             cache[path][i] = (result.probability.astype(np.float16), result.mask)
             pred = result.mask > 0
-            if truth.sum() < 2000 or not seq.frames[i].extra.get("target_visible", True):
+            T_target_from_volume = seq.groundtruth_pose(i)
+            if truth.sum() < 2000 or T_target_from_volume is None:
                 if not truth.any():
                     empty.append(float(pred.mean()))
                 continue
             dices.append(dice(pred, truth))
-            d = boundary_distances_by_side(pred, truth, volume, seq.probe.apex_mm, inside=sector_mask(volume.array))
+            true_v = se3.apply(se3.invert(T_target_from_volume), surface_v)
+            d = surface_distances_by_side(result.probability, volume, true_v, surface_t, seq.probe.apex_mm,
+                                          inside=sector_mask(volume.array))
             for s in SIDES:
                 sides[s].append(d[s])
     out = {"frames": n, "visible_frames": len(dices), "absent_frames": len(empty),

@@ -121,45 +121,67 @@ def summarise(rows: list[FrameAccuracy]) -> dict:
 SIDES = ("probe_facing", "flanks", "far_side")
 
 
-def boundary_distances_by_side(prediction: np.ndarray, truth: np.ndarray, volume, apex_xyz_mm,
-                               inside: np.ndarray | None = None, edge_margin_mm: float = 2.0) -> dict:
-    """Symmetric boundary distances (mm) between a predicted and a true mask, split by the side of
-    the target they lie on.
+def surface_distances_by_side(prediction: np.ndarray, volume, true_vertices_mm: np.ndarray,
+                              true_triangles: np.ndarray, apex_xyz_mm, inside: np.ndarray | None = None,
+                              edge_margin_mm: float = 2.0, level: float = 0.5) -> dict:
+    """Symmetric sub-voxel distances (mm) between a predicted surface and the true target surface,
+    split by the side of the target they lie on.
 
-    ``prediction``, ``truth``: (Z, Y, X) masks on ``volume``'s grid; ``apex_xyz_mm``: the probe apex
-    in the volume frame; ``inside``: the sector mask (boundary voxels within ``edge_margin_mm`` of its
-    edge are left out: the target is cut there, not segmented). Each boundary voxel of either mask
-    gives its distance to the other mask's boundary; its side follows from the angle between the beam
-    through the true centre and the direction from that centre to the voxel: ``probe_facing`` (more
-    than 60 degrees towards the probe), ``far_side`` (more than 60 degrees away), ``flanks``
-    (between). Returns {side: (N,) float64 distances}; a mask without a boundary gives inf."""
+    ``prediction``: (Z, Y, X) probability or mask on ``volume``'s grid; its surface is the
+    ``level`` iso-surface (marching cubes). ``true_vertices_mm`` (N, 3), ``true_triangles`` (M, 3):
+    the true surface in the volume frame (e.g. the simulator's ``target_surface.ply`` moved by the
+    ground-truth pose). ``apex_xyz_mm``: the probe apex (volume frame). ``inside``: the sector
+    mask; points of either surface outside it or within ``edge_margin_mm`` of its edge are left out
+    (the target is cut there, not segmented). Each remaining vertex of either surface gives its
+    distance to the other surface; its side follows from the angle between the beam through the
+    true surface's centre and the direction from that centre to the vertex: ``probe_facing`` (more
+    than 60 degrees towards the probe), ``far_side`` (more than 60 degrees away) or ``flanks``.
+    Returns {side: (K,) float64 mm}; no predicted surface gives inf for the true vertices."""
+    import open3d as o3d
     from scipy import ndimage
+    from skimage.measure import marching_cubes
 
-    pred, true = np.asarray(prediction) > 0, np.asarray(truth) > 0
-    spacing = volume.spacing_zyx_mm
-    keep = np.ones(true.shape, bool) if inside is None else \
-        ndimage.distance_transform_edt(np.pad(inside, 1), sampling=spacing)[1:-1, 1:-1, 1:-1] > edge_margin_mm
-    out = {side: [] for side in SIDES}
-    if not true.any():
-        return {side: np.zeros(0) for side in SIDES}
+    pred = np.asarray(prediction, np.float32)
+    true_v = np.asarray(true_vertices_mm, np.float64)
     T = volume.T_volume_from_index()
-    centre = se3.apply(T, np.argwhere(true)[:, ::-1].mean(axis=0, keepdims=True).astype(float))[0]
+    T_index = np.linalg.inv(T)
+    edge = None
+    if inside is not None:
+        edge = ndimage.distance_transform_edt(np.pad(inside, 1), sampling=volume.spacing_zyx_mm)[1:-1, 1:-1, 1:-1]
+
+    def keep(points_mm):
+        idx_zyx = se3.apply(T_index, points_mm)[:, ::-1]
+        ok = np.all((idx_zyx >= 0) & (idx_zyx <= np.array(pred.shape) - 1), axis=1)
+        if edge is not None:
+            ok &= ndimage.map_coordinates(edge, idx_zyx.T, order=1, mode="constant", cval=0.0) > edge_margin_mm
+        return ok
+
+    def scene_of(vertices, triangles):
+        scene = o3d.t.geometry.RaycastingScene()
+        scene.add_triangles(o3d.core.Tensor(np.asarray(vertices, np.float32)),
+                            o3d.core.Tensor(np.asarray(triangles, np.uint32)))
+        return scene
+
+    def distance(scene, points):
+        return scene.compute_distance(o3d.core.Tensor(points.astype(np.float32))).numpy().astype(np.float64)
+
+    centre = true_v.mean(axis=0)
     beam = centre - np.asarray(apex_xyz_mm, float)
     beam /= np.linalg.norm(beam)
-
-    def boundary(mask):
-        return mask & ~ndimage.binary_erosion(mask)
-
-    b_true, b_pred = boundary(true), boundary(pred)
-    for src, dst in ((b_pred, b_true), (b_true, b_pred)):
-        idx = np.argwhere(src & keep)
-        if not len(idx):
-            continue
-        if dst.any():
-            dist = ndimage.distance_transform_edt(~dst, sampling=spacing)[tuple(idx.T)]
-        else:
-            dist = np.full(len(idx), np.inf)
-        pts = se3.apply(T, idx[:, ::-1].astype(float))
+    pairs = []
+    t_pts = true_v[keep(true_v)]
+    if pred.max() > level and pred.min() < level:
+        verts, faces, _, _ = marching_cubes(pred, level=level)
+        p_all = se3.apply(T, verts[:, ::-1].astype(np.float64))
+        p_pts = p_all[keep(p_all)]
+        if len(p_pts):
+            pairs.append((p_pts, distance(scene_of(true_v, true_triangles), p_pts)))
+        if len(t_pts):
+            pairs.append((t_pts, distance(scene_of(p_all, faces), t_pts)))
+    elif len(t_pts):
+        pairs.append((t_pts, np.full(len(t_pts), np.inf)))
+    out = {side: [] for side in SIDES}
+    for pts, dist in pairs:
         d = pts - centre
         cos = (d @ beam) / np.maximum(np.linalg.norm(d, axis=1), 1e-9)
         for side, sel in (("probe_facing", cos < -0.5), ("flanks", np.abs(cos) <= 0.5), ("far_side", cos > 0.5)):

@@ -56,3 +56,33 @@ def test_perfect_and_grown_segmentation(sequence):
     grown = summarise(evaluate_sequence(Grown(sequence, 3), sequence))
     assert grown["surface_mm_mean"] == pytest.approx(3.0, abs=0.6)   # every surface point 3 mm out
     assert grown["dice_mean"] < 0.9
+
+
+def test_surface_distances_by_side_on_a_shifted_sphere():
+    """A predicted ball shifted 1.5 mm along the beam against the true sphere: a point at angle t from
+    the beam is 1.5 |cos t| mm off, and |cos t| is uniform over a sphere's area, so the probe-facing
+    and far sides (|cos t| in [0.5, 1]) have a median of 1.125 mm, the flanks (|cos t| <= 0.5) 0.375
+    mm; a cut by the sector edge is left out."""
+    from skimage.measure import marching_cubes
+
+    from echofusion.io.volume import Volume
+    from echofusion.segment.accuracy import surface_distances_by_side
+
+    n, r = 64, 18.0
+    vol = Volume(np.zeros((n, n, n), np.float32), spacing_zyx_mm=(1.0, 1.0, 1.0), origin_xyz_mm=(0.0, 0.0, 0.0))
+    z, y, x = np.meshgrid(*(np.arange(n, dtype=float),) * 3, indexing="ij")
+    c = np.array([32.0, 32.0, 32.0])
+    sdf = np.sqrt((x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2) - r
+    verts, faces, _, _ = marching_cubes(sdf, 0.0)
+    true_v = verts[:, ::-1]                                    # (x, y, z) mm: identity grid
+    shifted = np.sqrt((x - c[0]) ** 2 + (y - c[1] - 1.5) ** 2 + (z - c[2]) ** 2) - r
+    prob = 1.0 / (1.0 + np.exp(shifted / 0.7))                 # a soft ball, 0.5 on its surface
+    apex = (32.0, -40.0, 32.0)                                 # the beam runs along +y
+    d = surface_distances_by_side(prob, vol, true_v, faces, apex)
+    for side in ("probe_facing", "far_side"):
+        assert np.median(d[side]) == pytest.approx(1.125, abs=0.1)
+    assert np.median(d["flanks"]) == pytest.approx(0.375, abs=0.1)
+    inside = np.ones((n, n, n), bool)
+    inside[:, 40:, :] = False                                  # the sector ends at y = 40
+    cut = surface_distances_by_side(prob, vol, true_v, faces, apex, inside=inside)
+    assert len(cut["far_side"]) < 0.2 * len(d["far_side"]) and len(cut["probe_facing"]) == len(d["probe_facing"])
