@@ -35,11 +35,24 @@ def clean_mask(mask: np.ndarray, mode: str = "largest") -> np.ndarray:
         return mask
     if mode == "largest":
         return largest_component(mask)
-    opened = ndimage.binary_opening(mask, iterations=2)
-    core = largest_component(opened if opened.any() else mask)
+    out = np.zeros_like(mask)
+    box = _bounding_box(mask, margin=3)                 # the morphology runs on the mask's box only
+    sub = mask[box]
+    opened = ndimage.binary_opening(sub, iterations=2)
+    core = largest_component(opened if opened.any() else sub)
     # give back what the opening shaved off the kept component's surface (not the detached blobs)
-    grown = mask & ndimage.binary_dilation(core, iterations=2)
-    return ndimage.binary_fill_holes(largest_component(grown))
+    grown = sub & ndimage.binary_dilation(core, iterations=2)
+    out[box] = ndimage.binary_fill_holes(largest_component(grown))
+    return out
+
+
+def _bounding_box(mask: np.ndarray, margin: int) -> tuple[slice, ...]:
+    """The slices of ``mask``'s bounding box grown by ``margin`` voxels (clipped to the array)."""
+    box = []
+    for axis in range(mask.ndim):
+        hit = np.flatnonzero(mask.any(axis=tuple(a for a in range(mask.ndim) if a != axis)))
+        box.append(slice(max(int(hit[0]) - margin, 0), min(int(hit[-1]) + margin + 1, mask.shape[axis])))
+    return tuple(box)
 
 
 def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
