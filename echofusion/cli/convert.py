@@ -40,7 +40,7 @@ def run(args) -> int:
         if one_file:
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
-                names = write_sequence_file(seq, out, overwrite=True, volumes_only=args.volumes_only,
+                names = write_sequence_file(seq, out, overwrite=args.overwrite, volumes_only=args.volumes_only,
                                             trajectory_units=args.trajectory_units)
             for w in caught:
                 print(f"echofusion convert: warning: {w.message}", file=sys.stderr)
