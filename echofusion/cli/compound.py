@@ -18,7 +18,8 @@ def add_arguments(p) -> None:
                    "(then OUT/compounded.nii.gz)")
     p.add_argument("--poses", metavar="TUM", help="T_model_from_volume per frame (TUM, mm); "
                    "required for a sequence, not allowed for a PLUS file")
-    p.add_argument("--plus-config", metavar="XML", help="PLUS configuration with the Image-to-Probe calibration")
+    p.add_argument("--plus-config", metavar="XML", help="PLUS configuration with the Image-to-Probe calibration "
+                   "(or, for frames with ImageToReference as echofusion export writes, its VolumeReconstructor.xml)")
     p.add_argument("--mode", choices=("weighted", "mean", "max", "latest"), default=None,
                    help="compounding mode (default: weighted; mean for a PLUS file)")
     p.add_argument("--spacing-mm", type=float, default=None, help="output spacing (default 0.75; "

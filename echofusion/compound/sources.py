@@ -104,8 +104,10 @@ def plus_frames(path: str | Path, config_xml: str | Path,
 
     config = read_plus_config(config_xml)
     spacing = spacing_mm or (config.output_spacing_mm[0] if config.output_spacing_mm else None)
-    pixel_mm = float(np.linalg.norm(config.T_probe_from_image[:3, :2], axis=0).mean())
-    shrink = max(1, int(round(spacing / pixel_mm))) if spacing else 1
+    shrink = 1
+    if config.T_probe_from_image is not None:  # else ImageToReference per frame, already at its pixel size
+        pixel_mm = float(np.linalg.norm(config.T_probe_from_image[:3, :2], axis=0).mean())
+        shrink = max(1, int(round(spacing / pixel_mm))) if spacing else 1
     seq = read_plus_sequence(path, config.T_probe_from_image, slab_thickness_mm=spacing or 0.5, shrink=shrink)
     frames = [FrameSource(k, (lambda v=v: v), T) for k, v, T in
               zip(seq.frame_numbers, seq.volumes, seq.T_reference_from_volume)]

@@ -40,7 +40,7 @@ from echofusion.io.volume import Volume, read_sitk_image
 class PlusConfig:
     """What EchoFusion uses of a PLUS configuration: calibration and reconstruction settings."""
 
-    T_probe_from_image: np.ndarray  # 4x4 affine, image pixels -> probe mm
+    T_probe_from_image: np.ndarray | None  # 4x4 affine, image pixels -> probe mm; None: the frames carry ImageToReference
     output_spacing_mm: tuple[float, float, float] | None = None  # (x, y, z)
     compounding_mode: str | None = None  # MEAN | MAXIMUM | LATEST
     interpolation: str | None = None  # LINEAR | NEAREST_NEIGHBOR
@@ -75,7 +75,9 @@ def _matrix(text: str, where: str) -> np.ndarray:
 
 
 def read_plus_config(path: str | Path) -> PlusConfig:
-    """Read the Image-to-Probe calibration and the VolumeReconstruction settings of a PLUS XML."""
+    """Read the Image-to-Probe calibration and the VolumeReconstruction settings of a PLUS XML.
+    A configuration without the calibration (as :func:`write_volume_reconstructor_config` writes, for
+    files whose frames carry ``ImageToReference``) gives ``T_probe_from_image = None``."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"no such PLUS configuration file: {path}")
@@ -92,9 +94,9 @@ def read_plus_config(path: str | Path) -> PlusConfig:
                 T = np.linalg.inv(_matrix(node.get("Matrix", ""), f"{path} Probe-to-Image"))
             except np.linalg.LinAlgError:
                 raise InputError(f"{path}: the Probe-to-Image transform is singular") from None
-    if T is None:
-        raise InputError(f"{path} has no Image-to-Probe transform in CoordinateDefinitions")
     rec = next(root.iter("VolumeReconstruction"), None)
+    if T is None and (rec is None or rec.get("ImageCoordinateFrame") != "Image"):
+        raise InputError(f"{path} has no Image-to-Probe transform in CoordinateDefinitions")
 
     def numbers(key, kind=float):
         if rec is None or rec.get(key) is None:

@@ -187,3 +187,34 @@ def test_interop_refuses_frames_outside_the_sequence(tmp_path, rng):
     seq = read_sequence(_sequence(tmp_path, rng))
     with pytest.raises(Exception, match="does not have"):
         write_interop_files(tmp_path / "x", seq, {5: np.eye(4)})
+
+
+def test_plus_export_compounds_back_to_the_scene(tmp_path, rng):
+    """The PLUS files, compounded by ``echofusion compound --plus-config`` (the same inputs PLUS's
+    VolumeReconstructor takes), give back a field that every frame saw at its pose: f(p_model)."""
+    def field(p):  # intensity at model-frame points (N, 3), mm
+        return 100.0 + 60.0 * np.sin(p[:, 0] / 6.0) * np.cos(p[:, 1] / 7.0) + 0.5 * p[:, 2]
+
+    out = tmp_path / "seq"
+    poses = [se3.from_rotvec_deg(rng.normal(0, 8, 3), rng.normal(0, 2, 3)) for _ in range(3)]
+    grid = dict(spacing_zyx_mm=(1.0, 1.0, 1.0), origin_xyz_mm=(-10.0, -10.0, -10.0))
+    with SequenceWriter(out) as w:
+        for i, T in enumerate(poses):
+            vol = Volume(np.zeros((20, 20, 20), np.float32), **grid)
+            idx = np.stack(np.meshgrid(*[np.arange(20)] * 3, indexing="ij"), -1).reshape(-1, 3)[:, ::-1]  # (x, y, z)
+            p_model = (np.c_[vol.physical_points(idx), np.ones(len(idx))] @ T.T)[:, :3]
+            vol.array[idx[:, 2], idx[:, 1], idx[:, 0]] = field(p_model)
+            w.add_frame(vol, 0.5 * i)
+    write_interop_files(tmp_path / "x", read_sequence(out), dict(enumerate(poses)))
+    assert main(["compound", str(tmp_path / "x/plus/frames.igs.mha"), str(tmp_path / "c.nii.gz"),
+                 "--plus-config", str(tmp_path / "x/plus/VolumeReconstructor.xml")]) == 0
+    from echofusion.io.volume import read_volume
+
+    comp = read_volume(tmp_path / "c.nii.gz")
+    idx = np.stack(np.meshgrid(*[np.arange(n) for n in comp.shape[::-1]], indexing="ij"), -1).reshape(-1, 3)
+    values = comp.array[idx[:, 2], idx[:, 1], idx[:, 0]]
+    inside = values > 0
+    assert inside.sum() > 0.8 * 20 ** 3  # about one volume's worth of voxels (plus a margin around)
+    truth = field(comp.physical_points(idx[inside]))
+    error = np.abs(values[inside] - truth)
+    assert np.median(error) < 0.5 and np.percentile(error, 90) < 1.5  # of a 240-wide range (measured 0.20, 0.64)
