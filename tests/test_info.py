@@ -67,6 +67,7 @@ def test_run_folder_lists_present_and_missing_outputs(tmp_path, capsys):
     (run / "metrics.json").write_text(json.dumps({"frames": 8, "tracked_frames": 7, "seconds_per_frame": {}}))
     doc = json.loads(_info(capsys, str(run), "--json"))
     assert doc["kind"] == "run" and doc["outputs"]["trajectory.tum"] and not doc["outputs"]["mesh.ply"]
+    assert doc["complete"] is not True and "not a complete run" in doc["complete"]          # no run.json
     assert doc["metrics.json"] == {"frames": 8, "tracked_frames": 7}
     text = _info(capsys, str(run))
     assert "mesh.ply missing" in _squash(text) and "metrics.json: tracked_frames 7" in _squash(text)

@@ -22,18 +22,17 @@ def run(args) -> int:
 
     import numpy as np
 
-    from echofusion.conventions import SEGMENTATION_FOLDER
     from echofusion.errors import InputError
     from echofusion.io.interop import write_interop_files
+    from echofusion.io.run_folder import read_run
     from echofusion.io.sequence import read_sequence
     from echofusion.io.trajectory import read_tum
     from echofusion.io.volume import read_volume
 
-    run_dir, out = Path(args.run), Path(args.out)
-    if not (run_dir / "trajectory.tum").is_file():
-        raise InputError(f"{run_dir} has no trajectory.tum (not a run folder)")
+    run, out = read_run(args.run), Path(args.out)      # a complete run only
+    run_dir = run.path
     sequence = read_sequence(args.sequence)
-    times, poses = read_tum(run_dir / "trajectory.tum")
+    times, poses = read_tum(run.trajectory)
     by_time = {round(float(t), 6): i for i, t in enumerate(sequence.times_s)}
     T_model_from_volume = {}
     for t, T in zip(times, poses):
@@ -41,15 +40,15 @@ def run(args) -> int:
             raise InputError(f"{run_dir / 'trajectory.tum'}: time {t} matches no frame of {args.sequence}")
         T_model_from_volume[by_time[round(float(t), 6)]] = T
     T_target_from_model = None
-    if (run_dir / "evaluation.json").is_file():
+    if run.evaluation.is_file():
         try:
-            matrix = json.loads((run_dir / "evaluation.json").read_text()).get("T_target_from_model")
+            matrix = json.loads(run.evaluation.read_text()).get("T_target_from_model")
         except ValueError:
-            raise InputError(f"{run_dir / 'evaluation.json'} is not valid JSON") from None
+            raise InputError(f"{run.evaluation} is not valid JSON") from None
         T_target_from_model = np.array(matrix, float) if matrix is not None else None
-    labels = [run_dir / SEGMENTATION_FOLDER / f"{f.index:04d}.nii.gz" for f in sequence.frames]
+    labels = [run.segmentation(f.index) for f in sequence.frames]
     segmentations = [read_volume(p) for p in labels] if all(p.is_file() for p in labels) else None
-    names = write_interop_files(out, sequence, T_model_from_volume, run_dir / "mesh.ply", run_dir / "compounded.nii.gz",
+    names = write_interop_files(out, sequence, T_model_from_volume, run.mesh, run.compounded,
                                 T_target_from_model, plus_slice_step=args.plus_slice_step,
                                 plus_spacing_mm=args.plus_spacing_mm, segmentations=segmentations)
     print(f"wrote {len(names)} files into {out}: slicer/ (load_in_slicer.py, VolumeToModel.seq.mha, transforms/), "

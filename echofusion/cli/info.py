@@ -56,13 +56,21 @@ def describe_mesh(path) -> dict:
 
 
 def describe_run(folder) -> dict:
-    """Which outputs of ``echofusion run`` a folder holds, and the headline metrics."""
+    """Which outputs of ``echofusion run`` a folder holds, whether it is complete (its completion
+    record vouches for every file) and the headline metrics."""
     import json
 
-    from echofusion.pipeline import RUN_OUTPUTS
+    from echofusion.errors import InputError
+    from echofusion.io import run_folder as rf
 
-    present = {name: (folder / name).is_file() for name in RUN_OUTPUTS}
-    summary = {"kind": "run", "outputs": present,
+    names = rf.REQUIRED + (rf.COMPOUNDED, rf.COVERED) + rf.DERIVED + (rf.RECORD,)
+    present = {name: (folder / name).is_file() for name in names}
+    try:
+        rf.read_run(folder)
+        complete = True
+    except InputError as exc:
+        complete = str(exc)
+    summary = {"kind": "run", "complete": complete, "outputs": present,
                "fragments": sorted(p.name for p in (folder / "fragments").glob("*.tum")),
                "segmentations": len(list((folder / "segmentations").glob("*.nii.gz")))}
     for name in ("metrics.json", "evaluation.json"):
@@ -104,6 +112,8 @@ def format_text(summary: dict) -> str:
                      ("bounds max (x, y, z)", _xyz(summary["bounds_max_xyz_mm"], "mm"))]
         rows.append(("watertight", "yes" if summary["watertight"] else "no"))
     elif kind == "run":
+        done = summary["complete"]
+        rows.append(("complete", "yes (run.json vouches for every file)" if done is True else f"no: {done}"))
         for name, there in summary["outputs"].items():
             rows.append((name, "present" if there else "missing"))
         rows += [("fragments/", ", ".join(summary["fragments"]) or "none"),

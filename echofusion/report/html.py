@@ -148,10 +148,9 @@ def _read_run_mesh(run_dir: Path) -> tuple[np.ndarray, np.ndarray] | None:
 
 def _frame_label(run_dir: Path, sequence: Sequence, i: int):
     """The label the run used for frame i: the network's (segmentations/), else the sequence's."""
-    from echofusion.conventions import SEGMENTATION_FOLDER
     from echofusion.io.volume import read_volume
 
-    path = run_dir / SEGMENTATION_FOLDER / f"{sequence.frames[i].index:04d}.nii.gz"
+    path = RunFolder(run_dir).segmentation(sequence.frames[i].index)
     return read_volume(path) if path.is_file() else sequence.label(i)
 
 

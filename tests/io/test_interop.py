@@ -2,6 +2,7 @@
 with the same geometry and poses."""
 
 import json
+from pathlib import Path
 import xml.etree.ElementTree as ET
 
 import nrrd
@@ -127,6 +128,7 @@ def test_export_writes_every_file_and_they_agree(tmp_path, rng, capsys):
                      run / "segmentations" / f"{i:04d}.nii.gz")
     T_target_from_model = _poses(rng, 1)[0]
     (run / "evaluation.json").write_text(json.dumps({"T_target_from_model": T_target_from_model.tolist()}))
+    _seal(run, range(3))
     assert main(["export", str(run), str(seq_dir), str(tmp_path / "x")]) == 0
     x = tmp_path / "x"
     names = sorted(str(p.relative_to(x)) for p in x.rglob("*") if p.is_file())
@@ -179,8 +181,27 @@ def _check_scene(path):
 def test_export_without_localised_frames_is_one_clear_error(tmp_path, rng, capsys):
     seq_dir = _sequence(tmp_path, rng)
     write_tum(tmp_path / "run" / "trajectory.tum", [], [])
+    write_mesh(tmp_path / "run" / "mesh.ply", np.eye(3), [[0, 1, 2]])
+    _seal(tmp_path / "run", range(3))
     assert main(["export", str(tmp_path / "run"), str(seq_dir), str(tmp_path / "x")]) == 2
     assert "no localised frame" in capsys.readouterr().err
+
+
+def test_export_refuses_an_incomplete_run(tmp_path, rng, capsys):
+    seq_dir = _sequence(tmp_path, rng)
+    write_tum(tmp_path / "run" / "trajectory.tum", [0.0], [np.eye(4)])
+    assert main(["export", str(tmp_path / "run"), str(seq_dir), str(tmp_path / "x")]) == 2
+    assert "not a complete run" in capsys.readouterr().err
+
+
+def _seal(run, frames):
+    """Complete a hand-built run folder as ``echofusion run`` does (fragments, metrics, record last)."""
+    from echofusion.io.run_folder import RunFolder, seal
+
+    run = Path(run)
+    (run / "fragments.json").write_text(json.dumps({"policy": "relocalise", "frames": []}))
+    (run / "metrics.json").write_text(json.dumps({"frames": len(list(frames))}))
+    seal(RunFolder(run), list(frames))
 
 
 def test_interop_refuses_frames_outside_the_sequence(tmp_path, rng):

@@ -67,7 +67,8 @@ def test_report_without_optional_files(run_dir):
     seal(RunFolder(d), range(8))
     page = write_run_report(d).read_text(encoding="utf-8")
     assert "no compounded.nii.gz" in page
-    assert page.count("data:image/png") == 3  # the status strip, the trajectory and the surface
+    alts = re.findall(r"<img alt='([^']*)' src='data:image/png", page)
+    assert alts == ["frame status", "trajectory", "surface render of mesh.ply"]   # nothing drawn from absent files
 
 
 def test_report_refuses_an_incomplete_run(run_dir):
@@ -100,6 +101,7 @@ def test_report_answers_a_persons_questions(run_dir):
                        "rpe_per_frame": {"times_s": [0.1, 0.2], "trans_mm": [0.3, 0.4], "rot_deg": [0.5, 0.6]},
                        "dice_per_frame": {"0": 0.9, "1": 0.8}})
     (d / "evaluation.json").write_text(json.dumps(evaluation))
+    seal(RunFolder(d), range(8))                  # the run's record vouches for the edited files
     seq.meta["simulation"] = {"seed": 42}
     page = write_run_report(d, seq).read_text(encoding="utf-8")
     for text in ("/data/seq7", "echofusion run /data/seq7 run --segmenter unet", "fh_all2", "step 2600",
