@@ -41,7 +41,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests" / "geometry"))
 
-from sector_helpers import fill_sector, sector_grid  # noqa: E402  (the tests' synthetic sector volumes)
+from sector_helpers import (fan_grid, fill_sector, ie33_case, rotation, signed_axis_rotation,  # noqa: E402
+                            turned)  # (the tests' synthetic sector volumes)
 
 from run_all import machine  # noqa: E402  (CPU, cores, library versions)
 from echofusion.errors import SectorNotFoundError  # noqa: E402
@@ -57,58 +58,10 @@ SETTINGS = ("pyramid", "curvilinear", "other-axes", "tilted", "asymmetric", "obl
             "iE33-like")
 
 
-def rotation(axis, angle_rad: float) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-
-    axis = np.asarray(axis, float)
-    return Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle_rad).as_matrix()
-
-
-def fan_grid(sector: SectorGeometry, spacing_xyz, direction=np.eye(3), depth_mm: float | None = None,
-             cut: float = 0.04) -> Volume:
-    """An empty grid (index axes along ``direction``'s columns) around the sector's fan up to
-    ``depth_mm`` (default radius_max): the bounding box of the fan, cut by ``cut`` of its size on
-    every side, so that the box cuts the sector as an export does."""
-    depth = sector.radius_max_mm if depth_mm is None else depth_mm
-    angles = np.radians(sector.face_angles_deg())
-    az = np.linspace(angles[0], angles[1], 9)
-    el = np.linspace(angles[2], angles[3], 9)
-    A, E = np.meshgrid(az, el)
-    pts = np.concatenate([sector.points_from_beam(A.ravel(), E.ravel(), np.full(A.size, r))
-                          for r in (sector.radius_min_mm, depth)])
-    direction = np.asarray(direction, float)
-    local = pts @ direction  # coordinates along the index axes
-    lo, hi = local.min(axis=0), local.max(axis=0)
-    lo, hi = lo + cut * (hi - lo), hi - cut * (hi - lo)
-    spacing = np.asarray(spacing_xyz, float)
-    size_xyz = np.maximum(np.ceil((hi - lo) / spacing).astype(int) + 1, 8)
-    origin = direction @ lo
-    return Volume(np.zeros(tuple(size_xyz[::-1]), np.uint8), spacing_zyx_mm=tuple(spacing[::-1]),
-                  origin_xyz_mm=tuple(origin), direction=direction)
-
-
 def draw_sim(probe: str, rng) -> SectorGeometry:
     from echofusion.simulate.config import SimulationConfig, draw_sector
 
     return draw_sector(SimulationConfig(size=128, probe=probe), rng)
-
-
-def signed_axis_rotation(name: str) -> np.ndarray:
-    """A rotation taking the +y beam to the named axis."""
-    target = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1),
-              "-z": (0, 0, -1)}[name]
-    y, t = np.array([0.0, 1.0, 0.0]), np.array(target, float)
-    axis = np.cross(y, t)
-    if np.linalg.norm(axis) < 1e-9:
-        return np.eye(3) if t[1] > 0 else rotation([0, 0, 1], math.pi)
-    return rotation(axis, math.acos(np.clip(y @ t, -1, 1)))
-
-
-def turned(sector: SectorGeometry, R: np.ndarray) -> SectorGeometry:
-    """The sector rotated by R about the origin (its apex, beam and azimuth axis turn with it)."""
-    b, u, _ = sector.axes()
-    return dataclasses.replace(sector, apex_mm=tuple(R @ np.asarray(sector.apex_mm)), beam_direction=tuple(R @ b),
-                               azimuth_direction=tuple(R @ u))
 
 
 def make_case(setting: str, i: int, rng) -> tuple[SectorGeometry, Volume, str]:
@@ -171,34 +124,6 @@ def make_case(setting: str, i: int, rng) -> tuple[SectorGeometry, Volume, str]:
         return ie33_case(i, rng)
     volume = fill_sector(fan_grid(base, spacing, direction, depth, cut), base, rng, blob_mm=blob)
     return base, volume, note
-
-
-def ie33_case(i: int, rng) -> tuple[SectorGeometry, Volume, str]:
-    """The issue's iE33 export: beam +z, direction diag(-1, -1, 1), azimuth faces 37.0 / 39.2 deg,
-    elevation +-34.16 deg, far surface 175 mm on the axis and 184 mm at the corners (a sphere of
-    radius 203.6 mm about a point 28.6 mm behind the apex), the box the fan's bounding box."""
-    fine = i % 2 == 0
-    shape_xyz, spacing = ((56, 52, 56), (3.78, 3.72, 3.29)) if fine else ((38, 35, 38), (5.57, 5.53, 4.84))
-    truth = SectorGeometry(apex_mm=(float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), -4.0), beam_axis="+z",
-                           azimuth_fov_deg=76.2, azimuth_tilt_deg=1.1, elevation_fov_deg=68.32,
-                           radius_min_mm=6.0, radius_max_mm=190.0)
-    direction = np.diag([-1.0, -1.0, 1.0])
-    extent = (np.array(shape_xyz) - 1) * np.array(spacing)
-    # lateral: centred on the beam; along the beam: from the apex's plane to 184 mm below it
-    origin = np.array([extent[0] / 2, extent[1] / 2, truth.apex_mm[2]])
-    grid = Volume(np.zeros(tuple(shape_xyz[::-1]), np.uint8), spacing_zyx_mm=tuple(spacing[::-1]),
-                  origin_xyz_mm=tuple(origin), direction=direction)
-    volume = fill_sector(grid, truth, rng, blob_mm=0.0)
-    nz, ny, nx = grid.shape
-    idx = np.argwhere(np.ones(grid.shape, bool))[:, ::-1].astype(float)
-    pts = grid.physical_points(idx)
-    centre = np.asarray(truth.apex_mm) - 28.6 * np.array([0.0, 0.0, 1.0])
-    beyond = (np.linalg.norm(pts - centre, axis=1) > 203.6).reshape(grid.shape)
-    array = volume.array.copy()
-    array[beyond] = 0
-    _, _, r = truth.beam_coordinates(pts[~beyond.ravel() & (array.ravel() > 0)])
-    truth = dataclasses.replace(truth, radius_max_mm=float(np.quantile(r, 0.999)))
-    return truth, volume.with_array(array), f"iE33 {'56x52x56' if fine else '38x35x38'} frame {i // 2}"
 
 
 def errors(found: SectorGeometry, truth: SectorGeometry, overlap: float) -> dict:

@@ -40,7 +40,7 @@ class SectorDetectConfig:
 
     method: str = "faces"               # "faces" (each face in 3D) or "hough" (the paper's central slices)
     threshold: float = 0.0              # a voxel belongs to the sector when its value exceeds this
-    closing_radius_px: int = 3          # radius of the morphological closing, in smallest voxel spacings
+    closing_radius_px: int = 3          # radius of the morphological closing (voxels; hough: slice pixels)
     min_edge_angle_deg: float = 2.0     # an edge makes at least this angle with the beam axis ...
     max_edge_angle_deg: float = 85.0    # ... and at most this (box faces are 0 or 90 degrees)
     pyramid_tolerance_mm: float = 1.0   # the two apexes closer than this along the beam: one apex
@@ -60,7 +60,7 @@ class SectorDetectConfig:
     max_fov_deg: float = 170.0
     max_skew_deg: float = 12.0          # the two pairs' lines of intersection are perpendicular within this
     max_hint_angle_deg: float = 45.0    # a given beam axis and the beam found agree within this
-    max_face_points: int = 4000         # surface points per face in the joint fit
+    max_face_points: int = 2000         # surface points per face in the joint fit
     # hough
     canny_sigma: float = 1.0
     hough_angles: int = 1800            # angular bins of the Hough transform over 180 degrees

@@ -49,9 +49,10 @@ def detect_faces(volume: Volume, mask3d: np.ndarray, config, beam_hint: np.ndarr
     :class:`SectorNotFoundError` when no four faces make a sector that covers the data.
     """
     spacing_zyx = np.asarray(volume.spacing_zyx_mm, float)
-    mask = _clean(mask3d, spacing_zyx, config.closing_radius_px * float(spacing_zyx.min()))
+    mask = _clean(mask3d, config.closing_radius_px)
     samples, sample_mask = _grid_sample(volume, mask, config.max_points)
     data = samples[sample_mask]
+    coarse = (samples[::8], sample_mask[::8], data[::8])  # enough to rank the candidates
     surface = _surface_points(volume, mask, config.max_points)
     tol = config.plane_tolerance_voxels * float(spacing_zyx.max())
     planes = _find_planes(surface, data, tol, config)
@@ -60,12 +61,15 @@ def detect_faces(volume: Volume, mask3d: np.ndarray, config, beam_hint: np.ndarr
                                   "(a sector has four)")
     best, best_score = None, 0.0
     for candidate in _candidates(planes, data, beam_hint, config):
-        score = _overlap(candidate, samples, sample_mask, data)
+        score = _overlap(candidate, *coarse)
         if score > best_score:
             best, best_score = candidate, score
     if best is None:
-        raise SectorNotFoundError("no ultrasound sector: no two pairs of flat sides of the non-zero region converge "
-                                  "to an apex")
+        from echofusion.geometry.sector_detect import EXPLICIT_HINT
+
+        where = "" if beam_hint is None else f" with a beam within {config.max_hint_angle_deg:g} deg of the one given"
+        raise SectorNotFoundError(f"no ultrasound sector: no two pairs of flat sides of the non-zero region converge "
+                                  f"to an apex{where} ({EXPLICIT_HINT})")
     sector, faces = best
     sector = _refine(sector, faces, tol, float(spacing_zyx.max()), config)
     sector = _radii(sector, samples, sample_mask, data, float(spacing_zyx.min()))
@@ -78,22 +82,20 @@ def detect_faces(volume: Volume, mask3d: np.ndarray, config, beam_hint: np.ndarr
 
 # --- the data -------------------------------------------------------------------------------
 
-def _clean(mask3d: np.ndarray, spacing_zyx: np.ndarray, radius_mm: float) -> np.ndarray:
-    """The largest connected part, closed with a ball of ``radius_mm`` (Euclidean distance
-    transforms, so spacing counts), holes filled."""
+def _clean(mask3d: np.ndarray, radius_voxels: int) -> np.ndarray:
+    """The largest connected part, closed by ``radius_voxels`` steps of the 6-neighbourhood (in
+    empty space: zero padding, so no material is gained at the box faces), holes filled."""
     from scipy import ndimage
 
     labels, count = ndimage.label(mask3d)
     if count > 1:
         sizes = np.bincount(labels.ravel())[1:]
         mask3d = labels == (1 + int(np.argmax(sizes)))
-    if radius_mm > 0:
-        # zero padding: the closing of the region in empty space (no material gained at the box faces)
-        pad = [(int(math.ceil(radius_mm / s)) + 1,) * 2 for s in spacing_zyx]
-        padded = np.pad(mask3d, pad)
-        dilated = ndimage.distance_transform_edt(~padded, sampling=spacing_zyx) <= radius_mm
-        closed = ndimage.distance_transform_edt(dilated, sampling=spacing_zyx) > radius_mm
-        mask3d = closed[tuple(slice(a, a + n) for (a, _), n in zip(pad, mask3d.shape))] | mask3d
+    if radius_voxels > 0:
+        r = int(radius_voxels)
+        closed = ndimage.binary_closing(np.pad(mask3d, r + 1), structure=ndimage.generate_binary_structure(3, 1),
+                                        iterations=r)
+        mask3d = closed[r + 1:-r - 1, r + 1:-r - 1, r + 1:-r - 1] | mask3d
     return ndimage.binary_fill_holes(mask3d)
 
 
@@ -305,10 +307,13 @@ def _refine(sector: SectorGeometry, faces: list[np.ndarray], tol: float, voxel_m
         return result.x
 
     all_pts = list(pts)
-    shared = sector.is_pyramid
+    pyramid_tol = max(config.pyramid_tolerance_mm, 0.5 * voxel_mm)
+    shared = abs(aw0 - ew0) <= pyramid_tol
+    if shared:
+        aw0 = max(aw0, ew0)
     x = fit(np.concatenate([np.zeros(3), [0.0, 0.0, aw0], [] if shared else [ew0], angles0]), shared)
     u, v, b, lat_u, lat_v, aw, ew, ang = unpack(x, shared)
-    if not shared and abs(aw - ew) <= max(config.pyramid_tolerance_mm, 0.5 * voxel_mm):
+    if not shared and abs(aw - ew) <= pyramid_tol:
         # two apexes closer than the tolerance (or half a voxel): one apex, fitted again
         pts[:] = all_pts
         shared = True

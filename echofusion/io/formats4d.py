@@ -43,8 +43,13 @@ def read_4d(path: str | Path, frame_interval_s: float | None = None) -> tuple[li
 
 
 def _read_any(path: Path, warn_unit: bool) -> tuple[list[Volume], np.ndarray]:
+    from echofusion.io import dicom
+
     if is_nrrd(path):
         return _read_nrrd(path)
+    dicom.check_not_vendor_private(path)
+    if dicom.is_multiframe_volume(path):
+        return dicom.read_dicom_file(path)
     image = read_sitk_image(path)
     if image.GetDimension() == 3:
         return [Volume.from_sitk(image, where=str(path))], np.zeros(1)

@@ -1,5 +1,6 @@
 """Sequences of volumes: the ``echofusion-sequence`` folder format (DESIGN.md), plain folders of
-volumes, 4D NIfTI/NRRD files and 3D Slicer ``.seq.nrrd`` files.
+volumes, 4D NIfTI/NRRD files, 3D Slicer ``.seq.nrrd`` files and clinical 4D DICOM (an Enhanced US
+Volume file with several time frames, or a folder of 3D DICOM volumes: :mod:`echofusion.io.dicom`).
 
 A :class:`Sequence` loads volumes lazily, one frame at a time, so a long recording streams.
 """
@@ -110,7 +111,8 @@ class Sequence:
 
 def read_sequence(path: str | Path, frame_interval_s: float | None = None) -> Sequence:
     """Read a sequence: an ``echofusion-sequence`` folder, a plain folder of volumes (sorted by
-    name), a 4D NIfTI/NRRD file or a 3D Slicer ``.seq.nrrd``. ``frame_interval_s``: the time
+    name), a 4D NIfTI/NRRD file, a 3D Slicer ``.seq.nrrd``, a 4D DICOM file or a folder of 3D DICOM
+    volumes (in time order). ``frame_interval_s``: the time
     between frames (s), replacing the times the files give (``--frame-interval-s``)."""
     path = Path(path)
     if not path.exists():
@@ -128,6 +130,12 @@ def read_sequence(path: str | Path, frame_interval_s: float | None = None) -> Se
         return Sequence(frames=frames, root=path.parent, target="target", _in_memory=volumes)
     if (path / "sequence.json").is_file():
         return _read_sequence_json(path)
+    from echofusion.io import dicom
+
+    if any(dicom.is_multiframe_volume(p) for p in path.iterdir() if p.is_file()):
+        names, times = dicom.read_dicom_folder(path)  # a folder of 3D DICOM volumes, in time order
+        return Sequence(frames=[Frame(index=i, time_s=float(t), volume=n) for i, (n, t) in enumerate(zip(names, times))],
+                        root=path)
     files = sorted(p for p in path.iterdir() if p.is_file() and p.name.lower().endswith(VOLUME_SUFFIXES))
     if not files:
         raise InputError(f"{path} holds no sequence.json and no volume files")

@@ -160,7 +160,15 @@ def _check_nifti_complete(path: Path) -> None:
 
 
 def read_volume(path: str | Path) -> Volume:
-    """Read one 3D volume (NIfTI, NRRD, MHA, DICOM file or series folder, ...) into a :class:`Volume`."""
+    """Read one 3D volume (NIfTI, NRRD, MHA, DICOM file or series folder, an enhanced multi-frame
+    DICOM such as an Enhanced US Volume, ...) into a :class:`Volume`."""
+    path = Path(path)
+    if path.is_file():
+        from echofusion.io import dicom
+
+        dicom.check_not_vendor_private(path)
+        if dicom.is_multiframe_volume(path):
+            return dicom.read_dicom_volume(path)
     return Volume.from_sitk(read_sitk_image(path), where=str(path))
 
 

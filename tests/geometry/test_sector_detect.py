@@ -151,7 +151,12 @@ def test_cli_prints_the_geometry_json(make_sector_volume, tmp_path, capsys):
     np.testing.assert_allclose(out["apex_mm"], truth.apex_mm, atol=APEX_TOL_MM)
     np.testing.assert_allclose(out["camera"]["position_mm"], out["apex_mm"])
     assert out["camera"]["view_angle_deg"] == pytest.approx(70.0, abs=FOV_TOL_DEG)
-    assert out["camera"]["focal_px"] == pytest.approx(240 / np.tan(np.radians(out["azimuth_fov_deg"] / 2)))
+    # the view angle covers the faces as found: the wider fan, widened by twice its (here ~0) tilt
+    sector = out["sector"]
+    widest = max(sector["azimuth_fov_deg"] + 2 * abs(sector["azimuth_tilt_deg"]),
+                 sector["elevation_fov_deg"] + 2 * abs(sector["elevation_tilt_deg"]))
+    assert out["camera"]["view_angle_deg"] == pytest.approx(widest)
+    assert out["camera"]["focal_px"] == pytest.approx(240 / np.tan(np.radians(out["camera"]["view_angle_deg"] / 2)))
     assert out["beam_axis"] == "+y" and out["camera"]["width_px"] == out["camera"]["height_px"] == 480
 
 
