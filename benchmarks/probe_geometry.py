@@ -21,6 +21,7 @@ Methods in the same run: ours (each face fitted in 3D, ``method="faces"``), the 
 central-slice Hough fit, and the paper's plain Hough step (the baseline).
 
     .venv/bin/python benchmarks/probe_geometry.py [--cases 6] [--sim-frames 1] [--methods faces,hough-refined,hough]
+    .venv/bin/python benchmarks/probe_geometry.py --figure docs/figures/probe-geometry-ie33.png
 
 Prints a table and writes it to benchmarks/results/probe_geometry.json.
 """
@@ -177,7 +178,11 @@ def main() -> int:
     parser.add_argument("--sim-frames", type=int, default=1, help="whole simulator frames per probe (1; 0: none)")
     parser.add_argument("--settings", default=",".join(SETTINGS), help="comma-separated settings (all)")
     parser.add_argument("--methods", default=",".join(METHODS), help="comma-separated methods (all)")
+    parser.add_argument("--figure", metavar="PNG", help="only draw the iE33-like azimuth plane with the fits")
     args = parser.parse_args()
+    if args.figure:
+        figure(Path(args.figure))
+        return 0
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     table, cases_out = [], []
     rng = np.random.default_rng(2026)
@@ -220,6 +225,53 @@ def main() -> int:
     out.write_text(json.dumps(result, indent=1))
     print(f"wrote {out}")
     return 0
+
+
+def figure(path: Path) -> None:
+    """The azimuth plane of the coarse iE33-like case (38x35x38 at 5.57/5.53/4.84 mm): the data, the
+    true faces, ours and the symmetric fit of the previous refined Hough method."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from scipy import ndimage
+
+    truth, volume, _ = ie33_case(1, np.random.default_rng(7))
+    fits = {"ours (faces)": detect_sector(volume, "+z"),
+            "Hough refined, symmetric": detect_sector(volume, "+z", METHODS["hough-refined"][1])}
+    b, u, _ = truth.axes()
+    apex = np.asarray(truth.apex_mm)
+    lat, depth = np.meshgrid(np.arange(-120, 120, 0.5), np.arange(-10, 190, 0.5))
+    pts = apex + lat[..., None] * u + depth[..., None] * b
+    T = np.linalg.inv(volume.T_volume_from_index())
+    idx = (pts.reshape(-1, 3) @ T[:3, :3].T + T[:3, 3])[:, ::-1].T
+    image = ndimage.map_coordinates((volume.array > 0).astype(np.float32), idx, order=0, cval=0).reshape(lat.shape)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
+    for ax, zoom in zip(axes, (False, True)):
+        ax.imshow(image, extent=(lat.min(), lat.max(), depth.max(), depth.min()), cmap="gray", vmin=0, vmax=2)
+        for (name, s), colour in zip([("truth", truth), *fits.items()], ("lime", "tab:red", "tab:orange")):
+            a_apex = np.asarray(s.apex_mm) - s.azimuth_offset_mm * s.axes()[0]
+            for angle in s.face_angles_deg()[:2]:
+                r = np.array([0.0, 200.0])
+                p = a_apex + r[:, None] * (np.sin(np.radians(angle)) * s.axes()[1] + np.cos(np.radians(angle)) * s.axes()[0])
+                ax.plot((p - apex) @ u, (p - apex) @ b, color=colour, lw=1.2, label=name if angle < 0 else None)
+            c = np.asarray(s.apex_mm) - apex
+            ax.plot(c @ u, c @ b, "o", color=colour, ms=4)
+        ax.set_xlabel("lateral u (mm)")
+        ax.set_ylabel("along the beam b (mm)")
+        if zoom:
+            ax.set_xlim(-15, 15)
+            ax.set_ylim(15, -8)
+            ax.set_title("near the apex")
+        else:
+            ax.set_title("iE33-like, 5.6 mm voxels: azimuth plane")
+            ax.legend(loc="lower left", fontsize=8)
+    errs = {k: np.linalg.norm(np.subtract(v.apex_mm, truth.apex_mm)) for k, v in fits.items()}
+    fig.suptitle("apex error: " + ", ".join(f"{k} {e:.2f} mm" for k, e in errs.items()), fontsize=10)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
 
 
 def _header() -> str:
