@@ -92,9 +92,15 @@ def _measure(path, policy: str, beam_axis, frames: int, threshold: float = 0.0):
 
 
 def _is_sequence(path) -> bool:
-    """A folder with sequence.json or volume files, or a 4D / Slicer sequence file."""
+    """A folder with sequence.json, volume files or 3D DICOM volumes, or a 4D / Slicer / DICOM
+    multi-frame file."""
+    from echofusion.io.dicom import is_multiframe_volume
+
     if path.is_dir():
-        return (path / "sequence.json").exists() or not _is_dicom_folder(path)
+        return ((path / "sequence.json").exists() or not _is_dicom_folder(path)
+                or any(is_multiframe_volume(p) for p in path.iterdir() if p.is_file()))
+    if path.is_file() and is_multiframe_volume(path):
+        return True
     name = path.name.lower()
     if name.endswith(".seq.nrrd"):
         return True

@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from echofusion.errors import SectorNotFoundError
+from echofusion.errors import InputError, SectorNotFoundError
 from echofusion.geometry.sector import SectorGeometry, nearest_beam_axis, sector_axes
 from echofusion.io.volume import Volume
 
@@ -249,7 +249,7 @@ def _from_planes(planes, az_pair, el_pair, b, u, centroid):
                                 azimuth_tilt_deg=atilt, elevation_tilt_deg=etilt, radius_min_mm=0.0,
                                 radius_max_mm=1e9, azimuth_offset_mm=float(near_w - aw),
                                 elevation_offset_mm=float(near_w - ew))
-    except Exception:  # angles out of range: not a sector  # noqa: BLE001
+    except InputError:  # faces beyond 90 deg from the beam: not a sector
         return None
     return sector, ordered
 

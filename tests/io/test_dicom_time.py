@@ -144,3 +144,24 @@ def test_nifti_unset_time_unit_warns_and_frame_interval_overrides(tmp_path, volu
     assert "warning" not in captured.err and '"duration_s": 0.08' in captured.out
     with pytest.raises(InputError):
         read_sequence(path, frame_interval_s=-1.0)
+
+
+def test_probe_geometry_on_a_4d_dicom(tmp_path, rng, capsys):
+    """A 4D Enhanced US Volume of a known sector: probe-geometry measures its frames as a sequence."""
+    import json
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "geometry"))
+    from sector_helpers import fill_sector, sector_grid
+
+    from echofusion.cli.main import main
+    from echofusion.geometry.sector import SectorGeometry
+
+    truth = SectorGeometry(apex_mm=(0.0, -12.0, 0.0), azimuth_fov_deg=66.0, elevation_fov_deg=54.0,
+                           radius_min_mm=14.0, radius_max_mm=120.0)
+    frames = [fill_sector(sector_grid(48, 1.0), truth, rng) for _ in range(2)]
+    save(enhanced_us_volume(frames, offsets_s=[0.0, 0.1]), tmp_path / "cine.dcm")
+    assert main(["probe-geometry", str(tmp_path / "cine.dcm"), "--frames", "2", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    np.testing.assert_allclose(out["apex_mm"], truth.apex_mm, atol=1.0)
