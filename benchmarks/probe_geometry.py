@@ -21,6 +21,7 @@ Methods in the same run: ours (each face fitted in 3D, ``method="faces"``), the 
 central-slice Hough fit, and the paper's plain Hough step (the baseline).
 
     .venv/bin/python benchmarks/probe_geometry.py [--cases 6] [--sim-frames 1] [--methods faces,hough-refined,hough]
+    .venv/bin/python benchmarks/probe_geometry.py --figure docs/figures/probe-geometry-ie33.png
 
 Prints a table and writes it to benchmarks/results/probe_geometry.json.
 """
@@ -41,7 +42,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests" / "geometry"))
 
-from sector_helpers import fill_sector, sector_grid  # noqa: E402  (the tests' synthetic sector volumes)
+from sector_helpers import (fan_grid, fill_sector, ie33_case, rotation, signed_axis_rotation,  # noqa: E402
+                            turned)  # (the tests' synthetic sector volumes)
 
 from run_all import machine  # noqa: E402  (CPU, cores, library versions)
 from echofusion.errors import SectorNotFoundError  # noqa: E402
@@ -57,58 +59,10 @@ SETTINGS = ("pyramid", "curvilinear", "other-axes", "tilted", "asymmetric", "obl
             "iE33-like")
 
 
-def rotation(axis, angle_rad: float) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-
-    axis = np.asarray(axis, float)
-    return Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle_rad).as_matrix()
-
-
-def fan_grid(sector: SectorGeometry, spacing_xyz, direction=np.eye(3), depth_mm: float | None = None,
-             cut: float = 0.04) -> Volume:
-    """An empty grid (index axes along ``direction``'s columns) around the sector's fan up to
-    ``depth_mm`` (default radius_max): the bounding box of the fan, cut by ``cut`` of its size on
-    every side, so that the box cuts the sector as an export does."""
-    depth = sector.radius_max_mm if depth_mm is None else depth_mm
-    angles = np.radians(sector.face_angles_deg())
-    az = np.linspace(angles[0], angles[1], 9)
-    el = np.linspace(angles[2], angles[3], 9)
-    A, E = np.meshgrid(az, el)
-    pts = np.concatenate([sector.points_from_beam(A.ravel(), E.ravel(), np.full(A.size, r))
-                          for r in (sector.radius_min_mm, depth)])
-    direction = np.asarray(direction, float)
-    local = pts @ direction  # coordinates along the index axes
-    lo, hi = local.min(axis=0), local.max(axis=0)
-    lo, hi = lo + cut * (hi - lo), hi - cut * (hi - lo)
-    spacing = np.asarray(spacing_xyz, float)
-    size_xyz = np.maximum(np.ceil((hi - lo) / spacing).astype(int) + 1, 8)
-    origin = direction @ lo
-    return Volume(np.zeros(tuple(size_xyz[::-1]), np.uint8), spacing_zyx_mm=tuple(spacing[::-1]),
-                  origin_xyz_mm=tuple(origin), direction=direction)
-
-
 def draw_sim(probe: str, rng) -> SectorGeometry:
     from echofusion.simulate.config import SimulationConfig, draw_sector
 
     return draw_sector(SimulationConfig(size=128, probe=probe), rng)
-
-
-def signed_axis_rotation(name: str) -> np.ndarray:
-    """A rotation taking the +y beam to the named axis."""
-    target = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1),
-              "-z": (0, 0, -1)}[name]
-    y, t = np.array([0.0, 1.0, 0.0]), np.array(target, float)
-    axis = np.cross(y, t)
-    if np.linalg.norm(axis) < 1e-9:
-        return np.eye(3) if t[1] > 0 else rotation([0, 0, 1], math.pi)
-    return rotation(axis, math.acos(np.clip(y @ t, -1, 1)))
-
-
-def turned(sector: SectorGeometry, R: np.ndarray) -> SectorGeometry:
-    """The sector rotated by R about the origin (its apex, beam and azimuth axis turn with it)."""
-    b, u, _ = sector.axes()
-    return dataclasses.replace(sector, apex_mm=tuple(R @ np.asarray(sector.apex_mm)), beam_direction=tuple(R @ b),
-                               azimuth_direction=tuple(R @ u))
 
 
 def make_case(setting: str, i: int, rng) -> tuple[SectorGeometry, Volume, str]:
@@ -173,34 +127,6 @@ def make_case(setting: str, i: int, rng) -> tuple[SectorGeometry, Volume, str]:
     return base, volume, note
 
 
-def ie33_case(i: int, rng) -> tuple[SectorGeometry, Volume, str]:
-    """The issue's iE33 export: beam +z, direction diag(-1, -1, 1), azimuth faces 37.0 / 39.2 deg,
-    elevation +-34.16 deg, far surface 175 mm on the axis and 184 mm at the corners (a sphere of
-    radius 203.6 mm about a point 28.6 mm behind the apex), the box the fan's bounding box."""
-    fine = i % 2 == 0
-    shape_xyz, spacing = ((56, 52, 56), (3.78, 3.72, 3.29)) if fine else ((38, 35, 38), (5.57, 5.53, 4.84))
-    truth = SectorGeometry(apex_mm=(float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), -4.0), beam_axis="+z",
-                           azimuth_fov_deg=76.2, azimuth_tilt_deg=1.1, elevation_fov_deg=68.32,
-                           radius_min_mm=6.0, radius_max_mm=190.0)
-    direction = np.diag([-1.0, -1.0, 1.0])
-    extent = (np.array(shape_xyz) - 1) * np.array(spacing)
-    # lateral: centred on the beam; along the beam: from the apex's plane to 184 mm below it
-    origin = np.array([extent[0] / 2, extent[1] / 2, truth.apex_mm[2]])
-    grid = Volume(np.zeros(tuple(shape_xyz[::-1]), np.uint8), spacing_zyx_mm=tuple(spacing[::-1]),
-                  origin_xyz_mm=tuple(origin), direction=direction)
-    volume = fill_sector(grid, truth, rng, blob_mm=0.0)
-    nz, ny, nx = grid.shape
-    idx = np.argwhere(np.ones(grid.shape, bool))[:, ::-1].astype(float)
-    pts = grid.physical_points(idx)
-    centre = np.asarray(truth.apex_mm) - 28.6 * np.array([0.0, 0.0, 1.0])
-    beyond = (np.linalg.norm(pts - centre, axis=1) > 203.6).reshape(grid.shape)
-    array = volume.array.copy()
-    array[beyond] = 0
-    _, _, r = truth.beam_coordinates(pts[~beyond.ravel() & (array.ravel() > 0)])
-    truth = dataclasses.replace(truth, radius_max_mm=float(np.quantile(r, 0.999)))
-    return truth, volume.with_array(array), f"iE33 {'56x52x56' if fine else '38x35x38'} frame {i // 2}"
-
-
 def errors(found: SectorGeometry, truth: SectorGeometry, overlap: float) -> dict:
     b = truth.axes()[0]
     d = np.subtract(found.apex_mm, truth.apex_mm)
@@ -252,7 +178,11 @@ def main() -> int:
     parser.add_argument("--sim-frames", type=int, default=1, help="whole simulator frames per probe (1; 0: none)")
     parser.add_argument("--settings", default=",".join(SETTINGS), help="comma-separated settings (all)")
     parser.add_argument("--methods", default=",".join(METHODS), help="comma-separated methods (all)")
+    parser.add_argument("--figure", metavar="PNG", help="only draw the iE33-like azimuth plane with the fits")
     args = parser.parse_args()
+    if args.figure:
+        figure(Path(args.figure))
+        return 0
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     table, cases_out = [], []
     rng = np.random.default_rng(2026)
@@ -295,6 +225,53 @@ def main() -> int:
     out.write_text(json.dumps(result, indent=1))
     print(f"wrote {out}")
     return 0
+
+
+def figure(path: Path) -> None:
+    """The azimuth plane of the coarse iE33-like case (38x35x38 at 5.57/5.53/4.84 mm): the data, the
+    true faces, ours and the symmetric fit of the previous refined Hough method."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from scipy import ndimage
+
+    truth, volume, _ = ie33_case(1, np.random.default_rng(7))
+    fits = {"ours (faces)": detect_sector(volume, "+z"),
+            "Hough refined, symmetric": detect_sector(volume, "+z", METHODS["hough-refined"][1])}
+    b, u, _ = truth.axes()
+    apex = np.asarray(truth.apex_mm)
+    lat, depth = np.meshgrid(np.arange(-120, 120, 0.5), np.arange(-10, 190, 0.5))
+    pts = apex + lat[..., None] * u + depth[..., None] * b
+    T = np.linalg.inv(volume.T_volume_from_index())
+    idx = (pts.reshape(-1, 3) @ T[:3, :3].T + T[:3, 3])[:, ::-1].T
+    image = ndimage.map_coordinates((volume.array > 0).astype(np.float32), idx, order=0, cval=0).reshape(lat.shape)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
+    for ax, zoom in zip(axes, (False, True)):
+        ax.imshow(image, extent=(lat.min(), lat.max(), depth.max(), depth.min()), cmap="gray", vmin=0, vmax=2)
+        for (name, s), colour in zip([("truth", truth), *fits.items()], ("lime", "tab:red", "tab:orange")):
+            a_apex = np.asarray(s.apex_mm) - s.azimuth_offset_mm * s.axes()[0]
+            for angle in s.face_angles_deg()[:2]:
+                r = np.array([0.0, 200.0])
+                p = a_apex + r[:, None] * (np.sin(np.radians(angle)) * s.axes()[1] + np.cos(np.radians(angle)) * s.axes()[0])
+                ax.plot((p - apex) @ u, (p - apex) @ b, color=colour, lw=1.2, label=name if angle < 0 else None)
+            c = np.asarray(s.apex_mm) - apex
+            ax.plot(c @ u, c @ b, "o", color=colour, ms=4)
+        ax.set_xlabel("lateral u (mm)")
+        ax.set_ylabel("along the beam b (mm)")
+        if zoom:
+            ax.set_xlim(-15, 15)
+            ax.set_ylim(15, -8)
+            ax.set_title("near the apex")
+        else:
+            ax.set_title("iE33-like, 5.6 mm voxels: azimuth plane")
+            ax.legend(loc="lower left", fontsize=8)
+    errs = {k: np.linalg.norm(np.subtract(v.apex_mm, truth.apex_mm)) for k, v in fits.items()}
+    fig.suptitle("apex error: " + ", ".join(f"{k} {e:.2f} mm" for k, e in errs.items()), fontsize=10)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
 
 
 def _header() -> str:
