@@ -36,6 +36,7 @@ def describe_sequence(seq) -> dict:
         per_frame[key] = sum(get(i) is not None for i in range(len(seq)))
     return {"kind": "sequence", "frames": len(seq), "target": seq.target,
             "time_s": [float(times[0]), float(times[-1])] if len(seq) else None,
+            "duration_s": float(times[-1] - times[0]) if len(seq) > 1 else 0.0,
             **describe_grid(seq.volume(0)), "frame_volumes": per_frame,
             "groundtruth_poses": len(seq.groundtruth),
             "probe": seq.probe.to_json() if seq.probe else None,
