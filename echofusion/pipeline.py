@@ -72,10 +72,11 @@ def _peak_memory_mb() -> float:
 
 
 def make_segmenter(kind: str, sequence: Sequence, weights: str | Path | None = None,
-                   target: str | None = None) -> Segmenter:
+                   target: str | None = None, threads: int | None = None) -> Segmenter:
     """The segmenter a command asks for: ``"unet"`` (the network: ``weights``, or the weights shipped
     for ``target``, by default the sequence's own ``target`` when weights are shipped for it and the
-    fetal head otherwise) or ``"oracle"`` (the sequence's own labels)."""
+    fetal head otherwise) or ``"oracle"`` (the sequence's own labels). ``threads``: the network's
+    inference threads (None: the backend's default)."""
     if kind == "oracle":
         from echofusion.segment.oracle import OracleSegmenter
 
@@ -84,7 +85,7 @@ def make_segmenter(kind: str, sequence: Sequence, weights: str | Path | None = N
         from echofusion.segment.inference import load_segmenter
         from echofusion.segment.weights import choose_target
 
-        return load_segmenter(weights, target=choose_target(target, sequence.target, weights))
+        return load_segmenter(weights, target=choose_target(target, sequence.target, weights), threads=threads)
     raise InputError(f"unknown segmenter '{kind}' (unet or oracle)")
 
 

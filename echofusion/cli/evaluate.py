@@ -8,7 +8,8 @@ DESCRIPTION = (
     "OUT/evaluation.json: ATE (RMSE after rigid Umeyama alignment, mm and degrees) and RPE per frame as "
     "evo computes them, the paper's Table 2 quantities (frames, tracking losses, longest run without "
     "loss), the fraction of target-visible frames localised in the main model, surface error (median "
-    "and 95th percentile, mesh to true target surface), compounding coverage and Dice where available.")
+    "and 95th percentile, mesh to true target surface), compounding coverage and Dice where available. "
+    "A run that was not made from SEQ (another frame count or other frame indices) is refused.")
 
 SUMMARY_KEYS = ("frames", "tracking_losses", "longest_tracked_run", "fraction_localised_in_main_model",
                 "ate_rmse_mm", "ate_rmse_deg", "rpe_trans_mm", "rpe_rot_deg", "surface_error_mm",
@@ -25,16 +26,13 @@ def run(args) -> int:
     import json
     from pathlib import Path
 
-    from echofusion.evaluate import evaluate_run
-    from echofusion.io.atomic import write_text
+    from echofusion.evaluate.run import write_evaluation
     from echofusion.io.sequence import read_sequence
 
     sequence = read_sequence(args.sequence)
-    result = evaluate_run(sequence, Path(args.out))
-    text = json.dumps(result, indent=1)
-    write_text(Path(args.out) / "evaluation.json", text + "\n")
+    result = write_evaluation(sequence, Path(args.out))
     if args.json:
-        print(text)
+        print(json.dumps(result, indent=1))
     else:
         for key in SUMMARY_KEYS:
             value = result.get(key)

@@ -22,6 +22,7 @@ COMMANDS = {
     "run": "run",
     "compound": "compound",
     "evaluate": "evaluate",
+    "cohort": "cohort",
 }
 
 

@@ -10,6 +10,11 @@ DESCRIPTION = (HELP + ". Writes into OUT: trajectory.tum, fragments.json, fragme
 def add_arguments(p) -> None:
     p.add_argument("sequence", help="a sequence folder, a folder of volumes, a 4D NIfTI/NRRD or a .seq.nrrd")
     p.add_argument("out", help="output folder (created; files in it are replaced)")
+    add_pipeline_arguments(p)
+
+
+def add_pipeline_arguments(p) -> None:
+    """The options of the pipeline itself (shared by ``run`` and ``cohort``)."""
     p.add_argument("--segmenter", choices=("unet", "oracle"), default="unet",
                    help="unet: the tissue discriminator (default); oracle: the sequence's own labels")
     p.add_argument("--weights", default=None, help="network weights (.safetensors); default: the shipped ones")
@@ -22,14 +27,14 @@ def add_arguments(p) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
-def run(args) -> int:
+def config_from_args(args):
+    """The :class:`~echofusion.pipeline.PipelineConfig` that the options of
+    :func:`add_pipeline_arguments` (and ``--quiet``) ask for."""
     import dataclasses
-    from pathlib import Path
 
     from echofusion.config import load_config
     from echofusion.errors import InputError
-    from echofusion.io.sequence import read_sequence
-    from echofusion.pipeline import PipelineConfig, make_segmenter, run_pipeline
+    from echofusion.pipeline import PipelineConfig
 
     config = load_config(PipelineConfig(), args.config)
     if args.on_loss:
@@ -40,6 +45,17 @@ def run(args) -> int:
         config = dataclasses.replace(config, image_size_px=args.image_size)
     if args.quiet:
         config = dataclasses.replace(config, progress=False)
+    return config
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from echofusion.errors import InputError
+    from echofusion.io.sequence import read_sequence
+    from echofusion.pipeline import make_segmenter, run_pipeline
+
+    config = config_from_args(args)
     sequence = read_sequence(args.sequence)
     out = Path(args.out)
     if out.exists() and not out.is_dir():

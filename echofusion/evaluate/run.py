@@ -14,6 +14,7 @@ from echofusion.evaluate.robustness import robustness
 from echofusion.evaluate.segmentation import dice
 from echofusion.evaluate.surface import coverage, surface_error
 from echofusion.evaluate.trajectory import ate, rpe
+from echofusion.io.atomic import write_text
 from echofusion.io.sequence import Sequence
 from echofusion.io.trajectory import read_tum
 from echofusion.io.volume import read_volume
@@ -38,6 +39,23 @@ def read_fragments(path: Path) -> dict:
     if not isinstance(doc, dict):
         raise InputError(f"{path}: expected a JSON object")
     return doc
+
+
+def check_run_matches(sequence: Sequence, fragments: dict, run_dir: Path) -> None:
+    """Raise :class:`InputError` unless the run (its ``fragments.json``) was made from ``sequence``:
+    the same number of frames with the same frame indices, in order."""
+    frames = fragments.get("frames")
+    if not isinstance(frames, list):
+        raise InputError(f"{run_dir / 'fragments.json'} has no 'frames' list")
+    run_indices = [f.get("index") if isinstance(f, dict) else None for f in frames]
+    seq_indices = [f.index for f in sequence.frames]
+    if len(run_indices) != len(seq_indices):
+        raise InputError(f"the run {run_dir} has {len(run_indices)} frames, the sequence has {len(seq_indices)}: "
+                         "it was not made from this sequence")
+    if run_indices != seq_indices:
+        k = next(k for k, (a, b) in enumerate(zip(run_indices, seq_indices)) if a != b)
+        raise InputError(f"the run {run_dir} does not belong to this sequence: its frame {k} has index "
+                         f"{run_indices[k]}, the sequence's has {seq_indices[k]}")
 
 
 def visible_indices(sequence: Sequence) -> list[int]:
@@ -114,11 +132,13 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
     ``T_target_from_model`` (the Umeyama alignment), ``ate_per_fragment`` (each fragment's
     trajectory against the ground truth with its own alignment), ``surface_error_mm`` (median),
     ``surface_error_p95_mm``, ``compounding_coverage``, ``dice_mean``. Figures the sequence has no
-    ground truth for are None.
+    ground truth for are None. Raises :class:`InputError` when the run was not made from
+    ``sequence`` (:func:`check_run_matches`).
     """
     run_dir = Path(run_dir)
     require_run_files(run_dir)
     fragments = read_fragments(run_dir / "fragments.json")
+    check_run_matches(sequence, fragments, run_dir)
     out: dict = {"run": str(run_dir), "policy": fragments.get("policy")}
     out.update(robustness(fragments, visible_indices(sequence)))
 
@@ -162,3 +182,11 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path) -> dict:
             out["coverage_note"] = str(exc)
     out.update(_dice_of_run(sequence, run_dir))
     return _finite(out)
+
+
+def write_evaluation(sequence: Sequence, run_dir: str | Path) -> dict:
+    """:func:`evaluate_run`, written to ``run_dir/evaluation.json`` (atomically); returns it."""
+    run_dir = Path(run_dir)
+    result = evaluate_run(sequence, run_dir)
+    write_text(run_dir / "evaluation.json", json.dumps(result, indent=1) + "\n")
+    return result

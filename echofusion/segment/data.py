@@ -57,22 +57,7 @@ def find_sequences(data: str | Path) -> list[SequenceEntry]:
     if (data / "sequence.json").is_file():
         return [SequenceEntry(data.name, data)]
     if (data / "dataset.json").is_file():
-        try:
-            doc = json.loads((data / "dataset.json").read_text())
-        except (ValueError, UnicodeDecodeError) as exc:
-            raise InputError(f"{data / 'dataset.json'} is not valid JSON: {exc}") from None
-        entries = []
-        for item in doc.get("sequences", []) if isinstance(doc, dict) else []:
-            if isinstance(item, str):
-                item = {"path": item}
-            rel = item.get("path") or item.get("folder") or item.get("name")
-            if rel is None:
-                raise InputError(f"{data / 'dataset.json'}: a sequence entry has no 'path'")
-            seed = item.get("seed")
-            entries.append(SequenceEntry(str(item.get("name", rel)), data / rel, item.get("split"),
-                                         int(seed) if seed is not None else None))
-        if not entries:
-            raise InputError(f"{data / 'dataset.json'} lists no sequences")
+        entries = read_dataset(data / "dataset.json")
     else:
         entries = [SequenceEntry(p.name, p) for p in sorted(data.iterdir()) if (p / "sequence.json").is_file()]
         if not entries:
@@ -83,6 +68,31 @@ def find_sequences(data: str | Path) -> list[SequenceEntry]:
         if e.seed is None:
             e.seed = _simulation_seed(e.path)
     return sorted(entries, key=lambda e: e.name)
+
+
+def read_dataset(path: str | Path) -> list[SequenceEntry]:
+    """The entries of a ``dataset.json`` (``echofusion simulate-dataset``), in file order; paths are
+    relative to its folder and are not checked here."""
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, ValueError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path} is not a readable JSON file: {exc}") from None
+    entries = []
+    for item in doc.get("sequences", []) if isinstance(doc, dict) else []:
+        if isinstance(item, str):
+            item = {"path": item}
+        if not isinstance(item, dict):
+            raise InputError(f"{path}: a sequence entry is neither a path nor an object: {item!r}")
+        rel = item.get("path") or item.get("folder") or item.get("name")
+        if rel is None:
+            raise InputError(f"{path}: a sequence entry has no 'path'")
+        seed = item.get("seed")
+        entries.append(SequenceEntry(str(item.get("name", rel)), path.parent / rel, item.get("split"),
+                                     int(seed) if seed is not None else None))
+    if not entries:
+        raise InputError(f"{path} lists no sequences")
+    return entries
 
 
 def _simulation_seed(path: Path) -> int | None:

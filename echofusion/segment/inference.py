@@ -101,19 +101,20 @@ class OpenVINORunner:
         return np.asarray(result[compiled.output(0)])[0]
 
 
-def make_runner(net, backend: str = "auto", device: str = "cpu"):
+def make_runner(net, backend: str = "auto", device: str = "cpu", threads: int | None = None):
     """A runner for ``backend``: ``torch``, ``openvino``, or ``auto`` (OpenVINO on CPU when
-    installed, else torch; torch on CUDA)."""
+    installed, else torch; torch on CUDA). ``threads``: OpenVINO's inference threads (None: all
+    cores; torch's are the process-wide ``torch.set_num_threads``)."""
     if backend not in BACKENDS:
         raise InputError(f"unknown backend {backend!r} (choose from {', '.join(BACKENDS)})")
     if backend == "torch" or (backend == "auto" and device != "cpu"):
         return TorchRunner(net, device)
     if backend == "auto":
         try:
-            return OpenVINORunner(net)
+            return OpenVINORunner(net, threads)
         except MissingDependencyError:
             return TorchRunner(net, device)
-    return OpenVINORunner(net)
+    return OpenVINORunner(net, threads)
 
 
 def _resample_like(array: np.ndarray, src: Volume, dst: Volume, linear: bool) -> np.ndarray:
@@ -169,11 +170,12 @@ class UNetSegmenter:
 
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
-                   device: str = "cpu", threshold: float = 0.5, postprocess: str = "largest") -> UNetSegmenter:
+                   device: str = "cpu", threshold: float = 0.5, postprocess: str = "largest",
+                   threads: int | None = None) -> UNetSegmenter:
     """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
     or a training output folder holding ``model.safetensors``); None = the weights shipped in
     ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``). ``postprocess``: one of
-    ``POSTPROCESS_MODES`` (see the module docstring)."""
+    ``POSTPROCESS_MODES`` (see the module docstring). ``threads``: see :func:`make_runner`."""
     if postprocess not in POSTPROCESS_MODES:
         raise InputError(f"unknown post-processing {postprocess!r} (choose {', '.join(POSTPROCESS_MODES)})")
     if weights is None:
@@ -187,5 +189,5 @@ def load_segmenter(weights: str | Path | None = None, backend: str = "auto", tar
     net, info = load_network(path)
     if os.environ.get("ECHOFUSION_BACKEND") and backend == "auto":
         backend = os.environ["ECHOFUSION_BACKEND"]
-    return UNetSegmenter(runner=make_runner(net, backend, device), info=info, threshold=threshold,
+    return UNetSegmenter(runner=make_runner(net, backend, device, threads), info=info, threshold=threshold,
                          postprocess=postprocess)
