@@ -49,9 +49,9 @@ def find_cohort_sequences(seqs: str | Path, exclude: str | Path | None = None) -
     if not seqs.exists():
         raise InputError(f"no such sequences folder or dataset.json: {seqs}")
     if seqs.is_file() and seqs.name == "dataset.json":
-        entries = [CohortEntry(_safe(e.name), e.path) for e in read_dataset(seqs)]
+        entries = [CohortEntry(_safe(Path(e.name).name), e.path) for e in read_dataset(seqs)]
     elif seqs.is_dir() and (seqs / "dataset.json").is_file():
-        entries = [CohortEntry(_safe(e.name), e.path) for e in read_dataset(seqs / "dataset.json")]
+        entries = [CohortEntry(_safe(Path(e.name).name), e.path) for e in read_dataset(seqs / "dataset.json")]
     elif seqs.is_dir() and (seqs / "sequence.json").is_file():
         raise InputError(f"{seqs} is one sequence, not a folder of sequences (use 'echofusion run')")
     elif seqs.is_dir():
