@@ -121,6 +121,21 @@ def load_checkpoint(out: Path, net, optimizer) -> dict:
     return meta
 
 
+def weights_digest(state_dict: dict) -> str:
+    """SHA-256 of a state dict's tensors (names, dtypes, shapes and bytes, in name order): equal on
+    every rank of a data-parallel run whose ranks hold the same weights."""
+    import hashlib
+
+    import torch
+
+    h = hashlib.sha256()
+    for name in sorted(state_dict):
+        t = state_dict[name].detach().cpu().contiguous()
+        h.update(f"{name}:{t.dtype}:{tuple(t.shape)}".encode())
+        h.update(t.reshape(-1).view(torch.uint8).numpy().tobytes())
+    return h.hexdigest()
+
+
 # ---------------------------------------------------------------- validation
 
 def evaluate_frames(net, frames, normalisation: Normalisation, device, size_multiple: int) -> dict:
@@ -361,6 +376,8 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                   "empty_fg": val["empty_foreground_fraction"], "best": best}, out, progress)
         if main_rank and step % config.checkpoint_every == 0:
             checkpoint()
+    if world > 1:
+        _average_buffers(net, world)
     if main_rank:
         if losses:
             last_loss = float(np.mean(losses))
@@ -380,7 +397,21 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
 
         dist.destroy_process_group()
     return {"steps": step, "best_val_dice": best, "first_loss": first_loss, "last_loss": last_loss,
-            "seconds": time.perf_counter() - t0, "train_frames": len(train_frames), "val_frames": len(val_frames)}
+            "seconds": time.perf_counter() - t0, "train_frames": len(train_frames), "val_frames": len(val_frames),
+            "rank": rank, "world_size": world, "weights_sha256": weights_digest(net.state_dict())}
+
+
+def _average_buffers(net, world: int) -> None:
+    """Average the floating-point buffers (batch-norm running statistics) over the ranks. DDP
+    broadcasts rank 0's buffers before each forward pass, so after the last one each rank holds
+    statistics of its own patches; averaged, every rank holds the same weights, the ones rank 0
+    writes, with statistics of all ranks' patches."""
+    import torch.distributed as dist
+
+    for buffer in net.buffers():
+        if buffer.is_floating_point():
+            dist.all_reduce(buffer.data, op=dist.ReduceOp.SUM)
+            buffer.data /= world
 
 
 def _sequence_target(path: Path) -> str:
