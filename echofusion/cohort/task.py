@@ -55,14 +55,16 @@ def run_is_complete(run_dir: str | Path) -> bool:
     return all(_json_object(run_dir / name) is not None for name in ("metrics.json", "evaluation.json"))
 
 
-def row_from_run(name: str, sequence: str, metrics: dict, evaluation: dict, reused: bool) -> dict:
+def row_from_run(name: str, sequence: str, run_dir: Path, metrics: dict, evaluation: dict, reused: bool) -> dict:
     """The cohort row of a complete run: figures of ``evaluation.json`` (robustness, ATE, RPE,
-    Dice, surface error) and of ``metrics.json`` (localised frames, seconds per frame)."""
+    Dice, surface error) and of ``metrics.json`` (localised frames, seconds per frame); ``report``
+    is the run's ``report.html`` relative to the cohort's folder (empty when the run wrote none)."""
     row = {key: evaluation.get(key) for key in FROM_EVALUATION}
     spf = metrics.get("seconds_per_frame") or {}
     row.update({"name": name, "sequence": sequence, "status": "complete", "reused": reused,
                 "tracked_frames": metrics.get("tracked_frames"), "seconds_per_frame": spf.get("total"),
-                "seconds": metrics.get("seconds_total"), "report": f"runs/{name}/report.html", "error": ""})
+                "seconds": metrics.get("seconds_total"), "error": "",
+                "report": f"runs/{name}/report.html" if (Path(run_dir) / "report.html").is_file() else ""})
     if row["frames"] is None:
         row["frames"] = metrics.get("frames")
     return {key: row.get(key) for key in COLUMNS}
@@ -71,7 +73,7 @@ def row_from_run(name: str, sequence: str, metrics: dict, evaluation: dict, reus
 def read_complete_run(name: str, sequence: str, run_dir: str | Path) -> dict:
     """The row of a run folder that :func:`run_is_complete` accepted (reused by a rerun)."""
     run_dir = Path(run_dir)
-    return row_from_run(name, sequence, _json_object(run_dir / "metrics.json"),
+    return row_from_run(name, sequence, run_dir, _json_object(run_dir / "metrics.json"),
                         _json_object(run_dir / "evaluation.json"), reused=True)
 
 
@@ -115,4 +117,4 @@ def run_sequence(name: str, sequence_path: str, run_dir: str, options: TaskOptio
         return failed_row(name, sequence_path, str(exc), time.perf_counter() - started)
     except Exception as exc:  # noqa: BLE001 - one sequence's crash (a library error, memory) must not end the cohort
         return failed_row(name, sequence_path, f"{type(exc).__name__}: {exc}", time.perf_counter() - started)
-    return row_from_run(name, sequence_path, metrics, evaluation, reused=False)
+    return row_from_run(name, sequence_path, Path(run_dir), metrics, evaluation, reused=False)
