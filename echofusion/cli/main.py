@@ -27,6 +27,7 @@ COMMANDS = {
     "compound": "compound",
     "evaluate": "evaluate",
     "export": "export",
+    "cohort": "cohort",
 }
 
 

@@ -10,10 +10,17 @@ DESCRIPTION = (HELP + ". Writes into OUT: trajectory.tum, fragments.json, fragme
 
 
 def add_arguments(p) -> None:
-    from echofusion.cli.sector_options import FRAME_INTERVAL_HELP, add_sector_arguments
-
     p.add_argument("sequence", help="a sequence folder, a folder of volumes, a 4D NIfTI/NRRD or a .seq.nrrd")
     p.add_argument("out", help="output run folder (built beside it, put in place when complete)")
+    add_pipeline_arguments(p)
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace OUT if it exists (the old run stays until the new one is complete)")
+
+
+def add_pipeline_arguments(p) -> None:
+    """The options of the pipeline itself (shared by ``run`` and ``cohort``)."""
+    from echofusion.cli.sector_options import FRAME_INTERVAL_HELP, add_sector_arguments
+
     p.add_argument("--segmenter", choices=("unet", "oracle"), default="unet",
                    help="unet: the tissue discriminator (default); oracle: the sequence's own labels")
     p.add_argument("--weights", default=None, help="network weights (.safetensors); default: the shipped ones")
@@ -27,20 +34,18 @@ def add_arguments(p) -> None:
                    help="units of trajectory.tum: mm (default) or m, the TUM convention evo assumes "
                         "(a comment line marks metres; EchoFusion reads both)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    p.add_argument("--overwrite", action="store_true",
-                   help="replace OUT if it exists (the old run stays until the new one is complete)")
     add_sector_arguments(p)
     p.add_argument("--frame-interval-s", type=float, default=None, metavar="S", help=FRAME_INTERVAL_HELP)
 
 
-def run(args) -> int:
+def config_from_args(args):
+    """The :class:`~echofusion.pipeline.PipelineConfig` that the options of
+    :func:`add_pipeline_arguments` ask for, every setting checked (before any sequence is read)."""
     import dataclasses
-    from pathlib import Path
 
     from echofusion.cli.sector_options import beam_axis_of, sector_policy_of
     from echofusion.config import check, load_config, overlay
-    from echofusion.io.sequence import read_sequence
-    from echofusion.pipeline import PipelineConfig, make_segmenter, run_pipeline
+    from echofusion.pipeline import PipelineConfig
 
     config = load_config(PipelineConfig(), args.config)
     if args.on_loss:
@@ -56,7 +61,17 @@ def run(args) -> int:
     if args.beam_axis is not None:
         beam_axis_of(args)  # checked here, so that an error names the option
         config = dataclasses.replace(config, beam_axis=args.beam_axis)
-    check(config, "pipeline config")     # every setting checked before the sequence is read
+    check(config, "pipeline config")
+    return config
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from echofusion.io.sequence import read_sequence
+    from echofusion.pipeline import make_segmenter, run_pipeline
+
+    config = config_from_args(args)
     sequence = read_sequence(args.sequence, args.frame_interval_s)
     out = Path(args.out)
     metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights, args.target),

@@ -13,6 +13,7 @@ from echofusion.evaluate.robustness import robustness
 from echofusion.evaluate.segmentation import dice
 from echofusion.evaluate.surface import coverage, surface_error
 from echofusion.evaluate.trajectory import ate, rpe
+from echofusion.io.atomic import write_text
 from echofusion.io.run_folder import RunFolder, read_run
 from echofusion.io.sequence import Sequence
 from echofusion.io.trajectory import read_tum
@@ -102,7 +103,8 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path | RunFolder) -> dict:
     ``T_target_from_model`` (the Umeyama alignment), ``ate_per_fragment`` (each fragment's
     trajectory against the ground truth with its own alignment), ``surface_error_mm`` (median),
     ``surface_error_p95_mm``, ``compounding_coverage``, ``dice_mean``. Figures the sequence has no
-    ground truth for are None.
+    ground truth for are None. Raises :class:`InputError` when the run was not made from
+    ``sequence`` (the frame indices in its completion record).
     """
     run = read_run(run_dir)
     record = run.record
@@ -163,3 +165,12 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path | RunFolder) -> dict:
 
 def _span(indices) -> str:
     return f"indices {indices[0]}..{indices[-1]}" if len(indices) else "none"
+
+
+def write_evaluation(sequence: Sequence, run_dir: str | Path) -> dict:
+    """:func:`evaluate_run` of a complete run, written to its ``evaluation.json`` (atomically);
+    returns it."""
+    run = read_run(run_dir)             # refuses an unfinished or truncated run
+    result = evaluate_run(sequence, run)
+    write_text(run.evaluation, json.dumps(result, indent=1) + "\n")
+    return result
