@@ -39,5 +39,5 @@ def run(args) -> int:
             value = result.get(key)
             shown = "n/a" if value is None else (f"{value:.3f}" if isinstance(value, float) else value)
             print(f"{key:>34}: {shown}")
-        print(f"{'written':>34}: {run.evaluation}")
+        print(f"{'written':>34}: {Path(args.out) / 'evaluation.json'}")
     return 0

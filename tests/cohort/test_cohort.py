@@ -161,15 +161,27 @@ def test_sequence_discovery(tmp_path, cohort_folder):
 
 
 def test_run_is_complete_needs_both_records_valid(tmp_path):
+    """Complete = a sealed run folder (its record vouches for every file) plus a valid evaluation."""
+    import numpy as np
+
+    from echofusion.io.mesh import write_mesh
+
     run = tmp_path / "run"
     run.mkdir()
     assert not run_is_complete(run) and not run_is_complete(tmp_path / "missing")
     (run / "metrics.json").write_text('{"frames": 4}')
-    assert not run_is_complete(run)
+    (run / "fragments.json").write_text('{"policy": "relocalise", "frames": []}')
+    (run / "trajectory.tum").write_text("")
+    write_mesh(run / "mesh.ply", np.eye(3), [[0, 1, 2]])
+    (run / "evaluation.json").write_text('{"frames": 4}')
+    assert not run_is_complete(run)                                    # no completion record
+    rf.seal(rf.RunFolder(run), range(4))
+    assert run_is_complete(run)
     (run / "evaluation.json").write_text('{"frames": 4, "ate_rmse')   # cut off while written
     assert not run_is_complete(run)
     (run / "evaluation.json").write_text('{"frames": 4}')
-    assert run_is_complete(run)
+    (run / "metrics.json").write_text('{"frames": 44}')               # a file the record does not vouch for
+    assert not run_is_complete(run)
 
 
 def test_local_plan_never_oversubscribes():

@@ -201,21 +201,22 @@ def test_compound_cli_sector_choice(seq_and_run, tmp_path, capsys):
 
 
 def test_run_of_another_sequence_is_refused(seq_and_run, tmp_path, capsys):
-    """A run whose frames are not the sequence's (fewer frames, or other frame indices) is refused
-    with one line and exit status 2, and no evaluation.json is written."""
+    """A run whose frames are not the sequence's (fewer frames, or other frame indices, as its
+    completion record says) is refused with one line and exit status 2, and no evaluation.json is
+    written."""
+    from echofusion.io.run_folder import RunFolder, seal
+
     seq_dir, run_dir = seq_and_run
-    doc = json.loads((run_dir / "fragments.json").read_text())
-    shorter = {**doc, "frames": doc["frames"][:4]}                  # a 4-frame run against the 6-frame sequence
-    (run_dir / "fragments.json").write_text(json.dumps(shorter))
-    with pytest.raises(InputError, match="has 4 frames, the sequence has 6"):
+    indices = list(range(6))
+    seal(RunFolder(run_dir), indices[:4])                             # a 4-frame run against the 6-frame sequence
+    with pytest.raises(InputError, match="made from 4 frames"):
         evaluate_run(read_sequence(seq_dir), run_dir)
     assert main(["evaluate", str(seq_dir), str(run_dir)]) == 2
     err = capsys.readouterr().err
-    assert "not made from this sequence" in err and len(err.strip().splitlines()) == 1
+    assert "not from this sequence" in err and len(err.strip().splitlines()) == 1
     assert not (run_dir / "evaluation.json").exists()
-    shifted = {**doc, "frames": [{**f, "index": f["index"] + 10} for f in doc["frames"]]}   # same count, other indices
-    (run_dir / "fragments.json").write_text(json.dumps(shifted))
-    with pytest.raises(InputError, match="frame 0 has index 10, the sequence's has 0"):
+    seal(RunFolder(run_dir), [i + 10 for i in indices])              # same count, other indices
+    with pytest.raises(InputError, match="indices 10..15"):
         evaluate_run(read_sequence(seq_dir), run_dir)
-    (run_dir / "fragments.json").write_text(json.dumps(doc))       # its own frames again: evaluated
+    seal(RunFolder(run_dir), indices)                                 # its own frames again: evaluated
     assert main(["evaluate", str(seq_dir), str(run_dir)]) == 0
