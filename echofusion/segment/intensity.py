@@ -75,15 +75,15 @@ class Normalisation:
         if self.kind == "linear":
             return ((x.astype(np.float32) - self.offset) / self.scale).astype(np.float32)
         inside = sector_mask(x)
-        values = x[inside][::_SAMPLE_STRIDE].astype(np.float64)
+        inner = x[inside].astype(np.float64)            # gathered once: percentiles and mapping
         out = np.full(x.shape, self.outside_value, np.float32)
-        if values.size == 0:
+        if inner.size == 0:
             return out
-        lo, hi = np.percentile(values, [self.lower_percentile, self.upper_percentile])
+        lo, hi = np.percentile(inner[::_SAMPLE_STRIDE], [self.lower_percentile, self.upper_percentile])
         if not hi > lo:
             hi = lo + max(abs(lo) * 1e-3, 1e-6)
         gain = (self.upper_value - self.lower_value) / (hi - lo)
-        out[inside] = (self.lower_value + (x[inside].astype(np.float64) - lo) * gain).astype(np.float32)
+        out[inside] = (self.lower_value + (inner - lo) * gain).astype(np.float32)
         return out
 
     def to_json(self) -> dict:
