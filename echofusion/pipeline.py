@@ -142,6 +142,8 @@ def _run_into(run: RunFolder, sequence: Sequence, config: PipelineConfig, segmen
                       T_volume_from_camera=T_volume_from_camera)
     seconds["geometry"] += time.perf_counter() - t
     labels = _LabelObserver(sector, config.tracking.volumetric) if config.tracking.volumetric.enabled else None
+    structures = (_LabelObserver(sector, config.tracking.structures)
+                  if config.tracking.volumetric.enabled and config.tracking.structures.enabled else None)
 
     from echofusion.segment.oracle import OracleSegmenter
 
@@ -162,8 +164,10 @@ def _run_into(run: RunFolder, sequence: Sequence, config: PipelineConfig, segmen
         depth_mm = np.zeros_like(depth.depth_mm) if depth.empty else depth.depth_mm
         t = time.perf_counter()
         label = labels(segmentation.mask, volume) if labels is not None and not depth.empty else None
+        inner = (structures(segmentation.structures, volume)
+                 if label is not None and structures is not None and segmentation.structures is not None else None)
         seconds["label"] += time.perf_counter() - t
-        record = tracker.track(depth_mm, label)
+        record = tracker.track(depth_mm, label, inner)
         for stage in ("raycast", "track", "integrate", "relocalise", "volumetric"):
             seconds[stage] += tracker.timings.get(stage, 0.0)
         if config.progress and (i + 1 == n or (i + 1) % 5 == 0):

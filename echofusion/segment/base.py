@@ -13,15 +13,20 @@ from echofusion.io.volume import Volume
 @dataclasses.dataclass
 class SegmentationResult:
     """Foreground probability (Z, Y, X) float32 in [0, 1] and the binary mask (Z, Y, X) uint8 (1 = target),
-    on the grid of the input volume."""
+    on the grid of the input volume; ``structures`` (Z, Y, X) uint8, 1 = the target's internal
+    structures inside the mask (falx, choroid plexus, ventricles, eyes: they pin the target's
+    orientation down), or None when the segmenter does not give them."""
 
     probability: np.ndarray
     mask: np.ndarray
+    structures: np.ndarray | None = None
 
     @classmethod
-    def from_mask(cls, mask: np.ndarray) -> "SegmentationResult":
+    def from_mask(cls, mask: np.ndarray, structures: np.ndarray | None = None) -> "SegmentationResult":
         mask = (np.asarray(mask) > 0).astype(np.uint8)
-        return cls(probability=mask.astype(np.float32), mask=mask)
+        if structures is not None:
+            structures = ((np.asarray(structures) > 0) & (mask > 0)).astype(np.uint8)
+        return cls(probability=mask.astype(np.float32), mask=mask, structures=structures)
 
     @property
     def foreground_fraction(self) -> float:

@@ -22,7 +22,7 @@ import numpy as np
 
 from echofusion.errors import InputError
 from echofusion.io.volume import Volume
-from echofusion.segment.network import Normalisation
+from echofusion.segment.network import STRUCTURE_CLASS, Normalisation
 
 
 @dataclasses.dataclass
@@ -39,7 +39,8 @@ class SequenceEntry:
 @dataclasses.dataclass
 class FrameData:
     """One frame on the training grid: ``image`` (Z, Y, X) as read (uint8 grey), ``label`` the
-    training label and ``full_label`` the full label (uint8 0/1, None when the sequence has none)."""
+    training label and ``full_label`` the full label (uint8 0/1, and 2 = internal structures when
+    loaded with ``structures``; None when the sequence has none)."""
 
     sequence: str
     index: int
@@ -145,12 +146,16 @@ def resample_to_spacing(volume: Volume, spacing_mm: float, label: bool = False) 
 
 
 def load_frames(entry: SequenceEntry, labels: str = "weak", spacing_mm: float | None = None,
-                max_frames: int | None = None, need_full: bool = True, keep_full: bool = True) -> list[FrameData]:
+                max_frames: int | None = None, need_full: bool = True, keep_full: bool = True,
+                structures: bool = False) -> list[FrameData]:
     """Read the frames of one sequence. ``labels`` = ``weak`` (the sequence's ``weak_label``
     volumes) or ``full`` (its labels). ``spacing_mm`` None keeps the data's own grid.
     ``need_full``: a frame without a full label is an error; ``keep_full=False`` drops the full
-    labels (training frames do not need them)."""
+    labels (training frames do not need them). ``structures``: the labels get class
+    ``STRUCTURE_CLASS`` (2) where the frame's ``structure_label`` marks an internal structure inside
+    the target (a sequence without them is an error)."""
     from echofusion.io.sequence import read_sequence
+    from echofusion.segment.oracle import STRUCTURE_KEY
 
     if labels not in ("weak", "full"):
         raise InputError(f"labels must be 'weak' or 'full', got {labels!r}")
@@ -173,6 +178,14 @@ def load_frames(entry: SequenceEntry, labels: str = "weak", spacing_mm: float | 
         full_arr = None
         if full is not None and keep_full:
             full_arr = (resample_to_spacing(full, spacing, label=True).array > 0).astype(np.uint8)
+        if structures:
+            inner = seq.extra_volume(i, STRUCTURE_KEY)
+            if inner is None:
+                raise InputError(f"{entry.path}: frame {i} has no {STRUCTURE_KEY} (the network has a structure class)")
+            inner = resample_to_spacing(inner, spacing, label=True).array > 0
+            for array in (lab, full_arr):
+                if array is not None:
+                    array[inner & (array > 0)] = STRUCTURE_CLASS
         frames.append(FrameData(entry.name, i, image, lab, full_arr, spacing))
     return frames
 

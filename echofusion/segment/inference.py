@@ -22,6 +22,7 @@ from echofusion.errors import InputError, MissingDependencyError, WeightsError
 from echofusion.io.volume import Volume
 from echofusion.segment.base import SegmentationResult
 from echofusion.segment.postprocess import MODES as POSTPROCESS_MODES
+from echofusion.segment.network import STRUCTURE_CLASS
 from echofusion.segment.postprocess import restrict_probability
 from echofusion.segment.weights import WeightsInfo, load_network, shipped_weights
 
@@ -39,9 +40,20 @@ def pad_to_multiple(array: np.ndarray, multiple: int = 8) -> tuple[np.ndarray, t
 
 
 def foreground_probability(logits: np.ndarray) -> np.ndarray:
-    """(2, Z, Y, X) logits (background, target) -> (Z, Y, X) float32 softmax probability of the target."""
-    diff = np.clip(logits[0].astype(np.float32) - logits[1].astype(np.float32), -80.0, 80.0)
-    return (1.0 / (1.0 + np.exp(diff))).astype(np.float32)
+    """(C, Z, Y, X) logits (background, target[, structures]) -> (Z, Y, X) float32 softmax probability
+    of the target (every class but the background)."""
+    if len(logits) == 2:
+        diff = np.clip(logits[0].astype(np.float32) - logits[1].astype(np.float32), -80.0, 80.0)
+        return (1.0 / (1.0 + np.exp(diff))).astype(np.float32)
+    return (1.0 - class_probability(logits, 0)).astype(np.float32)
+
+
+def class_probability(logits: np.ndarray, k: int) -> np.ndarray:
+    """(C, Z, Y, X) logits -> (Z, Y, X) float32 softmax probability of class ``k``."""
+    z = logits.astype(np.float32)
+    z = z - z.max(axis=0, keepdims=True)
+    e = np.exp(z)
+    return (e[k] / e.sum(axis=0)).astype(np.float32)
 
 
 class TorchRunner:
@@ -145,6 +157,11 @@ class UNetSegmenter:
 
     def probability(self, volume: Volume) -> np.ndarray:
         """(Z, Y, X) float32 foreground probability on ``volume``'s grid."""
+        return self._probabilities(volume)[0]
+
+    def _probabilities(self, volume: Volume) -> tuple[np.ndarray, np.ndarray | None]:
+        """The target's probability and, for a network with structures, theirs (both (Z, Y, X)
+        float32 on ``volume``'s grid; None without structures)."""
         from echofusion.segment.data import resample_to_spacing
 
         if volume.array.ndim != 3:
@@ -155,18 +172,29 @@ class UNetSegmenter:
         x = work.array
         padded, crop = pad_to_multiple(x, self.info.network.size_multiple)
         logits = self.runner(padded[None, None])
-        prob = foreground_probability(logits)[crop]
+        probs = [foreground_probability(logits)[crop]]
+        if self.info.network.has_structures:
+            probs.append(class_probability(logits, STRUCTURE_CLASS)[crop])
         if work.array.shape != volume.array.shape or not np.allclose(work.spacing_zyx_mm, volume.spacing_zyx_mm):
-            prob = _resample_like(prob, work, volume, linear=True).astype(np.float32)
-        return np.clip(prob, 0.0, 1.0)
+            probs = [_resample_like(p, work, volume, linear=True).astype(np.float32) for p in probs]
+        probs = [np.clip(p, 0.0, 1.0) for p in probs]
+        return probs[0], (probs[1] if len(probs) > 1 else None)
+
+    @property
+    def gives_structures(self) -> bool:
+        """Whether :meth:`segment` returns the target's internal structures."""
+        return self.info.network.has_structures
 
     def segment(self, volume: Volume, frame_index: int | None = None) -> SegmentationResult:
-        prob = self.probability(volume)
+        prob, structure_prob = self._probabilities(volume)
         if self.postprocess != "none":
             prob, mask = restrict_probability(prob, self.threshold, self.postprocess)
         else:
             mask = (prob >= self.threshold).astype(np.uint8)
-        return SegmentationResult(probability=prob, mask=mask)
+        structures = None
+        if structure_prob is not None:
+            structures = ((structure_prob >= 0.5) & (mask > 0)).astype(np.uint8)
+        return SegmentationResult(probability=prob, mask=mask, structures=structures)
 
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",

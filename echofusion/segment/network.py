@@ -3,8 +3,11 @@
 Feature maps [16, 32, 64, 128], down-sampling by strided convolution (strides 2, 2, 2), skip
 connections by concatenation, every convolution augmented by a residual unit of two convolutions,
 batch normalisation, ReLU (not MONAI's default PReLU), zero padding, two output classes
-(channel 0 = background, channel 1 = target). Input (B, 1, Z, Y, X) float32, intensities normalised
-as :class:`Normalisation` says; output (B, 2, Z, Y, X) logits. Spatial sizes must be multiples of 8.
+(channel 0 = background, channel 1 = target). With ``out_channels = 3`` a third class, channel 2
+(:data:`STRUCTURE_CLASS`), marks the target's internal structures (the simulator's
+``structure_label``); the target is then channels 1 and 2 together. Input (B, 1, Z, Y, X) float32,
+intensities normalised as :class:`Normalisation` says; output (B, C, Z, Y, X) logits. Spatial sizes
+must be multiples of 8.
 """
 
 from __future__ import annotations
@@ -15,6 +18,9 @@ import numpy as np
 
 from echofusion.config import Limit, between, overlay
 from echofusion.segment.intensity import Normalisation  # noqa: F401  (part of the weights' description)
+
+
+STRUCTURE_CLASS = 2     # the output channel of the target's internal structures (out_channels = 3)
 
 
 @dataclasses.dataclass
@@ -35,6 +41,11 @@ class NetworkConfig:
     LIMITS = {"channels": between(1, 4096), "strides": between(1, 8), "num_res_units": between(0, 16),
               "kernel_size": between(1, 15), "up_kernel_size": between(1, 15), "in_channels": between(1, 64),
               "out_channels": between(1, 64), "dropout": Limit(0.0, 1.0)}
+
+    @property
+    def has_structures(self) -> bool:
+        """The network also segments the target's internal structures (channel ``STRUCTURE_CLASS``)."""
+        return self.out_channels > STRUCTURE_CLASS
 
     @property
     def size_multiple(self) -> int:

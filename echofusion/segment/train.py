@@ -63,6 +63,7 @@ class TrainConfig:
     target: str | None = None           # None: the sequences' own target name
     normalisation: str = "percentile"   # "percentile" (any encoding, segment/intensity.py) or "linear" (grey / 255)
     augmentation: str = "domain"        # "paper" (noise + flips) or "domain" (MONAI intensity + spatial, data.py)
+    structure_weight: float = 2.0       # cross-entropy weight of the internal-structure class (network.out_channels 3)
     network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
 
     LIMITS = {"patch_size": between(8, 512), "batch_size": between(1, 4096), "learning_rate": Limit(0.0, 10.0, True),
@@ -72,7 +73,8 @@ class TrainConfig:
               "max_minutes": POSITIVE, "val_every": between(1, 10**9), "max_empty_foreground": Limit(high=1.0),
               "log_every": between(1, 10**9), "checkpoint_every": between(1, 10**9), "seed": NON_NEGATIVE,
               "spacing_mm": POSITIVE, "max_frames_per_sequence": between(1, 10**9),
-              "normalisation": one_of("percentile", "linear"), "augmentation": one_of("domain", "paper")}
+              "normalisation": one_of("percentile", "linear"), "augmentation": one_of("domain", "paper"),
+              "structure_weight": POSITIVE}
 
 
 # ---------------------------------------------------------------- checkpoints (no pickle)
@@ -151,24 +153,38 @@ def evaluate_frames(net, frames, normalisation: Normalisation, device, size_mult
     """Whole-volume predictions of ``frames`` against their full labels: mean/std Dice over frames
     showing the target, mean foreground fraction over frames without it. Inputs are zero-padded to
     ``size_multiple`` (the network's total stride, ``NetworkConfig.size_multiple``)."""
-    from echofusion.segment.inference import TorchRunner, foreground_probability, pad_to_multiple
+    from echofusion.segment.inference import TorchRunner, class_probability, foreground_probability, pad_to_multiple
+    from echofusion.segment.network import STRUCTURE_CLASS
 
     was_training = net.training
     runner = TorchRunner(net, str(device))
-    dices, empty_fg = [], []
+    dices, empty_fg, structure_dices = [], [], []
     for f in frames:
         truth = f.full_label if f.full_label is not None else f.label
         x, crop = pad_to_multiple(normalisation.apply(f.image), size_multiple)
-        mask = foreground_probability(runner(x[None, None]))[crop] >= 0.5
+        logits = runner(x[None, None])
+        mask = foreground_probability(logits)[crop] >= 0.5
         if truth.any():
-            dices.append(dice(mask, truth))
+            dices.append(dice(mask, truth > 0))
         else:
             empty_fg.append(float(mask.mean()))
+        if len(logits) > STRUCTURE_CLASS and (truth == STRUCTURE_CLASS).any():
+            inner = (class_probability(logits, STRUCTURE_CLASS)[crop] >= 0.5) & mask
+            structure_dices.append(dice(inner, truth == STRUCTURE_CLASS))
     net.train(was_training)
     return {"dice_mean": float(np.mean(dices)) if dices else float("nan"),
             "dice_std": float(np.std(dices)) if dices else float("nan"),
             "frames": len(dices), "empty_frames": len(empty_fg),
-            "empty_foreground_fraction": float(np.mean(empty_fg)) if empty_fg else 0.0}
+            "empty_foreground_fraction": float(np.mean(empty_fg)) if empty_fg else 0.0,
+            "structure_dice_mean": float(np.mean(structure_dices)) if structure_dices else None}
+
+
+def validation_score(val: dict) -> float:
+    """What the kept weights maximise: the target's mean Dice, or with internal structures the mean
+    of the target's and the structures' Dice (the structures pin the tracking's rotation down)."""
+    if val.get("structure_dice_mean") is None:
+        return val["dice_mean"]
+    return 0.5 * (val["dice_mean"] + val["structure_dice_mean"])
 
 
 def learning_rate_at(config: TrainConfig, step: int, minutes: float) -> float:
@@ -216,11 +232,39 @@ def _load_init(net, config: TrainConfig):
     else:
         init, info = load_network(config.init_weights)
         state = init.state_dict()
-    if info.network.to_json() != config.network.to_json():
-        raise InputError(f"--init {config.init_weights}: its network {info.network.to_json()} is not the one "
-                         f"being trained {config.network.to_json()}")
+    init_net, new_net = info.network.to_json(), config.network.to_json()
+    grows = (info.network.out_channels == 2 and config.network.has_structures
+             and {**init_net, "out_channels": 0} == {**new_net, "out_channels": 0})
+    if init_net != new_net and not grows:
+        raise InputError(f"--init {config.init_weights}: its network {init_net} is not the one being trained {new_net}")
+    if grows:
+        state = _grow_output(state, net.state_dict())
     net.load_state_dict(state)
     return info
+
+
+def _grow_output(state: dict, target: dict) -> dict:
+    """A 2-class network's weights for one with more output classes: every tensor that differs in
+    shape (the last layer's) is copied where the shapes overlap, and the new class's slice starts as
+    the target class's (channel 1), so that training starts from the 2-class network's outputs."""
+    grown = {}
+    for key, value in state.items():
+        want = target[key]
+        if tuple(value.shape) == tuple(want.shape):
+            grown[key] = value
+            continue
+        axis = next(a for a, (n, m) in enumerate(zip(value.shape, want.shape)) if n != m)
+        new = want.clone()
+        index = [slice(None)] * value.dim()
+        index[axis] = slice(0, value.shape[axis])
+        new[tuple(index)] = value
+        for extra in range(value.shape[axis], want.shape[axis]):
+            index[axis] = extra
+            source = [slice(None)] * value.dim()
+            source[axis] = 1
+            new[tuple(index)] = value[tuple(source)]
+        grown[key] = new
+    return grown
 
 
 # ---------------------------------------------------------------- the loop
@@ -290,11 +334,13 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     entries = find_sequences(data)
     train_entries, val_entries = split_by_sequence(entries, config.val_fraction, config.seed)
     t_load = time.perf_counter()
+    structures = config.network.has_structures
     train_frames = [f for e in train_entries
                     for f in load_frames(e, config.labels, config.spacing_mm, config.max_frames_per_sequence,
-                                         need_full=False, keep_full=False)]
+                                         need_full=False, keep_full=False, structures=structures)]
     val_frames = [f for e in val_entries
-                  for f in load_frames(e, "full", config.spacing_mm, config.max_frames_per_sequence)]
+                  for f in load_frames(e, "full", config.spacing_mm, config.max_frames_per_sequence,
+                                       structures=structures)]
     spacing = train_frames[0].spacing_mm
     spacings = sorted({round(f.spacing_mm, 4) for f in train_frames + val_frames})
     if len(spacings) > 1:
@@ -336,7 +382,10 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                            patch_size=config.patch_size, normalisation=normalisation, noise_std=config.noise_std,
                            flip_prob=config.flip_prob, pos=config.pos, neg=config.neg,
                            augmentation=config.augmentation)
-    loss_fn = torch.nn.CrossEntropyLoss()
+    # the internal structures are a few percent of the target: their class counts more
+    class_weights = [1.0, 1.0] + [config.structure_weight] * (config.network.out_channels - 2)
+    loss_fn = torch.nn.CrossEntropyLoss(weight=torch.tensor(class_weights[:config.network.out_channels],
+                                                             dtype=torch.float32, device=device))
     info_training = {
         "data": Path(data).resolve().name, "labels": config.labels,
         "train_sequences": [e.name for e in train_entries], "val_sequences": [e.name for e in val_entries],
@@ -389,12 +438,15 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
             t_window, patches_window, losses = now, 0, []
         if main_rank and val_frames and step % config.val_every == 0:
             val = evaluate_frames(net, val_frames, normalisation, device, config.network.size_multiple)
-            improved = val["dice_mean"] > best and val["empty_foreground_fraction"] <= config.max_empty_foreground
+            score = validation_score(val)
+            improved = score > best and val["empty_foreground_fraction"] <= config.max_empty_foreground
             if improved:
-                best = val["dice_mean"]
+                best = score
                 save_best(val)
             _log({"event": "val", "step": step, "val_dice": val["dice_mean"], "val_dice_std": val["dice_std"],
-                  "empty_fg": val["empty_foreground_fraction"], "best": best}, out, progress)
+                  "empty_fg": val["empty_foreground_fraction"], "best": best,
+                  **({"structure_dice": val["structure_dice_mean"]} if val["structure_dice_mean"] is not None else {})},
+                 out, progress)
         if main_rank and step % config.checkpoint_every == 0:
             checkpoint()
     if world > 1:

@@ -1,5 +1,11 @@
 """Ground-truth labels of a simulated frame: the target label and the paper's weak label.
 
+The structure label marks the target's internal anatomy that pins its orientation down (the head
+is close to a spheroid, so its outline alone barely shows a rotation about its centre): the midline
+falx, the choroid plexus, the lateral ventricles and the cavum septi pellucidi (cerebrospinal fluid
+deeper than ``deep_mm`` under the head's surface; the thin fluid layer under the skull is not a
+structure), and the eyes (fluid and lens inside the target).
+
 The target label is the analytic target (its implicit surface mapped through the ground-truth pose)
 evaluated at the voxel centres, inside the sector only (nothing outside the sector is imaged).
 
@@ -38,6 +44,31 @@ def shape_mask(shape, T_shape_from_volume: np.ndarray, points_volume_mm: np.ndar
     box = points_volume_mm[sl]
     out[sl] = coarse_to_fine_signed(lambda p: shape.signed(transform(T_shape_from_volume, p)), box, spacing_mm,
                                     stride) <= 0.0
+    return out
+
+
+STRUCTURE_TISSUES = ("falx", "choroid", "lens")
+
+
+def structure_mask(truth: np.ndarray, points_volume_mm: np.ndarray, tissue_at, signed_at,
+                   deep_mm: float = 8.0) -> np.ndarray:
+    """(Z, Y, X) bool: the target's internal structures among the voxels of ``truth`` (Z, Y, X) bool.
+    ``points_volume_mm`` (Z, Y, X, 3) voxel centres; ``tissue_at`` maps (N, 3) volume-frame points to
+    (N,) tissue ids (:mod:`echofusion.simulate.tissues`); ``signed_at`` maps them to the target's
+    signed distance (mm, negative inside)."""
+    from echofusion.simulate.tissues import ID
+
+    out = np.zeros(truth.shape, bool)
+    flat = np.flatnonzero(truth)
+    if len(flat) == 0:
+        return out
+    points = points_volume_mm.reshape(-1, 3)[flat]
+    tissue = tissue_at(points)
+    keep = np.isin(tissue, [ID[name] for name in STRUCTURE_TISSUES]) | (tissue == ID["fluid"])
+    csf = np.flatnonzero(tissue == ID["csf"])
+    if len(csf):
+        keep[csf] = signed_at(points[csf]) < -deep_mm
+    out.reshape(-1)[flat[keep]] = True
     return out
 
 

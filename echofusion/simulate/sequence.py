@@ -18,7 +18,7 @@ def simulate_sequence(cfg: SimulationConfig, out: str | Path, overwrite: bool = 
     """Simulate ``cfg`` and write the sequence folder ``out`` (atomically: it appears when complete).
 
     Writes ``sequence.json`` (``probe`` = the sector, per-frame ``weak_label`` and ``target_visible``,
-    ``target_surface`` and ``simulation``), ``volumes/``, ``labels/``, ``weak_labels/``,
+    ``target_surface`` and ``simulation``), ``volumes/``, ``labels/``, ``weak_labels/``, ``structure_labels/`` (the target's internal structures),
     ``groundtruth.tum`` (T_target_from_volume of the frames whose target is visible) and
     ``target_surface.ply`` (the true target surface, target frame, mm). Returns ``out``.
     """
@@ -35,7 +35,7 @@ def simulate_sequence(cfg: SimulationConfig, out: str | Path, overwrite: bool = 
         for frame in frames_of_scene(scene):
             writer.add_frame(frame.volume, frame.time_s, label=frame.label,
                              T_target_from_volume=frame.T_target_from_volume if frame.target_visible else None,
-                             extra_volumes={"weak_label": frame.weak_label},
+                             extra_volumes={"weak_label": frame.weak_label, "structure_label": frame.structure_label},
                              extra={"target_visible": bool(frame.target_visible)})
             if progress:
                 done = frame.index + 1

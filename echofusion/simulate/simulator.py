@@ -37,7 +37,9 @@ class SimulatedFrame:
     """One simulated frame. ``volume``: uint8 grey (0 outside the sector); ``label``: uint8 target
     (1 = target) inside the sector; ``weak_label``: uint8 weak annotation; ``T_target_from_volume``
     4x4 (mm); ``envelope`` (Z, Y, X) float32 envelope before log compression (with
-    ``keep_envelope``); ``tissue`` (Z, Y, X) uint8 tissue ids (with ``keep_tissue``)."""
+    ``keep_envelope``); ``tissue`` (Z, Y, X) uint8 tissue ids (with ``keep_tissue``);
+    ``structure_label``: uint8, 1 = the target's internal structures
+    (:func:`echofusion.simulate.labels.structure_mask`)."""
 
     index: int
     time_s: float
@@ -49,6 +51,7 @@ class SimulatedFrame:
     sector: SectorGeometry
     envelope: np.ndarray | None = None
     tissue: np.ndarray | None = None
+    structure_label: Volume | None = None
 
 
 @dataclasses.dataclass
@@ -201,6 +204,9 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
             grey[beams.inside] = np.rint(log_compress(env[beams.inside], imaging)).astype(np.uint8)
         truth = labels_mod.shape_mask(fetus.target, T_fv, pts_vox, cfg.spacing_mm, scene.target_radius_mm,
                                       fetus.target_centre_mm) & beams.inside
+        structures = labels_mod.structure_mask(
+            truth, pts_vox, lambda p: _scene_tissue(p, parts[:1], T_mv, scene.mother),
+            lambda p, T=T_fv: fetus.target.signed(transform(T, p)))
         visible = bool(truth.sum() >= VISIBLE_FRACTION * target_volume_vox) and not motion.turned_away[i]
         if truth.any():
             def guess(k, T=T_fv):
@@ -219,6 +225,7 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
         yield SimulatedFrame(index=i, time_s=float(motion.times_s[i]), volume=Volume(grey, **vol_kw),
                              label=Volume(truth.astype(np.uint8), **vol_kw),
                              weak_label=Volume(weak.astype(np.uint8), **vol_kw),
+                             structure_label=Volume(structures.astype(np.uint8), **vol_kw),
                              T_target_from_volume=T_fv, target_visible=visible, sector=sector,
                              envelope=envelope, tissue=tissue_vol)
 

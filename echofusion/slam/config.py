@@ -116,15 +116,26 @@ class VolumetricConfig:
               "max_weight": POSITIVE, "sdf_sigma_mm": POSITIVE}
 
 
+def structure_defaults() -> VolumetricConfig:
+    """The alignment of the target's internal structures (falx, choroid plexus, ventricles, eyes):
+    small shapes, so a finer observation grid and a shorter truncation than the outline's."""
+    return VolumetricConfig(label_spacing_mm=1.0, truncation_mm=4.0, min_points=100, min_overlap=0.3,
+                            min_inlier_ratio=0.6, max_median_mm=0.8, icp_downsample=1)
+
+
 @dataclasses.dataclass
 class TrackingConfig:
-    """Everything the tracker needs; ``on_loss`` is ``"relocalise"`` (default) or ``"reset"``."""
+    """Everything the tracker needs; ``on_loss`` is ``"relocalise"`` (default) or ``"reset"``.
+    ``structures``: the alignment of the target's internal structures, used when the segmenter gives
+    them (it refines the outline's pose: the outline of a near-spheroid barely shows a rotation about
+    its centre)."""
 
     tsdf: TSDFConfig = dataclasses.field(default_factory=TSDFConfig)
     icp: ICPConfig = dataclasses.field(default_factory=ICPConfig)
     loss: LossConfig = dataclasses.field(default_factory=LossConfig)
     relocalise: RelocaliseConfig = dataclasses.field(default_factory=RelocaliseConfig)
     volumetric: VolumetricConfig = dataclasses.field(default_factory=VolumetricConfig)
+    structures: VolumetricConfig = dataclasses.field(default_factory=structure_defaults)
     on_loss: str = "relocalise"
 
     LIMITS = {"on_loss": one_of("relocalise", "reset")}

@@ -30,7 +30,7 @@ from echofusion.slam.engine import OdometryFailed, TSDFEngine, downsample_depth,
 from echofusion.slam.loss import AlignmentCheck, alignment_residual, jump_ok, residual_ok, valid_depth_ok
 from echofusion.slam.relocalise import candidate_poses, relocalise
 from echofusion.slam.label_observation import LabelObservation
-from echofusion.slam.volumetric import SDFModel, VolumetricCheck, volumetric_ok
+from echofusion.slam.volumetric import SDFModel, VolumetricCheck, align_jointly, volumetric_ok
 
 LOCALISED = ("initial", "tracked", "relocalised", "reset")
 
@@ -46,6 +46,7 @@ class FrameRecord:
     reason: str = ""
     check: AlignmentCheck | None = None
     volumetric: VolumetricCheck | None = None
+    structures: VolumetricCheck | None = None
 
     @property
     def localised(self) -> bool:
@@ -111,6 +112,8 @@ class Tracker:
         self.T_volume_from_camera = None if T_volume_from_camera is None else np.asarray(T_volume_from_camera, float)
         self.sdf: SDFModel | None = None                  # the current fragment's label model
         self._label: LabelObservation | None = None       # this frame's label, when it is used
+        self.structure_sdf: SDFModel | None = None        # ... and of the target's internal structures
+        self._structures: LabelObservation | None = None
 
     # --- public ----------------------------------------------------------------------------
 
@@ -126,9 +129,11 @@ class Tracker:
         poses = self.fragments[-1].poses
         return [poses[i] for i in sorted(poses)]
 
-    def track(self, depth_mm: np.ndarray, label: LabelObservation | None = None) -> FrameRecord:
+    def track(self, depth_mm: np.ndarray, label: LabelObservation | None = None,
+              structures: LabelObservation | None = None) -> FrameRecord:
         """Localise and fuse one (H, W) z-depth image (mm, 0 = none) and, when given (and
-        ``volumetric.enabled``), the frame's label observation (its volume frame)."""
+        ``volumetric.enabled``), the frame's label observation (its volume frame) and that of the
+        target's internal structures (``structures.enabled``)."""
         depth = np.ascontiguousarray(np.asarray(depth_mm, np.float32))
         if depth.shape != (self.height_px, self.width_px):
             raise ValueError(f"depth image {depth.shape} does not match the camera {(self.height_px, self.width_px)}")
@@ -136,6 +141,8 @@ class Tracker:
         use = (label is not None and not label.empty and self.config.volumetric.enabled
                and self.T_volume_from_camera is not None)
         self._label = label if use else None
+        self._structures = (structures if use and structures is not None and not structures.empty
+                            and self.config.structures.enabled else None)
         index = len(self.records)
         if not valid_depth_ok(depth, self.config.loss):
             record = FrameRecord(index, "lost", None, None, "target not seen")
@@ -163,14 +170,23 @@ class Tracker:
             if self.sdf is None:
                 self.sdf = SDFModel.around(self._label, self._label.sdf_mm.shape, T_mv, self.config.volumetric)
             self.sdf.integrate(self._label, T_mv)
+            if self._structures is not None:
+                if self.structure_sdf is None:
+                    self.structure_sdf = SDFModel.around(self._structures, self._structures.sdf_mm.shape, T_mv,
+                                                         self.config.structures)
+                self.structure_sdf.integrate(self._structures, T_mv)
             self.timings["volumetric"] += time.perf_counter() - t
 
     def _accept(self, index: int, depth: np.ndarray, T: np.ndarray, status: str, reason: str = "",
-                check: AlignmentCheck | None = None, volumetric: VolumetricCheck | None = None) -> FrameRecord:
-        """Fuse the frame at ``T`` (``T_model_from_camera``) into the current fragment and record it."""
+                check: AlignmentCheck | None = None, volumetric: VolumetricCheck | None = None,
+                structures: VolumetricCheck | None = None) -> FrameRecord:
+        """Fuse the frame at ``T`` (``T_model_from_camera``) into the current fragment and record it.
+        The structures are fused only where their own alignment placed them (or in a new model)."""
+        if structures is None and self.structure_sdf is not None:
+            self._structures = None
         self._integrate(depth, T)
         self.fragments[-1].poses[index] = T
-        return FrameRecord(index, status, self.fragments[-1].id, T, reason, check, volumetric)
+        return FrameRecord(index, status, self.fragments[-1].id, T, reason, check, volumetric, structures)
 
     # --- volumetric label alignment ----------------------------------------------------------
 
@@ -189,6 +205,28 @@ class Tracker:
         ok, reason = volumetric_ok(check, self.config.volumetric)
         return T_mv @ self.T_volume_from_camera, check, ok, reason
 
+    def _align_structures(self, T_model_from_camera_init: np.ndarray) -> tuple[np.ndarray | None, VolumetricCheck | None]:
+        """Refine a camera pose by aligning this frame's outline and internal structures together
+        against their models (:func:`~echofusion.slam.volumetric.align_jointly`); the pose (None when
+        the structures fail their gate) and the structures' check (None without structures)."""
+        if self._structures is None or self.structure_sdf is None:
+            return None, None
+        T_mv, (_, check) = align_jointly([(self.sdf, self._label), (self.structure_sdf, self._structures)],
+                                         self._model_from_volume(T_model_from_camera_init))
+        ok, _ = volumetric_ok(check, self.config.structures)
+        return (T_mv @ self.T_volume_from_camera if ok else None), check
+
+    def _best_structures(self, starts: list[np.ndarray]) -> tuple[np.ndarray | None, VolumetricCheck | None]:
+        """:meth:`_align_structures` from each start; the passing pose with the smallest median
+        residual (else None, and the last check)."""
+        best, best_check, last = None, None, None
+        for T0 in starts:
+            T, check = self._align_structures(T0)
+            last = check
+            if T is not None and (best_check is None or check.median_abs_mm < best_check.median_abs_mm):
+                best, best_check = T, check
+        return best, (best_check if best is not None else last)
+
     def _predicted(self) -> np.ndarray:
         """Constant-velocity prediction of the next ``T_model_from_camera`` in the current fragment."""
         poses = self.good_poses()
@@ -199,8 +237,19 @@ class Tracker:
     def _track_label(self, index: int, depth: np.ndarray, T_previous: np.ndarray, T_init: np.ndarray,
                      check: AlignmentCheck | None) -> FrameRecord:
         t = time.perf_counter()
+        # from the depth ICP's estimate and from the motion's prediction (the ICP of a near-sphere can turn freely)
+        T_structures, scheck = self._best_structures([T_init, self._predicted()])
         T, vcheck, ok, reason = self._align_label(T_init)
         self.timings["volumetric"] += time.perf_counter() - t
+        if T_structures is not None and jump_ok(se3.invert(T_previous) @ T_structures, self.config.loss)[0]:
+            # the structures pin the rotation the outline leaves free: their pose stands
+            return self._accept(index, depth, T_structures, "tracked", check=check, volumetric=vcheck,
+                                structures=scheck)
+        if scheck is not None:
+            # the structures did not follow (a jump, or a label that is not the target's): search for
+            # them rather than trust the outline, which slides along the near-sphere
+            _, why = volumetric_ok(scheck, self.config.structures)
+            return self._recover(index, depth, f"structures: {why or 'pose jump'}", check)
         if ok:
             ok, reason = jump_ok(se3.invert(T_previous) @ T, self.config.loss)
         if not ok and check is not None:
@@ -214,18 +263,27 @@ class Tracker:
             return self._recover(index, depth, reason, check)
         return self._accept(index, depth, T, "tracked", check=check, volumetric=vcheck)
 
-    def _relocalise_label(self) -> tuple[np.ndarray | None, VolumetricCheck | None]:
+    def _relocalise_label(self) -> tuple[np.ndarray | None, VolumetricCheck | None, bool]:
         """Search the pose of this frame's label in the fragment's label model from the candidates
-        of :func:`~echofusion.slam.relocalise.candidate_poses`; the passing one with the smallest
-        median residual, else None."""
+        of :func:`~echofusion.slam.relocalise.candidate_poses`, each refined by the internal
+        structures when there are any; the passing one with the smallest median residual (the
+        structures' when one passes their gate, else the outline's), else None; and whether the
+        structures decided."""
         good = self.good_poses()
         centre = se3.apply(self._model_from_volume(good[-1]), self._label.points_volume_mm).mean(axis=0)
         best, best_check = None, None
+        best_structures, best_structures_check = None, None
         for T0 in [self._predicted()] + candidate_poses(good, centre, self.config.relocalise):
             T, check, ok, _ = self._align_label(T0)
             if ok and (best_check is None or check.median_abs_mm < best_check.median_abs_mm):
                 best, best_check = T, check
-        return best, best_check
+            T_structures, scheck = self._align_structures(T0)
+            if T_structures is not None and (best_structures_check is None
+                                             or scheck.median_abs_mm < best_structures_check.median_abs_mm):
+                best_structures, best_structures_check = T_structures, scheck
+        if best_structures is not None:
+            return best_structures, best_structures_check, True
+        return best, best_check, False
 
     def _start_fragment(self, index: int, depth: np.ndarray, status: str) -> FrameRecord:
         if self.fragments:
@@ -235,6 +293,7 @@ class Tracker:
             else:
                 self.engine.reset()
             self.sdf = None                                # a new fragment starts a new label model
+            self.structure_sdf = None
         self.fragments.append(Fragment(len(self.fragments)))
         return self._accept(index, depth, self.T_initial.copy(), status)
 
@@ -279,11 +338,13 @@ class Tracker:
             return record
         t = time.perf_counter()
         if self._label_alignment and self.good_poses():
-            T, vcheck = self._relocalise_label()
+            T, vcheck, by_structures = self._relocalise_label()
             self.timings["relocalise"] += time.perf_counter() - t
             if T is not None:
-                return self._accept(index, depth, T, "relocalised", reason, check, vcheck)
+                return self._accept(index, depth, T, "relocalised", reason, check,
+                                    None if by_structures else vcheck, vcheck if by_structures else None)
             self._label = None     # not found with the label: try the depth model, without fusing the label
+            self._structures = None
             t = time.perf_counter()
         found = relocalise(self.engine, depth, self.good_poses(), self.config.loss, self.config.relocalise)
         self.timings["relocalise"] += time.perf_counter() - t

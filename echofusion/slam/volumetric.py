@@ -190,23 +190,40 @@ class SDFModel:
         """Refine ``T_model_from_volume`` so that the label's boundary points (volume frame) land on the
         model's zero level: Gauss-Newton with Huber weights, rotation about the points' centroid.
         Returns the pose and its :class:`VolumetricCheck`."""
-        cfg = self.config
-        pts = _even_subsample(np.asarray(observation.points_volume_mm, float), cfg.max_points)
-        T = np.asarray(T_model_from_volume_init, float).copy()
-        for _ in range(cfg.iterations if iterations is None else iterations):
+        T, checks = align_jointly([(self, observation)], T_model_from_volume_init, iterations)
+        return T, checks[0]
+
+
+def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_volume_init: np.ndarray,
+                  iterations: int | None = None) -> tuple[np.ndarray, list[VolumetricCheck]]:
+    """One ``T_model_from_volume`` for several (model, observation) pairs (e.g. the target's outline
+    and its internal structures): the sum of each pair's averaged normal equations, so that each
+    pair counts alike however many points it has, and a direction one pair leaves free (a rotation
+    about a near-sphere's centre) is set by another. Rotation about the first pair's points'
+    centroid; iterations and convergence from the first pair's config. Returns the pose and each
+    pair's :class:`VolumetricCheck`."""
+    cfg = pairs[0][0].config
+    points = [_even_subsample(np.asarray(obs.points_volume_mm, float), model.config.max_points) for model, obs in pairs]
+    T = np.asarray(T_model_from_volume_init, float).copy()
+    for _ in range(cfg.iterations if iterations is None else iterations):
+        H, b, centre = np.zeros((6, 6)), np.zeros(6), None
+        for (model, _), pts in zip(pairs, points):
             q = se3.apply(T, pts)
-            d, known, g = self.sample(q)
+            d, known, g = model.sample(q)
             if known.sum() < 6:
-                break
+                continue
             q, d, g = q[known], d[known], g[known]
-            centre = q.mean(axis=0)
-            H, b = self._normal_equations(q, d, g, centre)
-            xi = -np.linalg.solve(H + 1e-9 * np.trace(H) * np.eye(6), b)
-            R = se3.from_rotvec_deg(np.degrees(xi[:3]))[:3, :3]
-            T = se3.make_pose(R, centre + xi[3:] - R @ centre) @ T
-            if np.degrees(np.linalg.norm(xi[:3])) < cfg.converged_deg and np.linalg.norm(xi[3:]) < cfg.converged_mm:
-                break
-        return T, self.check(pts, T)
+            centre = q.mean(axis=0) if centre is None else centre
+            H_k, b_k = model._normal_equations(q, d, g, centre)
+            H, b = H + H_k, b + b_k
+        if centre is None:
+            break
+        xi = -np.linalg.solve(H + 1e-9 * np.trace(H) * np.eye(6), b)
+        R = se3.from_rotvec_deg(np.degrees(xi[:3]))[:3, :3]
+        T = se3.make_pose(R, centre + xi[3:] - R @ centre) @ T
+        if np.degrees(np.linalg.norm(xi[:3])) < cfg.converged_deg and np.linalg.norm(xi[3:]) < cfg.converged_mm:
+            break
+    return T, [model.check(pts, T) for (model, _), pts in zip(pairs, points)]
 
 
 def volumetric_ok(check: VolumetricCheck, config: VolumetricConfig) -> tuple[bool, str]:

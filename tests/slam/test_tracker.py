@@ -168,3 +168,66 @@ def test_label_alignment_tracks_and_relocalises_a_30_degree_jump(mesh):
         assert deg < 1.0 and mm < 2.2, (r.index, deg, mm)
     assert tracker.sdf.frames_integrated == len(poses)
 
+
+
+# --- internal structures: what pins a rotation the outline does not show ---------------------
+
+def _structures_mesh():
+    """Two off-centre shapes inside the sphere (a 'ventricle' ellipsoid and an 'eye')."""
+    import open3d as o3d
+    import open3d.core as o3c
+
+    from tests.slam.analytic import sphere_mesh
+
+    legacy = o3d.geometry.TriangleMesh.create_sphere(radius=1.0, resolution=40)
+    v = np.asarray(legacy.vertices) * [8.0, 18.0, 6.0] + [12.0, -4.0, 3.0]
+    ellipsoid = o3d.t.geometry.TriangleMesh(o3c.Tensor(v.astype(np.float32)),
+                                            o3c.Tensor(np.asarray(legacy.triangles).astype(np.int32)))
+    return ellipsoid, sphere_mesh(7.0, (-16.0, 8.0, 10.0), resolution=40)
+
+
+def _occupancy_observation(meshes, T_world_from_camera, edge, config):
+    import open3d as o3d
+    import open3d.core as o3c
+
+    from echofusion.slam.label_observation import observe_label
+
+    k, j, i = np.meshgrid(*(np.arange(VOL_N),) * 3, indexing="ij")
+    p_volume = np.stack([i, j, k], -1).reshape(-1, 3) * VOL_SPACING
+    p_world = o3c.Tensor(se3.apply(T_world_from_camera @ se3.invert(T_VOLUME_FROM_CAMERA), p_volume).astype(np.float32))
+    inside = np.zeros(len(p_volume), bool)
+    for m in meshes:
+        scene = o3d.t.geometry.RaycastingScene()
+        scene.add_triangles(m)
+        inside |= scene.compute_occupancy(p_world).numpy() > 0
+    T_index = np.diag([VOL_SPACING] * 3 + [1.0])
+    return observe_label(inside.reshape((VOL_N,) * 3), edge, T_index, (VOL_SPACING,) * 3, config)
+
+
+@pytest.mark.parametrize("with_structures", [False, True])
+def test_internal_structures_pin_a_rotation_the_outline_cannot_show(with_structures):
+    """A sphere turning about its centre: its depth image and label do not change, so outline and
+    depth leave the rotation free (the tracker stays put: 12 deg off after 4 steps of 3 deg); the
+    internal structures' alignment recovers it (measured 0.1-0.2 deg)."""
+    from echofusion.slam.label_observation import sector_edge_distance_mm
+    from tests.slam.analytic import sphere_mesh
+
+    sphere = sphere_mesh(40.0, resolution=100)
+    inner = _structures_mesh()
+    edge = sector_edge_distance_mm(np.ones((VOL_N,) * 3, bool), (VOL_SPACING,) * 3)
+    config = TrackingConfig()
+    poses = [orbit_pose(3.0 * i, 0.0) for i in range(5)]
+    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=poses[0], T_volume_from_camera=T_VOLUME_FROM_CAMERA)
+    for T in poses:
+        outline = _occupancy_observation([sphere], T, edge, config.volumetric)
+        structures = _occupancy_observation(list(inner), T, edge, config.structures) if with_structures else None
+        tracker.track(render_depth(sphere, K, W, W, T), outline, structures)
+    assert all(r.localised for r in tracker.records)
+    deg, _ = _errors(tracker.records[-1].T_model_from_camera, poses[-1])
+    if with_structures:
+        assert all(r.structures is not None for r in tracker.records[1:])
+        assert deg < 1.0, deg
+        assert tracker.structure_sdf.frames_integrated == len(poses)
+    else:
+        assert tracker.structure_sdf is None
+        assert deg > 8.0, deg
