@@ -244,25 +244,29 @@ def _load_init(net, config: TrainConfig):
 
 
 def _grow_output(state: dict, target: dict) -> dict:
-    """A 2-class network's weights for one with more output classes: every tensor that differs in
-    shape (the last layer's) is copied where the shapes overlap, and the new class's slice starts as
-    the target class's (channel 1), so that training starts from the 2-class network's outputs."""
+    """A 2-class network's weights for one with more output classes, such that the old classes'
+    logits are unchanged and each new class starts as a copy of the target class (channel 1). The
+    tensors that differ in shape are the last layers': where one axis differs it is an output axis
+    (a bias, a transposed convolution's (in, out, ...) weight): the new channels copy channel 1;
+    where two differ (a convolution's (out, in, ...) weight) the new output channels copy output
+    channel 1 and the new input channels get weight 0."""
     grown = {}
     for key, value in state.items():
         want = target[key]
         if tuple(value.shape) == tuple(want.shape):
             grown[key] = value
             continue
-        axis = next(a for a, (n, m) in enumerate(zip(value.shape, want.shape)) if n != m)
-        new = want.clone()
-        index = [slice(None)] * value.dim()
-        index[axis] = slice(0, value.shape[axis])
-        new[tuple(index)] = value
-        for extra in range(value.shape[axis], want.shape[axis]):
-            index[axis] = extra
-            source = [slice(None)] * value.dim()
-            source[axis] = 1
-            new[tuple(index)] = value[tuple(source)]
+        axes = [a for a, (n, m) in enumerate(zip(value.shape, want.shape)) if n != m]
+        new = want.clone().zero_()
+        old = tuple(slice(0, n) for n in value.shape)
+        new[old] = value
+        out_axis = axes[0]
+        for extra in range(value.shape[out_axis], want.shape[out_axis]):
+            dst = list(old)
+            dst[out_axis] = extra
+            src = list(old)
+            src[out_axis] = 1
+            new[tuple(dst)] = value[tuple(src)]
         grown[key] = new
     return grown
 

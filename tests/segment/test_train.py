@@ -221,3 +221,56 @@ def test_resumed_run_keeps_the_total_time_budget(dataset, tmp_path):
                                                          "max_minutes": ck["seconds"] / 60.0 / 2}),
               resume=True, progress=False)
     assert s["steps"] == 10
+
+
+def test_a_grown_network_keeps_the_two_class_outputs():
+    """Growing a 2-class network to 3 classes (the internal structures) keeps the background and
+    target logits exactly and starts the new class as a copy of the target's."""
+    from echofusion.segment.network import NetworkConfig, build_network
+    from echofusion.segment.train import _grow_output
+
+    torch.manual_seed(0)
+    old = build_network(NetworkConfig(channels=(4, 8, 16, 32))).eval()
+    new = build_network(NetworkConfig(channels=(4, 8, 16, 32), out_channels=3)).eval()
+    for m in old.modules():
+        if isinstance(m, torch.nn.BatchNorm3d):          # non-trivial statistics in the grown layers
+            m.running_mean.uniform_(-0.5, 0.5)
+            m.running_var.uniform_(0.5, 2.0)
+    new.load_state_dict(_grow_output(old.state_dict(), new.state_dict()))
+    x = torch.randn(1, 1, 16, 16, 16)
+    with torch.no_grad():
+        a, b = old(x), new(x)
+    assert torch.allclose(a, b[:, :2], atol=1e-6)
+    assert torch.allclose(b[:, 2], b[:, 1], atol=1e-6)
+
+
+def test_the_structure_class_trains_from_two_class_weights_and_segments(tmp_path):
+    """A 3-class network (target + internal structures) fine-tuned from 2-class weights: the
+    training labels carry class 2 inside the target, validation reports the structures' Dice, and
+    the segmenter returns the structures inside its mask."""
+    from echofusion.io.sequence import read_sequence
+    from echofusion.segment.inference import load_segmenter
+    from echofusion.segment.network import NetworkConfig
+
+    data = write_synthetic_dataset(tmp_path / "data", sequences=3, frames=3, n=48, structures=True)
+    frames = load_frames(find_sequences(data)[0], "full", structures=True)
+    inner = read_sequence(data / "seq_00").extra_volume(0, "structure_label").array > 0
+    assert set(np.unique(frames[0].label)) == {0, 1, 2} and np.array_equal(frames[0].label == 2, inner)
+    base = TrainConfig(patch_size=32, batch_size=2, max_steps=20, log_every=10, val_every=20, checkpoint_every=20,
+                       val_fraction=0.34, device="cpu", network=NetworkConfig(channels=(4, 8, 16, 32)))
+    train(data, tmp_path / "two", base, progress=False)
+    grown = TrainConfig(**{**base.__dict__, "network": NetworkConfig(channels=(4, 8, 16, 32), out_channels=3),
+                           "init_weights": str(tmp_path / "two" / "model.safetensors"), "max_steps": 40,
+                           "val_every": 40, "checkpoint_every": 40})
+    train(data, tmp_path / "three", grown, progress=False)
+    log = [json.loads(line) for line in (tmp_path / "three" / "train_log.jsonl").read_text().splitlines()]
+    assert any(r.get("event") == "val" and "structure_dice" in r for r in log)
+    segmenter = load_segmenter(tmp_path / "three", backend="torch")
+    assert segmenter.gives_structures
+    seq = read_sequence(data / "seq_00")
+    result = segmenter.segment(seq.volume(0))
+    assert result.structures is not None and result.structures.shape == result.mask.shape
+    assert not (result.structures.astype(bool) & ~result.mask.astype(bool)).any()
+    with pytest.raises(InputError, match="structure_label"):        # a 3-class network needs them
+        train(write_synthetic_dataset(tmp_path / "plain", sequences=3, frames=3), tmp_path / "x", grown,
+              progress=False)

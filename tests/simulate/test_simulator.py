@@ -170,3 +170,37 @@ def test_absent_frames_have_no_visible_target():
         assert f.target_visible == (not a)
         if a:
             assert f.label.array.sum() < 0.02 * fr[0].label.array.sum() + 50
+
+
+def test_structure_mask_keeps_bright_structures_eyes_and_deep_csf_only():
+    """structure_mask on a known scene: a ball of radius 30 mm (signed distance r - 30) whose tissue
+    is falx for x < -20, CSF for -20 <= x < 0, fluid (the eyes) for 0 <= x < 10, brain elsewhere."""
+    from echofusion.simulate.labels import structure_mask
+
+    n = 64
+    pts = volume_points((n, n, n), 1.0, (-32.0, -32.0, -32.0))
+    r = np.linalg.norm(pts, axis=-1)
+    truth = r <= 30.0
+
+    def tissue_at(p):
+        x = p[:, 0]
+        return np.select([x < -20, x < 0, x < 10], [ID["falx"], ID["csf"], ID["fluid"]], ID["brain"]).astype(np.uint8)
+
+    mask = structure_mask(truth, pts, tissue_at, lambda p: np.linalg.norm(p, axis=1) - 30.0, deep_mm=8.0)
+    x = pts[..., 0]
+    expected = truth & ((x < -20) | ((x < 0) & (r < 22.0)) | ((x >= 0) & (x < 10)))
+    assert np.array_equal(mask, expected)
+
+
+def test_structure_label_lies_inside_the_target_without_the_csf_under_the_skull(frames):
+    """The simulator's structure label: inside the target label, present in every frame showing the
+    head, and not on the thin CSF layer under the skull."""
+    cfg, fs = frames
+    for f in fs:
+        s, label = f.structure_label.array > 0, f.label.array > 0
+        if not label.any():
+            continue
+        assert s.any() and not (s & ~label).any()
+        depth = ndimage.distance_transform_edt(label, sampling=cfg.spacing_mm)
+        shallow_csf = label & (f.tissue == ID["csf"]) & (depth < 4.0)
+        assert shallow_csf.any() and (s & shallow_csf).sum() < 0.05 * shallow_csf.sum()
