@@ -106,6 +106,7 @@ class VolumetricConfig:
                                          # this many times smaller, its raycast too
     max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
     sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
+    joint_weight: float = 1.0            # weight of this alignment's equations when aligned jointly with another
 
     LIMITS = {"spacing_mm": POSITIVE, "label_spacing_mm": NON_NEGATIVE, "truncation_mm": POSITIVE,
               "smoothing_vox": NON_NEGATIVE, "near_field": one_of("profile", "plane"), "near_band_mm": POSITIVE,
@@ -113,14 +114,19 @@ class VolumetricConfig:
               "iterations": between(0, 10_000), "converged_deg": NON_NEGATIVE, "converged_mm": NON_NEGATIVE,
               "huber_mm": POSITIVE, "min_points": NON_NEGATIVE, "inlier_mm": POSITIVE, "min_overlap": FRACTION,
               "min_inlier_ratio": FRACTION, "max_median_mm": POSITIVE, "icp_downsample": between(1, 64),
-              "max_weight": POSITIVE, "sdf_sigma_mm": POSITIVE}
+              "max_weight": POSITIVE, "sdf_sigma_mm": POSITIVE,
+              "joint_weight": POSITIVE}
 
 
 def structure_defaults() -> VolumetricConfig:
     """The alignment of the target's internal structures (falx, choroid plexus, ventricles, eyes):
-    small shapes, so a finer observation grid and a shorter truncation than the outline's."""
-    return VolumetricConfig(label_spacing_mm=1.0, truncation_mm=4.0, min_points=100, min_overlap=0.3,
-                            min_inlier_ratio=0.6, max_median_mm=0.8, icp_downsample=1)
+    small shapes, so a shorter truncation than the outline's and fewer points; four times the
+    outline's weight in the joint alignment (measured with the true structures and the network's
+    outline on held-out seeds 9400-9402: 0.35-0.43 mm / 0.34-1.09 deg against 0.53-0.68 mm /
+    0.73-2.26 deg at weight 1). ``label_spacing_mm = 1.0`` is more accurate (0.23-0.30 mm /
+    0.25-0.83 deg at weight 4 on two of them) and costs about 100 ms a frame instead of 15 ms."""
+    return VolumetricConfig(label_spacing_mm=2.0, truncation_mm=4.0, min_points=100, min_overlap=0.3,
+                            min_inlier_ratio=0.6, max_median_mm=0.8, icp_downsample=1, joint_weight=4.0)
 
 
 @dataclasses.dataclass

@@ -197,9 +197,9 @@ class SDFModel:
 def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_volume_init: np.ndarray,
                   iterations: int | None = None) -> tuple[np.ndarray, list[VolumetricCheck]]:
     """One ``T_model_from_volume`` for several (model, observation) pairs (e.g. the target's outline
-    and its internal structures): the sum of each pair's averaged normal equations, so that each
-    pair counts alike however many points it has, and a direction one pair leaves free (a rotation
-    about a near-sphere's centre) is set by another. Rotation about the first pair's points'
+    and its internal structures): the sum of each pair's averaged normal equations times its
+    model's ``config.joint_weight``, so that a pair counts by its weight however many points it has,
+    and a direction one pair leaves free (a rotation about a near-sphere's centre) is set by another. Rotation about the first pair's points'
     centroid; iterations and convergence from the first pair's config. Returns the pose and each
     pair's :class:`VolumetricCheck`."""
     cfg = pairs[0][0].config
@@ -215,7 +215,7 @@ def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_v
             q, d, g = q[known], d[known], g[known]
             centre = q.mean(axis=0) if centre is None else centre
             H_k, b_k = model._normal_equations(q, d, g, centre)
-            H, b = H + H_k, b + b_k
+            H, b = H + model.config.joint_weight * H_k, b + model.config.joint_weight * b_k
         if centre is None:
             break
         xi = -np.linalg.solve(H + 1e-9 * np.trace(H) * np.eye(6), b)
