@@ -9,7 +9,9 @@ Test sets are simulated on held-out seeds (never used in training) in each image
   head surface (the simulator's ``target_surface.ply`` at the ground-truth pose) on the
   probe-facing side, the flanks and the far side (``segment.accuracy.surface_distances_by_side``;
   the sector's cut excluded); the predicted foreground on frames without the head (fraction of the
-  volume);
+  volume); the Dice of the internal structures (falx, choroid plexus, ventricles, eyes) for a
+  network with a structure class, against the simulator's ``structure_labels/`` (added to test
+  sets written before the simulator had them);
 * the five intensity encodings (uint8, 12-bit uint16, int16 with an offset and a constant outside,
   float32 in [0, 1] and in [0, 255]) of the in-style frames: Dice against the truth and the lowest
   Dice against the uint8 labels;
@@ -53,12 +55,31 @@ def test_set(folder: Path, style: str, appearance: str, sequences: int, frames: 
     for k in range(sequences):
         seed = first_seed + k
         out = folder / f"{style}_{appearance}_{seed}_{frames}"
+        cfg = SimulationConfig(frames=frames, seed=seed, style=style, appearance=appearance, absent_frames=absent,
+                               probe="curvilinear" if k % 3 == 2 else "pyramid")
         if not (out / "sequence.json").is_file():
-            cfg = SimulationConfig(frames=frames, seed=seed, style=style, appearance=appearance, absent_frames=absent,
-                                   probe="curvilinear" if k % 3 == 2 else "pyramid")
             simulate_sequence(cfg, out, overwrite=True, progress=False)
+        add_structure_labels(out, cfg)
         paths.append(out)
     return paths
+
+
+def add_structure_labels(folder: Path, cfg) -> None:
+    """Give a test sequence written before the simulator had structure labels its
+    ``structure_labels/`` (the same labels, computed without forming the images again)."""
+    from echofusion.io.atomic import write_text
+    from echofusion.io.volume import write_volume
+    from echofusion.simulate.simulator import build_scene, structure_labels_of_scene
+
+    doc = json.loads((folder / "sequence.json").read_text())
+    if all("structure_label" in f for f in doc["frames"]):
+        return
+    (folder / "structure_labels").mkdir(exist_ok=True)
+    for i, label in structure_labels_of_scene(build_scene(cfg)):
+        write_volume(label, folder / "structure_labels" / f"{i:04d}.nii.gz")
+    for f in doc["frames"]:
+        f["structure_label"] = f"structure_labels/{f['index']:04d}.nii.gz"
+    write_text(folder / "sequence.json", json.dumps(doc, indent=1))
 
 
 class CachedSegmenter:
@@ -71,8 +92,8 @@ class CachedSegmenter:
     def segment(self, volume, frame_index=None):
         from echofusion.segment.base import SegmentationResult
 
-        probability, mask = self.results[frame_index]
-        return SegmentationResult(probability=probability.astype(np.float32), mask=mask)
+        probability, mask, structures = self.results[frame_index]
+        return SegmentationResult(probability=probability.astype(np.float32), mask=mask, structures=structures)
 
 
 def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
@@ -85,7 +106,7 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
     from echofusion.segment.accuracy import SIDES, surface_distances_by_side
     from echofusion.segment.intensity import sector_mask
 
-    dices, empty, sides = [], [], {s: [] for s in SIDES}
+    dices, empty, sides, structure_dices = [], [], {s: [] for s in SIDES}, []
     cache, seconds, n = {}, 0.0, 0
     for path in sequences:
         seq = read_sequence(path)
@@ -97,8 +118,11 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
             result = segmenter.segment(volume, frame_index=i)
             seconds += time.perf_counter() - t
             n += 1
-            cache[path][i] = (result.probability.astype(np.float16), result.mask)
+            cache[path][i] = (result.probability.astype(np.float16), result.mask, result.structures)
             pred = result.mask > 0
+            inner = seq.extra_volume(i, "structure_label")
+            if result.structures is not None and inner is not None and inner.array.any():
+                structure_dices.append(dice(result.structures > 0, inner.array > 0))
             T_target_from_volume = seq.groundtruth_pose(i)
             if truth.sum() < 2000 or T_target_from_volume is None:
                 if not truth.any():
@@ -115,6 +139,7 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
            "dice_min": float(np.min(dices)) if dices else None,
            "absent_foreground_mean": float(np.mean(empty)) if empty else None,
            "absent_foreground_max": float(np.max(empty)) if empty else None,
+           "structure_dice_mean": float(np.mean(structure_dices)) if structure_dices else None,
            "segment_ms": 1000.0 * seconds / max(n, 1)}
     for s in SIDES:
         d = np.concatenate(sides[s]) if sides[s] else np.zeros(0)
@@ -185,7 +210,7 @@ def _fmt(x, spec=".2f"):
 
 
 def print_table(rows: list[dict]) -> None:
-    head = ("| row | Dice | probe-facing med / p90 mm | flanks med / p90 mm | far side med / p90 mm | "
+    head = ("| row | Dice | structures Dice | probe-facing med / p90 mm | flanks med / p90 mm | far side med / p90 mm | "
             "fg without head | ATE mm / deg | losses / 100 | longest run |")
     print(head)
     print("|---" * (head.count("|") - 1) + "|")
@@ -195,7 +220,8 @@ def print_table(rows: list[dict]) -> None:
                            for k in ("probe_facing", "flanks", "far_side")) if s else "- | - | -"
         fg = "-" if s.get("absent_foreground_mean") is None else f"{100 * s['absent_foreground_mean']:.2f}%"
         run = f"{_fmt(e.get('ate_mm'))} / {_fmt(e.get('ate_deg'))}" if e else "-"
-        print(f"| {r['row']} | {_fmt(s.get('dice_mean'), '.3f')} | {sides} | {fg} | {run} | "
+        print(f"| {r['row']} | {_fmt(s.get('dice_mean'), '.3f')} | {_fmt(s.get('structure_dice_mean'), '.3f')} | "
+              f"{sides} | {fg} | {run} | "
               f"{_fmt(e.get('losses_per_100'), '.1f')} | {_fmt(e.get('longest_run'), '.1f')} |")
 
 

@@ -204,9 +204,7 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
             grey[beams.inside] = np.rint(log_compress(env[beams.inside], imaging)).astype(np.uint8)
         truth = labels_mod.shape_mask(fetus.target, T_fv, pts_vox, cfg.spacing_mm, scene.target_radius_mm,
                                       fetus.target_centre_mm) & beams.inside
-        structures = labels_mod.structure_mask(
-            truth, pts_vox, lambda p: _scene_tissue(p, parts[:1], T_mv, scene.mother),
-            lambda p, T=T_fv: fetus.target.signed(transform(T, p)))
+        structures = _structure_label(scene, truth, pts_vox, parts[0], T_mv)
         visible = bool(truth.sum() >= VISIBLE_FRACTION * target_volume_vox) and not motion.turned_away[i]
         if truth.any():
             def guess(k, T=T_fv):
@@ -228,6 +226,34 @@ def frames_of_scene(scene: Scene) -> Iterator[SimulatedFrame]:
                              structure_label=Volume(structures.astype(np.uint8), **vol_kw),
                              T_target_from_volume=T_fv, target_visible=visible, sector=sector,
                              envelope=envelope, tissue=tissue_vol)
+
+
+def _structure_label(scene: Scene, truth: np.ndarray, pts_vox: np.ndarray, head_part, T_mother_from_volume) -> np.ndarray:
+    """(Z, Y, X) bool: the internal structures among the ``truth`` voxels (``labels.structure_mask``);
+    ``head_part`` = (T_fetus_from_volume, head tissue grid, Grid)."""
+    T_fv = head_part[0]
+    return labels_mod.structure_mask(truth, pts_vox, lambda p: _scene_tissue(p, [head_part], T_mother_from_volume,
+                                                                             scene.mother),
+                                     lambda p: scene.fetus.target.signed(transform(T_fv, p)))
+
+
+def structure_labels_of_scene(scene: Scene) -> Iterator[tuple[int, Volume]]:
+    """``(index, structure label)`` of each frame of a scene, without forming its image: the same
+    labels :func:`frames_of_scene` gives, for sequences written before the simulator had them."""
+    cfg = scene.config
+    fetus, motion = scene.fetus, scene.motion
+    beams = make_beam_grid(scene.sector, (cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm(), scene.imaging)
+    pts_vox = volume_points((cfg.size,) * 3, cfg.spacing_mm, cfg.origin_xyz_mm()).astype(np.float32)
+    (head_grid_array, head_grid), _ = fetus.rasterise_parts(_grid_spacing(cfg))
+    for i in range(cfg.frames):
+        T_wv = motion.T_world_from_volume[i]
+        T_fv = se3.invert(motion.T_world_from_fetus[i]) @ T_wv
+        T_mv = se3.invert(motion.T_world_from_mother[i]) @ T_wv
+        truth = labels_mod.shape_mask(fetus.target, T_fv, pts_vox, cfg.spacing_mm, scene.target_radius_mm,
+                                      fetus.target_centre_mm) & beams.inside
+        structures = _structure_label(scene, truth, pts_vox, (T_fv, head_grid_array, head_grid), T_mv)
+        yield i, Volume(structures.astype(np.uint8), spacing_zyx_mm=(cfg.spacing_mm,) * 3,
+                        origin_xyz_mm=cfg.origin_xyz_mm())
 
 
 def _scene_tissue(points_volume: np.ndarray, parts, T_mother_from_volume, mother: Mother) -> np.ndarray:

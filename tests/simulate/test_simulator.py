@@ -204,3 +204,12 @@ def test_structure_label_lies_inside_the_target_without_the_csf_under_the_skull(
         depth = ndimage.distance_transform_edt(label, sampling=cfg.spacing_mm)
         shallow_csf = label & (f.tissue == ID["csf"]) & (depth < 4.0)
         assert shallow_csf.any() and (s & shallow_csf).sum() < 0.05 * shallow_csf.sum()
+
+
+def test_structure_labels_without_images_equal_the_frames(frames):
+    """structure_labels_of_scene (labels only, for sequences written before) gives the frames' own."""
+    from echofusion.simulate.simulator import structure_labels_of_scene
+
+    cfg, fs = frames
+    for (i, label), f in zip(structure_labels_of_scene(build_scene(cfg)), fs):
+        assert i == f.index and np.array_equal(label.array, f.structure_label.array)
