@@ -124,9 +124,12 @@ def structure_defaults() -> VolumetricConfig:
     outline's weight in the joint alignment (measured with the true structures and the network's
     outline on held-out seeds 9400-9402: 0.35-0.43 mm / 0.34-1.09 deg against 0.53-0.68 mm /
     0.73-2.26 deg at weight 1). ``label_spacing_mm = 1.0`` is more accurate (0.23-0.30 mm /
-    0.25-0.83 deg at weight 4 on two of them) and costs about 100 ms a frame instead of 15 ms."""
+    0.25-0.83 deg at weight 4 on two of them) and costs about 100 ms a frame instead of 15 ms.
+    The gate (inliers 0.45 within 1 mm, median 1 mm) is looser than the outline's: a network's
+    structures are thin and less exact (a tighter gate, 0.6 / 0.8 mm, sent the demo to needless
+    relocalisations: 2.9 mm / 4.8 deg against 1.3 mm / 2.8 deg)."""
     return VolumetricConfig(label_spacing_mm=2.0, truncation_mm=4.0, min_points=100, min_overlap=0.3,
-                            min_inlier_ratio=0.6, max_median_mm=0.8, icp_downsample=1, joint_weight=4.0)
+                            min_inlier_ratio=0.45, max_median_mm=1.0, icp_downsample=1, joint_weight=4.0)
 
 
 @dataclasses.dataclass
