@@ -7,7 +7,8 @@ DESCRIPTION = (
     "Whole-volume inference of the tissue discriminator. IN is a volume file, a sequence folder, a folder of "
     "volumes or a 4D file. For a volume, OUT is the label file to write (or a folder, then the label takes the "
     "input's name); for a sequence, OUT is a folder receiving one label per volume (uint8, 1 = target, same "
-    "grid), named as the input volumes. --probability also writes the foreground probability (float32).")
+    "grid), named as the input volumes. --probability also writes the foreground probability (float32); "
+    "a network with the internal-structure class also writes them into structures/ beside the label.")
 
 _SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd")
 
@@ -105,6 +106,15 @@ def _segment(jobs, segmenter, where, probability: bool, target_name: str) -> Non
             write_volume(volume.with_array(result.mask), target)
         if probability:
             write_volume(volume.with_array(result.probability), target.parent / "probability" / target.name)
+        if result.structures is not None:      # a network with the internal-structure class
+            inner = target.parent / "structures" / target.name
+            if inner.name.lower().endswith(".seg.nrrd"):
+                from echofusion.io.slicer import write_seg_nrrd
+
+                write_seg_nrrd(inner, volume.with_array(result.structures), name="internal structures",
+                               color=(0.3, 0.7, 0.9))
+            else:
+                write_volume(volume.with_array(result.structures), inner)
         rate = n / (time.perf_counter() - t0)
         print(f"segment: {n}/{len(jobs)} volumes, {rate:.2f} volumes/s, foreground "
               f"{result.foreground_fraction:.1%} ({segmenter.backend})", file=sys.stderr, flush=True)

@@ -271,6 +271,15 @@ def test_the_structure_class_trains_from_two_class_weights_and_segments(tmp_path
     result = segmenter.segment(seq.volume(0))
     assert result.structures is not None and result.structures.shape == result.mask.shape
     assert not (result.structures.astype(bool) & ~result.mask.astype(bool)).any()
+    from echofusion.cli.main import main
+    from echofusion.io.volume import read_volume
+
+    out = tmp_path / "labels"
+    assert main(["segment", str(data / "seq_00"), str(out), "--weights", str(tmp_path / "three"),
+                 "--backend", "openvino"]) == 0
+    name = seq.frames[0].volume.split("/")[-1]
+    inner, label = read_volume(out / "structures" / name).array > 0, read_volume(out / name).array > 0
+    assert not (inner & ~label).any()
     with pytest.raises(InputError, match="structure_label"):        # a 3-class network needs them
         train(write_synthetic_dataset(tmp_path / "plain", sequences=3, frames=3), tmp_path / "x", grown,
               progress=False)
