@@ -239,12 +239,15 @@ class Tracker:
         t = time.perf_counter()
         # from the depth ICP's estimate and from the motion's prediction (the ICP of a near-sphere can turn freely)
         T_structures, scheck = self._best_structures([T_init, self._predicted()])
-        T, vcheck, ok, reason = self._align_label(T_init)
-        self.timings["volumetric"] += time.perf_counter() - t
         if T_structures is not None and jump_ok(se3.invert(T_previous) @ T_structures, self.config.loss)[0]:
-            # the structures pin the rotation the outline leaves free: their pose stands
+            # the structures pin the rotation the outline leaves free: their pose stands (the outline's
+            # residuals at it are recorded)
+            vcheck = self.sdf.check(self._label.points_volume_mm, self._model_from_volume(T_structures))
+            self.timings["volumetric"] += time.perf_counter() - t
             return self._accept(index, depth, T_structures, "tracked", check=check, volumetric=vcheck,
                                 structures=scheck)
+        T, vcheck, ok, reason = self._align_label(T_init)
+        self.timings["volumetric"] += time.perf_counter() - t
         if scheck is not None:
             # the structures did not follow (a jump, or a label that is not the target's): search for
             # them rather than trust the outline, which slides along the near-sphere
