@@ -10,11 +10,15 @@ DESCRIPTION = (HELP + ". Writes into OUT: trajectory.tum, fragments.json, fragme
 
 
 def add_arguments(p) -> None:
-    p.add_argument("sequence", help="a sequence folder, a folder of volumes, a 4D NIfTI/NRRD or a .seq.nrrd")
+    from echofusion.cli.live_options import add_live_arguments
+
+    p.add_argument("sequence", help="a sequence folder, a folder of volumes, a 4D NIfTI/NRRD or a .seq.nrrd "
+                                    "(with --follow: the folder to follow; with --igtl: HOST:PORT)")
     p.add_argument("out", help="output run folder (built beside it, put in place when complete)")
     add_pipeline_arguments(p)
     p.add_argument("--overwrite", action="store_true",
                    help="replace OUT if it exists (the old run stays until the new one is complete)")
+    add_live_arguments(p)
 
 
 def add_pipeline_arguments(p) -> None:
@@ -66,6 +70,10 @@ def config_from_args(args):
 
 
 def run(args) -> int:
+    from echofusion.cli.live_options import is_live, run_live_command
+
+    if is_live(args):
+        return run_live_command(args)
     from pathlib import Path
 
     from echofusion.io.sequence import read_sequence
