@@ -82,8 +82,7 @@ def write_coverage_png(path: str | Path, coverage: Coverage, axis: np.ndarray, h
     import matplotlib.pyplot as plt
     from matplotlib.colors import ListedColormap
 
-    cmap = ListedColormap(["#c8c8c8", "#2ca25f"])
-    cmap.set_bad("white")
+    cmap = ListedColormap(["#c8c8c8", "#2ca25f"]).with_extremes(bad="white")
     fig, axes = plt.subplots(1, 3, figsize=(10.5, 3.6), gridspec_kw={"width_ratios": [1, 1, 1.3]})
     for ax, side, name in ((axes[0], axis, "near side (first seen)"), (axes[1], -np.asarray(axis), "far side")):
         ax.imshow(disc_image(coverage, side), cmap=cmap, vmin=0, vmax=1, interpolation="nearest")
