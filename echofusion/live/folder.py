@@ -54,6 +54,8 @@ class LabelFolder:
     name in ``folder`` (uint8, 1 = target, the volume's grid). Give :meth:`expect` as the
     :class:`FolderSource`'s ``on_read``."""
 
+    is_oracle = True        # the labels are given, not made: the run does not write them again
+
     def __init__(self, folder: str | Path):
         self.folder = Path(folder)
         if not self.folder.is_dir():

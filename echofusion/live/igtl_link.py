@@ -75,8 +75,7 @@ class IgtlSource:
             self.client.send_message(igtl.transform_message(T_volume_from_model, self.transform_name,
                                                             frame.timestamp), wait=False)
         coverage = run.coverage_fraction
-        text = (f"frame={run.frames - 1} status={result.status} localised="
-                f"{sum(r.T_model_from_volume is not None for r in run.results)} "
+        text = (f"frame={result.index} status={result.status} localised={run.localised} "
                 f"coverage={'-' if coverage is None else f'{coverage:.3f}'}")
         self.client.send_message(igtl.status_message(text, self.status_name, frame.timestamp), wait=False)
 

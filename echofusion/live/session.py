@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 from typing import Protocol
 
-from echofusion.errors import InputError
+from echofusion.errors import EchoFusionError, InputError
 from echofusion.io.output import claim_output
 from echofusion.io.trajectory import write_tum
 from echofusion.io.volume import Volume
@@ -28,7 +28,8 @@ from echofusion.live.view import live_dir_for, near_axis, write_coverage_png, wr
 @dataclasses.dataclass
 class LiveFrame:
     """One frame from a live source: the volume (LPS), its time (s from the first frame), a name
-    for the status line (the file name, the OpenIGTLink device) and the sender's time stamp."""
+    for the status line (the file name, the OpenIGTLink device) and the sender's time stamp. (The
+    pipeline keeps the volume for the compounding at the end, not the file: a scanner may remove it.)"""
 
     volume: Volume
     time_s: float
@@ -65,7 +66,9 @@ class LiveRun:
         self.live_dir = Path(live_dir) if live_dir is not None else live_dir_for(self.out)
         self.live_dir.mkdir(parents=True, exist_ok=True)
         self.view_every, self.progress = int(view_every), progress
-        self.results: list = []
+        self.results: list = []            # the pipeline's FrameResults, in frame order
+        self.given = 0
+        self._pending: dict[int, LiveFrame] = {}
         self.coverage: Coverage | None = None
         self.history: list[tuple[int, float]] = []
         self._axis = None
@@ -73,32 +76,49 @@ class LiveRun:
 
     @property
     def frames(self) -> int:
+        """Frames decided so far (the pipeline holds the first ones until it has found the sector)."""
         return len(self.results)
 
     @property
     def rate(self) -> float:
-        """Frames per second since the run started."""
-        return self.frames / max(time.monotonic() - self._start, 1e-9)
+        """Frames given per second since the run started."""
+        return self.given / max(time.monotonic() - self._start, 1e-9)
 
     @property
     def coverage_fraction(self) -> float | None:
         return None if self.coverage is None else self.coverage.fraction
 
-    def process(self, frame: LiveFrame):
-        """One frame through the pipeline; the status line; the live view every ``view_every`` frames."""
-        result = self.pipeline.process(frame.volume, time_s=frame.time_s, frame_index=self.frames)
-        self.results.append(result)
-        if self.frames % self.view_every == 0:
+    @property
+    def localised(self) -> int:
+        return sum(r.T_model_from_volume is not None for r in self.results)
+
+    def process(self, frame: LiveFrame) -> list:
+        """One frame into the pipeline. Returns ``[(LiveFrame, FrameResult)]`` of the frames decided
+        by it: this one, none while the pipeline waits for the volumes to find the sector in
+        (then ``[(frame, its "pending" result)]``), or all the held ones once it has. Prints a
+        status line per frame; refreshes the live view every ``view_every`` decided frames."""
+        number = self.given
+        self.given += 1
+        self._pending[number] = frame
+        result = self.pipeline.process(frame.volume, time_s=frame.time_s, frame_index=number)
+        decided = list(self.pipeline.results[len(self.results):])
+        before = self.frames
+        self.results.extend(decided)
+        if before // self.view_every != self.frames // self.view_every:
             self.refresh_view()
+        if not decided:
+            decided_pairs = [(frame, result)]
+        else:
+            decided_pairs = [(self._pending.pop(r.index), r) for r in decided]
         if self.progress:
-            print(self.status_line(frame, result), file=sys.stderr, flush=True)
-        return result
+            for f, r in decided_pairs:
+                print(self.status_line(f, r), file=sys.stderr, flush=True)
+        return decided_pairs
 
     def status_line(self, frame: LiveFrame, result) -> str:
-        localised = sum(r.T_model_from_volume is not None for r in self.results)
         reason = f" ({result.reason})" if getattr(result, "reason", None) else ""
         coverage = "" if self.coverage is None else f", coverage {100 * self.coverage.fraction:.0f} %"
-        return (f"live: frame {self.frames} {frame.name}: {result.status}{reason}; {localised} localised, "
+        return (f"live: frame {result.index + 1} {frame.name}: {result.status}{reason}; {self.localised} localised, "
                 f"{self.rate:.2f} frames/s{coverage}")
 
     def refresh_view(self) -> None:
@@ -106,11 +126,11 @@ class LiveRun:
         from echofusion.io.mesh import write_mesh
 
         snap = self.pipeline.snapshot()
-        self.coverage = surface_coverage(snap.vertices_mm, snap.triangles)
+        self.coverage = surface_coverage(snap.vertices, snap.triangles)
         self.history.append((self.frames, self.coverage.fraction))
         if self._axis is None and self.coverage.seen.any():
             self._axis = near_axis(self.coverage)     # fixed once: the near side is the side first seen
-        write_mesh(self.live_dir / "mesh.ply", snap.vertices_mm, snap.triangles)
+        write_mesh(self.live_dir / "mesh.ply", snap.vertices, snap.triangles)
         localised = [r for r in self.results if r.T_model_from_volume is not None and r.fragment == 0]
         write_tum(self.live_dir / "trajectory.tum", [r.time_s for r in localised],
                   [r.T_model_from_volume for r in localised])
@@ -121,18 +141,24 @@ class LiveRun:
 
     def status(self) -> dict:
         last = self.results[-1] if self.results else None
-        return {"frames": self.frames, "localised_frames": sum(r.T_model_from_volume is not None for r in self.results),
+        return {"frames": self.frames, "frames_given": self.given, "localised_frames": self.localised,
                 "last_status": None if last is None else last.status,
                 "frames_per_s": round(self.rate, 3), "out": str(self.out),
                 "coverage": None if self.coverage is None else self.coverage.to_json()}
 
     def finish(self, why: str) -> dict:
         """Refresh the live view one last time and write the run folder; returns the metrics."""
+        if not self.given:
+            raise InputError(f"no frame came before the run stopped ({why}): nothing to write into {self.out}")
         if self.progress:
-            print(f"live: stopping ({why}) after {self.frames} frames; writing {self.out}", file=sys.stderr, flush=True)
-        if self.frames and self.frames % self.view_every:
-            self.refresh_view()
-        return self.pipeline.finish(self.out, overwrite=self.overwrite)
+            print(f"live: stopping ({why}) after {self.given} frames; writing {self.out}", file=sys.stderr, flush=True)
+        metrics = self.pipeline.finish(self.out, overwrite=self.overwrite)
+        self.results = list(self.pipeline.results)   # with the frames held for the sector, if any
+        try:
+            self.refresh_view()                      # the final state of the live view
+        except EchoFusionError as exc:
+            print(f"live: warning: the live view was not updated: {exc}", file=sys.stderr)
+        return metrics
 
 
 def run_live(source: Source, run: LiveRun, watch: StopWatch, poll_s: float = 0.1) -> tuple[dict, str]:
@@ -148,8 +174,8 @@ def run_live(source: Source, run: LiveRun, watch: StopWatch, poll_s: float = 0.1
                 if frame is None:
                     watch.wait(poll_s)
                     continue
-                result = run.process(frame)
-                source.reply(frame, result, run)
+                for decided, result in run.process(frame):
+                    source.reply(decided, result, run)
                 watch.frame_done()
         except KeyboardInterrupt:
             source.close()
@@ -157,7 +183,7 @@ def run_live(source: Source, run: LiveRun, watch: StopWatch, poll_s: float = 0.1
         except BaseException as exc:
             source.close()
             why = f"error: {exc}"
-            if run.frames:
+            if run.given:
                 _finish_keeping(run, why)
             raise
         source.close()
@@ -166,8 +192,6 @@ def run_live(source: Source, run: LiveRun, watch: StopWatch, poll_s: float = 0.1
 
 def _finish_keeping(run: LiveRun, why: str) -> None:
     """Write the run folder after an error; a failure here must not hide the first error."""
-    from echofusion.errors import EchoFusionError
-
     try:
         run.finish(why)
     except EchoFusionError as exc:

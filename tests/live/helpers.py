@@ -72,7 +72,7 @@ class RecordingPipeline:
     cap of a sphere per frame; :meth:`finish` writes a complete, minimal run folder."""
 
     def __init__(self):
-        self.volumes, self.times = [], []
+        self.volumes, self.times, self.results = [], [], []
 
     def process(self, volume, time_s=None, frame_index=None):
         k = len(self.volumes)
@@ -80,8 +80,10 @@ class RecordingPipeline:
         self.times.append(time_s)
         T = np.eye(4)
         T[0, 3] = k
-        return SimpleNamespace(index=k, frame_index=frame_index, time_s=time_s, status="tracked", reason=None,
-                               fragment=0, T_model_from_volume=T, seconds={}, segmentation=None)
+        result = SimpleNamespace(index=k, frame_index=frame_index, time_s=time_s, status="tracked", reason="",
+                                 fragment=0, T_model_from_volume=T, seconds={}, segmentation=None)
+        self.results.append(result)
+        return result
 
     def snapshot(self):
         import open3d as o3d
@@ -90,7 +92,7 @@ class RecordingPipeline:
         v, t = np.asarray(m.vertices), np.asarray(m.triangles)
         z = v[t].mean(axis=1)[:, 2] / 30.0
         keep = t[z > 1 - 2 * min(len(self.volumes) / 10, 1)]
-        return SimpleNamespace(vertices_mm=v, triangles=keep)
+        return SimpleNamespace(vertices=v, triangles=keep)
 
     def finish(self, out, overwrite=False):
         from echofusion.io.mesh import write_mesh
