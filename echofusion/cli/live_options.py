@@ -39,6 +39,8 @@ def is_live(args) -> bool:
 
 
 def _segmenter(args):
+    """``(segmenter, on_read)``: the network, or the labels of ``--labels`` (which learn each
+    volume's file name through ``on_read``)."""
     from echofusion.errors import InputError
 
     if args.segmenter == "oracle":
@@ -46,17 +48,19 @@ def _segmenter(args):
             raise InputError("--segmenter oracle in live mode needs --follow and --labels DIR (the labels by file name)")
         from echofusion.live.folder import LabelFolder
 
-        return LabelFolder(args.labels)
+        labels = LabelFolder(args.labels)
+        return labels, labels.expect
     if args.labels is not None:
         raise InputError("--labels is for --segmenter oracle")
     from echofusion.segment.inference import load_segmenter
     from echofusion.segment.weights import choose_target
 
-    return load_segmenter(args.weights, target=choose_target(args.target, None, args.weights))
+    return load_segmenter(args.weights, target=choose_target(args.target, None, args.weights)), None
 
 
 def run_live_command(args) -> int:
     """``echofusion run --follow DIR OUT`` / ``--igtl HOST:PORT OUT``."""
+    import dataclasses
     from pathlib import Path
 
     from echofusion import Pipeline
@@ -80,12 +84,16 @@ def run_live_command(args) -> int:
         inputs = []
     watch = StopWatch(StopConditions(stop_file=stop_file, max_frames=args.max_frames,
                                      idle_timeout_s=args.idle_timeout_s))
-    segmenter = _segmenter(args)
-    run = LiveRun(Pipeline(config, segmenter), args.out, overwrite=args.overwrite, live_dir=args.live_dir,
+    if stop_file is not None and Path(stop_file).exists():
+        from echofusion.errors import InputError
+
+        raise InputError(f"the stop file {stop_file} exists already (from an earlier run?): remove it first")
+    segmenter, on_read = _segmenter(args)
+    # the live status line replaces the pipeline's own progress
+    run = LiveRun(Pipeline(dataclasses.replace(config, progress=False), segmenter), args.out, overwrite=args.overwrite, live_dir=args.live_dir,
                   view_every=args.view_every, progress=config.progress, inputs=inputs)
     if args.follow:
-        source = FolderSource(watcher, args.frame_interval_s or 1.0,
-                              on_read=getattr(segmenter, "expect", None))
+        source = FolderSource(watcher, args.frame_interval_s or 1.0, on_read=on_read)
         where = f"following {args.sequence}"
     else:
         from echofusion.live.igtl_link import IgtlSource

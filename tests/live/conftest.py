@@ -19,3 +19,20 @@ def igtl_server():
         server.stop()
         for s, h in handlers.items():
             signal.signal(s, h)
+
+
+@pytest.fixture(scope="session")
+def simulated(tmp_path_factory):
+    """A simulated fetal-head sequence (48^3 at 2 mm, 10 frames) and ``echofusion run`` of it with
+    the oracle labels: ``(sequence folder, batch run folder, config file)``."""
+    from echofusion.cli.main import main
+    from echofusion.simulate import SimulationConfig, simulate_sequence
+
+    root = tmp_path_factory.mktemp("live-sim")
+    seq = simulate_sequence(SimulationConfig(preset="fetal-head", frames=10, seed=3, size=48, spacing_mm=2.0),
+                            root / "seq", progress=False)
+    config = root / "config.toml"
+    config.write_text("image_size_px = 96\nreport = false\n[compound]\nspacing_mm = 2.0\n")
+    batch = root / "batch"
+    assert main(["run", str(seq), str(batch), "--segmenter", "oracle", "--config", str(config), "--quiet"]) == 0
+    return seq, batch, config

@@ -122,7 +122,8 @@ def random_volumes(n: int, shape=(12, 14, 16), seed: int = 0) -> list[Volume]:
 class Scanner(threading.Thread):
     """An OpenIGTLink server as PLUS or Slicer runs it, on loopback: sends ``volumes`` as IMAGE
     messages (RAS) one at a time, each after the status (STRING) of the one before came back, and
-    collects what comes back: ``replies`` = [(frame k, STRING text, TRANSFORM matrix or None)]."""
+    collects what comes back: ``replies`` = [(frame k, STRING text, None or (the TRANSFORM's matrix
+    as sent (RAS), the pose it holds in LPS, its time stamp))]."""
 
     def __init__(self, server, volumes, timestamps, status_name="EchoFusionStatus", transform_name="HeadToVolume",
                  reply_timeout_s=120.0):
@@ -132,7 +133,7 @@ class Scanner(threading.Thread):
         self.replies, self.error = [], None
 
     def run(self):
-        from echofusion.io.igtl import image_message
+        from echofusion.io.igtl import image_message, pose_from_transform_message
 
         try:
             deadline = time.monotonic() + self.reply_timeout_s
@@ -147,7 +148,8 @@ class Scanner(threading.Thread):
                     raise TimeoutError(f"no status for frame {k}")
                 transform = self.server.wait_for_message(self.transform_name, timeout=0)
                 self.replies.append((k, status.string, None if transform is None else
-                                     (np.asarray(transform.matrix, float), transform.timestamp)))
+                                     (np.asarray(transform.matrix, float), pose_from_transform_message(transform),
+                                      transform.timestamp)))
         except BaseException as exc:  # noqa: BLE001 - reported by the test
             self.error = exc
 

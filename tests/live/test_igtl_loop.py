@@ -31,10 +31,11 @@ def test_images_in_poses_and_status_out(igtl_server, tmp_path, oblique_volume):
     assert pipeline.times == pytest.approx([0.0, 0.2, 0.4, 0.6])     # from the messages' time stamps
     assert len(scanner.replies) == 4
     F = np.diag([-1.0, -1.0, 1.0, 1.0])
-    for k, text, (matrix, stamp) in scanner.replies:
+    for k, text, (matrix, T_lps, stamp) in scanner.replies:
         assert text.startswith(f"frame={k} status=tracked localised={k + 1} coverage=")
         T_model_from_volume = np.eye(4)
         T_model_from_volume[0, 3] = k                                # the stand-in's pose of frame k
         np.testing.assert_allclose(matrix, F @ se3.invert(T_model_from_volume) @ F, atol=1e-5)   # RAS on the wire
+        np.testing.assert_allclose(T_lps, se3.invert(T_model_from_volume), atol=1e-5)
         assert stamp == pytest.approx(stamps[k], abs=1e-6)
     assert read_run(tmp_path / "run").record.frames == 4
