@@ -26,7 +26,7 @@ from echofusion.io.atomic import atomic_path, write_text
 from echofusion.live.coverage import Coverage
 
 REFRESH_S = 2
-DISC_PX = 160
+DISC_PX = 240
 
 
 def live_dir_for(out: str | Path) -> Path:
@@ -44,21 +44,35 @@ def _frame(axis: np.ndarray) -> np.ndarray:
     return np.stack([e1, np.cross(axis, e1), axis])
 
 
+_DISC_CELLS: dict = {}
+
+
+def _disc_cells(directions: np.ndarray, axis: np.ndarray, size_px: int) -> tuple[np.ndarray, np.ndarray]:
+    """``(inside (size_px, size_px) bool, the cell of each pixel inside)`` of the equal-area disc
+    around ``axis``; cached, since the axis stays fixed through a run."""
+    from scipy.spatial import cKDTree
+
+    key = (directions.shape, directions[:3].tobytes(), np.asarray(axis, float).tobytes(), size_px)
+    if key not in _DISC_CELLS:
+        u = np.linspace(-np.sqrt(2), np.sqrt(2), size_px)
+        X, Y = np.meshgrid(u, -u)
+        rho2 = X ** 2 + Y ** 2
+        inside = rho2 <= 2.0
+        # inverse projection: cos(angle from axis) = 1 - rho^2 / 2
+        cos_t = 1.0 - rho2[inside] / 2.0
+        scale = np.sqrt(np.clip(1.0 - cos_t ** 2, 0, None)) / np.maximum(np.sqrt(rho2[inside]), 1e-12)
+        local = np.stack([X[inside] * scale, Y[inside] * scale, cos_t], axis=1)
+        _, cell = cKDTree(directions).query(local @ _frame(np.asarray(axis, float)))
+        if len(_DISC_CELLS) > 8:
+            _DISC_CELLS.clear()
+        _DISC_CELLS[key] = (inside, cell)
+    return _DISC_CELLS[key]
+
+
 def disc_image(coverage: Coverage, axis: np.ndarray, size_px: int = DISC_PX) -> np.ndarray:
     """(size_px, size_px) float image of the hemisphere around ``axis`` (unit 3-vector) in the
     Lambert azimuthal equal-area projection: 1 seen, 0 not seen, NaN outside the disc."""
-    from scipy.spatial import cKDTree
-
-    u = np.linspace(-np.sqrt(2), np.sqrt(2), size_px)
-    X, Y = np.meshgrid(u, -u)
-    rho2 = X ** 2 + Y ** 2
-    inside = rho2 <= 2.0
-    # inverse projection: cos(angle from axis) = 1 - rho^2 / 2
-    cos_t = 1.0 - rho2[inside] / 2.0
-    scale = np.sqrt(np.clip(1.0 - cos_t ** 2, 0, None)) / np.maximum(np.sqrt(rho2[inside]), 1e-12)
-    local = np.stack([X[inside] * scale, Y[inside] * scale, cos_t], axis=1)
-    directions = local @ _frame(np.asarray(axis, float))
-    _, cell = cKDTree(coverage.directions).query(directions)
+    inside, cell = _disc_cells(coverage.directions, axis, size_px)
     image = np.full((size_px, size_px), np.nan)
     image[inside] = coverage.seen[cell].astype(float)
     return image
@@ -73,37 +87,74 @@ def near_axis(coverage: Coverage) -> np.ndarray:
     return mean / n if n > 1e-9 else coverage.directions[coverage.seen][0]
 
 
+SEEN_BGR, UNSEEN_BGR, INK_BGR = (95, 162, 44), (200, 200, 200), (40, 40, 40)
+
+
+def _text(img: np.ndarray, text: str, org: tuple[int, int], scale: float = 0.5) -> None:
+    import cv2
+
+    cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, scale, INK_BGR, 1, cv2.LINE_AA)
+
+
+def _history_panel(history: list[tuple[int, float]], width: int, height: int) -> np.ndarray:
+    """The coverage (%) against the frame number, as a small plot (BGR uint8)."""
+    import cv2
+
+    panel = np.full((height, width, 3), 255, np.uint8)
+    left, right, top, bottom = 44, width - 12, 12, height - 30
+    cv2.rectangle(panel, (left, top), (right, bottom), INK_BGR, 1)
+    for pct in (0, 50, 100):
+        y = int(bottom - (bottom - top) * pct / 100)
+        cv2.line(panel, (left, y), (right, y), (225, 225, 225), 1)
+        _text(panel, f"{pct}%", (4, y + 4), 0.4)
+    _text(panel, "frames", ((left + right) // 2 - 22, height - 8), 0.45)
+    if history:
+        frames = np.array([f for f, _ in history], float)
+        last = max(frames.max(), 1.0)
+        _text(panel, f"{int(last)}", (right - 18, bottom + 16), 0.4)
+        pts = np.stack([left + (right - left) * frames / last,
+                        bottom - (bottom - top) * np.array([c for _, c in history])], axis=1)
+        cv2.polylines(panel, [np.round(pts).astype(np.int32)], False, SEEN_BGR, 2, cv2.LINE_AA)
+    return panel
+
+
+def coverage_picture(coverage: Coverage, axis: np.ndarray, history: list[tuple[int, float]],
+                     title: str = "", disc_px: int = DISC_PX) -> np.ndarray:
+    """The coverage picture (module docstring) as a (H, W, 3) BGR uint8 image: the near and the far
+    side of the reference sphere (equal-area discs), and the coverage against the frames."""
+    head, pad = 34, 8
+    discs = []
+    for side, name in ((np.asarray(axis, float), "near side (first seen)"), (-np.asarray(axis, float), "far side")):
+        seen = disc_image(coverage, side, disc_px)
+        panel = np.full((disc_px + 22, disc_px, 3), 255, np.uint8)
+        body = panel[22:]
+        body[seen == 1] = SEEN_BGR
+        body[seen == 0] = UNSEEN_BGR
+        _text(panel, name, (4, 15), 0.45)
+        discs.append(panel)
+    plot = _history_panel(history, int(1.4 * disc_px), disc_px + 22)
+    row = np.concatenate([discs[0], np.full((disc_px + 22, pad, 3), 255, np.uint8), discs[1],
+                          np.full((disc_px + 22, pad, 3), 255, np.uint8), plot], axis=1)
+    image = np.full((head + row.shape[0] + pad, row.shape[1] + 2 * pad, 3), 255, np.uint8)
+    image[head:head + row.shape[0], pad:pad + row.shape[1]] = row
+    radius = f", sphere R = {coverage.radius_mm:.0f} mm" if coverage.radius_mm else ""
+    _text(image, f"coverage {100 * coverage.fraction:.0f} %{radius}" + (f"  ({title})" if title else ""),
+          (pad, 22), 0.6)
+    return image
+
+
 def write_coverage_png(path: str | Path, coverage: Coverage, axis: np.ndarray, history: list[tuple[int, float]],
                        title: str = "") -> None:
-    """The coverage picture (module docstring) into ``path``, atomically."""
-    import matplotlib
+    """The coverage picture (:func:`coverage_picture`) into ``path`` (PNG), atomically; OpenCV
+    draws it in milliseconds, so refreshing it does not slow the run."""
+    import cv2
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.colors import ListedColormap
+    from echofusion.errors import OutputError
 
-    cmap = ListedColormap(["#c8c8c8", "#2ca25f"]).with_extremes(bad="white")
-    fig, axes = plt.subplots(1, 3, figsize=(10.5, 3.6), gridspec_kw={"width_ratios": [1, 1, 1.3]})
-    for ax, side, name in ((axes[0], axis, "near side (first seen)"), (axes[1], -np.asarray(axis), "far side")):
-        ax.imshow(disc_image(coverage, side), cmap=cmap, vmin=0, vmax=1, interpolation="nearest")
-        ax.set_title(name, fontsize=10)
-        ax.set_axis_off()
-    ax = axes[2]
-    if history:
-        frames, fractions = zip(*history)
-        ax.plot(frames, 100 * np.asarray(fractions), "-o", color="#2ca25f", markersize=3)
-    ax.set_ylim(0, 100)
-    ax.set_xlabel("frames")
-    ax.set_ylabel("surface seen (%)")
-    ax.grid(alpha=0.3)
-    radius = f", sphere R = {coverage.radius_mm:.0f} mm" if coverage.radius_mm else ""
-    fig.suptitle(f"coverage {100 * coverage.fraction:.0f} %{radius}" + (f" — {title}" if title else ""), fontsize=11)
-    fig.tight_layout()
-    try:
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, dpi=90)
-    finally:
-        plt.close(fig)
+    image = coverage_picture(coverage, axis, history, title)
+    with atomic_path(path) as tmp:
+        if not cv2.imwrite(str(tmp), image):
+            raise OutputError(f"cannot write {path}")
 
 
 def write_status(folder: Path, status: dict) -> None:
