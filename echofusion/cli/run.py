@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+NOT_LOCALISED_EXIT = 3   # a complete run in which the target was never localised
 HELP = "track and reconstruct the target in a sequence (trajectory, mesh, compounded volume, report)"
 DESCRIPTION = (HELP + ". Writes into OUT: trajectory.tum, fragments.json, fragments/, mesh.ply, "
                "compounded.nii.gz, metrics.json, report.html and, last, the completion record run.json. "
                "The run is built beside OUT and put in place only when complete; an existing OUT is "
-               "replaced only with --overwrite.")
+               "replaced only with --overwrite. Exit status: 0 done, 2 bad input or settings, "
+               f"{NOT_LOCALISED_EXIT} done but the target was localised in no frame (the run folder is "
+               "still written).")
 
 
 def add_arguments(p) -> None:
@@ -80,4 +83,16 @@ def run(args) -> int:
     print(f"{metrics['frames']} frames, {metrics['tracked_frames']} localised, {metrics['tracking_losses']} losses, "
           f"longest run {metrics['longest_tracked_run']}, {metrics['relocalisations']} relocalisations; "
           f"{1000 * spf['total']:.0f} ms/frame; outputs in {out}")
-    return 0
+    return exit_status(metrics, args.command)
+
+
+def exit_status(metrics: dict, command: str = "run") -> int:
+    """0, or :data:`NOT_LOCALISED_EXIT` with a plain line on stderr when no frame was localised."""
+    import sys
+
+    if metrics["tracked_frames"] > 0:
+        return 0
+    print(f"echofusion {command}: the target was not localised in any of the {metrics['frames']} frames "
+          "(no trajectory, no mesh): check that the target is in view and that the segmenter finds it "
+          "(echofusion segment), or the sector (echofusion probe-geometry)", file=sys.stderr)
+    return NOT_LOCALISED_EXIT

@@ -29,7 +29,12 @@ class SegmentationResult:
 
 
 class Segmenter(Protocol):
-    """Anything that segments one volume of a sequence. ``frame_index`` lets an oracle look up the
-    sequence's own label; a network ignores it."""
+    """Anything that segments one volume of a sequence. ``frame_index`` (the frame's place in the
+    run, 0-based) lets an oracle look up the sequence's own label; a network ignores it.
+    ``is_oracle``: the labels are the sequence's own (a run does not write them again into
+    ``segmentations/``, and they are no segmentation result to evaluate); a segmenter without the
+    attribute counts as not an oracle."""
+
+    is_oracle: bool
 
     def segment(self, volume: Volume, frame_index: int | None = None) -> SegmentationResult: ...

@@ -138,6 +138,7 @@ class UNetSegmenter:
     info: WeightsInfo
     threshold: float = 0.5
     postprocess: str = "largest"       # segment/postprocess.py: none, largest, clean
+    is_oracle = False                  # a network's labels (not a dataclass field)
 
     @property
     def backend(self) -> str:

@@ -11,6 +11,8 @@ from echofusion.segment.base import SegmentationResult
 class OracleSegmenter:
     """Returns label ``frame_index`` of ``sequence`` (uint8, 1 = target) as a :class:`SegmentationResult`."""
 
+    is_oracle = True
+
     def __init__(self, sequence: Sequence):
         if not sequence.has_labels():
             raise InputError("--segmenter oracle needs a sequence with labels (labels/ in sequence.json)")

@@ -96,9 +96,7 @@ if point == "frame3":
 else:
     def seal(*a, **k):
         os.kill(os.getpid(), signal.SIGKILL)
-    run_folder.seal = seal
-    import echofusion.pipeline as pipeline
-    pipeline.seal = seal
+    run_folder.seal = seal      # the pipeline seals through run_folder.seal
 from echofusion.cli.main import main
 sys.exit(main({[str(a) for a in args]!r}))
 """

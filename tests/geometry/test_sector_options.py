@@ -91,10 +91,15 @@ def test_choose_sector_policies(tmp_path, volume_file):
 
 
 def test_run_config_takes_a_sector_file(tmp_path):
-    from echofusion.io.sequence import Sequence
-    from echofusion.pipeline import PipelineConfig, _sector
+    from echofusion.io.sequence import Frame, Sequence
+    from echofusion.pipeline import Pipeline, PipelineConfig
 
     (tmp_path / "s.json").write_text(json.dumps(TRUTH.to_json()))
-    seq = Sequence(frames=[], probe=SectorGeometry())
-    assert _sector(seq, PipelineConfig(sector=str(tmp_path / "s.json"))) == TRUTH
-    assert _sector(seq, PipelineConfig()) == SectorGeometry()   # the sequence's probe entry when present
+    seq = Sequence(frames=[Frame(0, 0.0, "never-read.nii.gz")], probe=SectorGeometry())
+    segmenter = object()   # not used: no frame is processed
+    file_config = PipelineConfig(sector=str(tmp_path / "s.json"), image_size_px=32)
+    assert Pipeline(file_config, segmenter).geometry.sector == TRUTH
+    assert Pipeline.for_sequence(seq, file_config, segmenter).geometry.sector == TRUTH
+    # the sequence's probe entry when present, read without a volume
+    assert Pipeline.for_sequence(seq, PipelineConfig(image_size_px=32), segmenter).geometry.sector == SectorGeometry()
+    assert Pipeline(PipelineConfig(image_size_px=32), segmenter).geometry is None   # detected from the volumes

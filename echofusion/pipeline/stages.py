@@ -1,0 +1,150 @@
+"""The pipeline's stages, one function each, over the stage objects, timed by one helper.
+
+Per frame: :func:`segment` (the segmenter, the label kept for ``segmentations/``) ->
+:func:`depth` (the near-surface depth image from the volume's virtual camera) -> :func:`label`
+(the label's boundary for the volumetric alignment) -> :func:`track` (localise and fuse). The
+first three need no state of earlier frames, so they may run ahead in a background thread
+(:func:`prepare`); :func:`track` runs in frame order. :func:`make_geometry` builds the stage
+objects once the sector is known (sector -> camera -> depth renderer, tracker, label observer).
+
+Times: every stage adds its seconds to the frame's ``seconds`` dict through :func:`timed`
+(the tracker reports its own sub-stages: raycast, track, integrate, relocalise, volumetric).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import time
+
+import numpy as np
+
+from echofusion.geometry import se3
+from echofusion.io.volume import Volume
+from echofusion.segment.base import SegmentationResult
+
+STAGES = ("segment", "geometry", "depth", "label", "track", "integrate", "raycast", "relocalise", "volumetric",
+          "compound", "output")
+TRACKER_STAGES = ("raycast", "track", "integrate", "relocalise", "volumetric")
+
+
+@contextlib.contextmanager
+def timed(seconds: dict, stage: str):
+    """Add the seconds the block takes to ``seconds[stage]``."""
+    start = time.perf_counter()
+    try:
+        yield
+    finally:
+        seconds[stage] = seconds.get(stage, 0.0) + time.perf_counter() - start
+
+
+def zero_seconds() -> dict:
+    return {s: 0.0 for s in STAGES}
+
+
+@dataclasses.dataclass
+class Frame:
+    """One frame in flight: ``number`` is its place in the run (0-based, the order given),
+    ``frame_index`` the sequence's index, ``time_s`` its time; the stages fill in the rest."""
+
+    number: int
+    frame_index: int
+    time_s: float
+    volume: Volume | None
+    source: object = None          # a function reading the volume again (None: the pipeline keeps it)
+    seconds: dict = dataclasses.field(default_factory=zero_seconds)
+    segmentation: SegmentationResult | None = None
+    depth_mm: np.ndarray | None = None
+    seen: bool = False
+    label: object = None
+
+
+@dataclasses.dataclass
+class Geometry:
+    """The stage objects that depend on the sector: camera, depth renderer, tracker, label observer."""
+
+    sector: object
+    camera: object
+    renderer: object
+    tracker: object
+    labels: object
+
+    @property
+    def T_camera_from_volume(self) -> np.ndarray:
+        return se3.invert(self.camera.T_volume_from_camera)
+
+
+def make_geometry(sector, config) -> Geometry:
+    """The stage objects of a run with ``sector`` (volume frame) and ``config`` (PipelineConfig).
+    The model frame of each fragment is the volume frame of its first frame."""
+    from echofusion.depth import DepthRenderer
+    from echofusion.geometry.camera import camera_from_sector
+    from echofusion.slam.tracker import Tracker
+
+    camera = camera_from_sector(sector, config.image_size_px)
+    T = camera.T_volume_from_camera
+    tracker = Tracker(camera.K(), camera.width_px, camera.height_px, config.tracking, T, T_volume_from_camera=T)
+    labels = LabelObserver(sector, config.tracking.volumetric) if config.tracking.volumetric.enabled else None
+    return Geometry(sector, camera, DepthRenderer(camera), tracker, labels)
+
+
+def segment(frame: Frame, segmenter, store=None) -> None:
+    """The segmenter on the frame's volume; the label into ``store`` (None: not kept)."""
+    with timed(frame.seconds, "segment"):
+        frame.segmentation = segmenter.segment(frame.volume, frame_index=frame.number)
+    if store is not None:
+        with timed(frame.seconds, "output"):
+            store.write_label(frame.number, frame.segmentation.mask, frame.volume)
+
+
+def depth(frame: Frame, geometry: Geometry) -> None:
+    """The depth image of the segmentation (z-depth mm, 0 = none; all 0 when the target is not seen)."""
+    with timed(frame.seconds, "depth"):
+        image = geometry.renderer.render(frame.segmentation, frame.volume)
+    frame.seen = not image.empty
+    frame.depth_mm = image.depth_mm if frame.seen else np.zeros_like(image.depth_mm)
+
+
+def label(frame: Frame, geometry: Geometry) -> None:
+    """The label's observation for the volumetric alignment (when on and the target is seen)."""
+    with timed(frame.seconds, "label"):
+        if geometry.labels is not None and frame.seen:
+            frame.label = geometry.labels(frame.segmentation.mask, frame.volume)
+
+
+def prepare(frame: Frame, segmenter, geometry: Geometry, store=None) -> Frame:
+    """The stages of a frame that need no earlier frame: segment, depth, label."""
+    segment(frame, segmenter, store)
+    depth(frame, geometry)
+    label(frame, geometry)
+    return frame
+
+
+def track(frame: Frame, geometry: Geometry):
+    """Localise and fuse the frame (in frame order); returns the tracker's FrameRecord."""
+    tracker = geometry.tracker
+    record = tracker.track(frame.depth_mm, frame.label)
+    for stage in TRACKER_STAGES:
+        frame.seconds[stage] += tracker.timings.get(stage, 0.0)
+    return record
+
+
+class LabelObserver:
+    """Per frame: the label's boundary points and signed distance for the volumetric alignment; the
+    sector's edge distance is computed once per volume grid."""
+
+    def __init__(self, sector, config):
+        self.sector, self.config = sector, config
+        self._edge = None
+        self._grid = None
+
+    def __call__(self, mask: np.ndarray, volume: Volume):
+        from echofusion.slam.label_observation import observation_edge_mm, observe_label
+
+        grid = (volume.shape, volume.spacing_zyx_mm, tuple(volume.origin_xyz_mm), volume.direction.tobytes())
+        if grid != self._grid:
+            self._edge = observation_edge_mm(self.sector.contains, volume.T_volume_from_index(), volume.shape,
+                                             volume.spacing_zyx_mm, self.config)
+            self._grid = grid
+        return observe_label(np.asarray(mask) > 0, self._edge, volume.T_volume_from_index(), volume.spacing_zyx_mm,
+                             self.config)

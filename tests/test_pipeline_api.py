@@ -1,0 +1,129 @@
+"""The Pipeline API (issue 12): frame by frame on a simulated 64^3 sequence with the oracle
+segmenter, poses against the ground truth, threaded against sequential, the sector detected from
+the first volumes, snapshot and finish."""
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+from echofusion import FrameResult, Pipeline, PipelineConfig
+from echofusion.geometry import se3
+from echofusion.io.run_folder import read_run
+from echofusion.io.sequence import read_sequence
+from echofusion.pipeline.coverage import sphere_directions, surface_coverage
+from echofusion.segment.oracle import OracleSegmenter
+
+CONFIG = PipelineConfig(image_size_px=96, report=False, progress=False)
+
+
+@pytest.fixture(scope="module")
+def sequence(tmp_path_factory):
+    from echofusion.simulate import SimulationConfig, simulate_sequence
+
+    out = tmp_path_factory.mktemp("api") / "seq"
+    simulate_sequence(SimulationConfig(preset="fetal-head", frames=8, seed=5, size=64, spacing_mm=1.5), out,
+                      progress=False)
+    return read_sequence(out)
+
+
+def pose_errors(sequence, results):
+    """Per localised frame: (translation mm, rotation deg) of T_model_from_volume against the truth
+    G_first^-1 G_i (the model frame is the first frame's volume frame)."""
+    first = next(r for r in results if r.localised)
+    G0 = sequence.groundtruth_pose(first.index)
+    errors = []
+    for r in results:
+        if r.localised and r.fragment == 0:
+            truth = se3.invert(G0) @ sequence.groundtruth_pose(r.index)
+            delta = se3.invert(truth) @ r.T_model_from_volume
+            errors.append((np.linalg.norm(delta[:3, 3]), se3.rotation_angle_deg(delta)))
+    return np.array(errors)
+
+
+@pytest.fixture(scope="module")
+def sequential(sequence):
+    """One frame after the other, every stage in the calling thread, via process()."""
+    pipe = Pipeline(dataclasses.replace(CONFIG, lookahead=0), OracleSegmenter(sequence), sector=sequence.probe)
+    return pipe, [pipe.process(sequence.volume(i), sequence.frames[i].time_s, sequence.frames[i].index)
+                  for i in range(len(sequence))]
+
+
+def test_process_gives_poses_near_the_truth(sequence, sequential):
+    _, results = sequential
+    assert all(isinstance(r, FrameResult) for r in results)
+    assert [r.index for r in results] == list(range(len(sequence)))
+    assert results[0].status == "initial"
+    np.testing.assert_allclose(results[0].T_model_from_volume, np.eye(4), atol=1e-9)
+    assert sum(r.localised for r in results) == len(sequence)
+    errors = pose_errors(sequence, results)
+    assert errors[:, 0].max() < 2.0 and errors[:, 1].max() < 2.0, errors
+    r = results[3]
+    assert r.segmentation.mask.shape == sequence.volume(3).shape
+    assert {"segment", "depth", "track", "integrate"} <= set(r.seconds) and r.seconds["segment"] > 0
+
+
+def test_threaded_lookahead_gives_the_sequential_poses(sequence, sequential):
+    _, results = sequential
+    pipe = Pipeline.for_sequence(sequence, dataclasses.replace(CONFIG, lookahead=2), OracleSegmenter(sequence))
+    threaded = list(pipe.process_sequence())
+    assert [r.status for r in threaded] == [r.status for r in results]
+    for a, b in zip(threaded, results):
+        np.testing.assert_array_equal(a.T_model_from_volume, b.T_model_from_volume)
+
+
+def test_sector_detected_from_the_first_volumes(sequence):
+    config = dataclasses.replace(CONFIG, sector="detect", sector_frames=3)
+    seen = []
+    pipe = Pipeline(config, OracleSegmenter(sequence), on_result=seen.append)
+    first = [pipe.process(sequence.volume(i), sequence.frames[i].time_s) for i in range(3)]
+    assert [r.status for r in first[:2]] == ["pending", "pending"] and first[2].status != "pending"
+    assert [r.index for r in seen] == [0, 1, 2] and seen[0].status == "initial"
+    for i in range(3, len(sequence)):
+        pipe.process(sequence.volume(i), sequence.frames[i].time_s)
+    probe, found = sequence.probe, pipe.geometry.sector
+    assert np.linalg.norm(np.subtract(found.apex_mm, probe.apex_mm)) < 3.0
+    assert abs(found.azimuth_fov_deg - probe.azimuth_fov_deg) < 3.0
+    errors = pose_errors(sequence, pipe.results)
+    assert len(errors) == len(sequence) and errors[:, 0].max() < 2.5, errors
+
+
+def test_snapshot_and_finish_write_a_complete_run(sequence, sequential, tmp_path):
+    pipe, results = sequential
+    snap = pipe.snapshot(compound=True)
+    assert len(snap.vertices) > 100 and len(snap.triangles) > 100
+    assert 0.05 < snap.coverage_fraction < 1.0
+    assert snap.frames == snap.localised_frames == len(sequence)
+    assert snap.compounded is not None and snap.compounded.array.max() > 0
+    metrics = pipe.finish(tmp_path / "run")
+    run = read_run(tmp_path / "run")
+    assert run.record.frame_indices == tuple(f.index for f in sequence.frames)
+    assert metrics["tracked_frames"] == len(sequence) and metrics["mesh_vertices"] == run.record.mesh_vertices
+    assert metrics["input"] is None and metrics["segmenter"]["kind"] == "oracle"
+    assert not (tmp_path / "run" / "segmentations").exists()   # the oracle's labels are the sequence's
+    assert json.loads(run.fragments.read_text())["frames"][0]["status"] == "initial"
+    assert run.compounded.is_file() and run.covered.is_file()
+
+
+def test_volumes_beyond_the_memory_budget_are_spilled_and_read_back(sequence, tmp_path):
+    from echofusion.pipeline.frames import FrameStore
+
+    store = FrameStore(keep_volumes_mb=0, work_dir=tmp_path)
+    volume = sequence.volume(2)
+    store.keep(0, volume, None)
+    assert list(tmp_path.glob(".echofusion-frames-*/*.npy"))
+    again = store.volume(0)
+    np.testing.assert_array_equal(again.array, volume.array)
+    np.testing.assert_allclose(again.T_volume_from_index(), volume.T_volume_from_index())
+    store.close()
+    assert not list(tmp_path.iterdir())
+
+
+def test_surface_coverage_of_a_sphere_and_a_half():
+    d = sphere_directions(5000)
+    centre = np.array([3.0, -2.0, 10.0])
+    assert surface_coverage(centre + 40 * d, centre_mm=centre) == pytest.approx(1.0, abs=0.01)
+    half = d[d[:, 2] > 0]
+    assert surface_coverage(centre + 40 * half, centre_mm=centre) == pytest.approx(0.5, abs=0.06)  # bins on the rim
+    assert surface_coverage(np.zeros((0, 3))) == 0.0
