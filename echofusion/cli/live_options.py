@@ -64,7 +64,7 @@ def run_live_command(args) -> int:
     from pathlib import Path
 
     from echofusion import Pipeline
-    from echofusion.cli.run import config_from_args
+    from echofusion.cli.run import config_from_args, exit_status
     from echofusion.live.session import LiveRun, run_live
     from echofusion.live.stop import StopConditions, StopWatch
 
@@ -108,7 +108,7 @@ def run_live_command(args) -> int:
     metrics, why = run_live(source, run, watch)
     print(f"{metrics['frames']} frames, {metrics['tracked_frames']} localised, {metrics['tracking_losses']} losses "
           f"(stopped: {why}); coverage {_percent(run.coverage_fraction)}; outputs in {args.out}")
-    return 0
+    return exit_status(metrics, args.command)
 
 
 def _percent(fraction) -> str:

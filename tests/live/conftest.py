@@ -23,13 +23,13 @@ def igtl_server():
 
 @pytest.fixture(scope="session")
 def simulated(tmp_path_factory):
-    """A simulated fetal-head sequence (48^3 at 2 mm, 10 frames) and ``echofusion run`` of it with
+    """A simulated fetal-head sequence (48^3 at 2 mm, 8 frames) and ``echofusion run`` of it with
     the oracle labels: ``(sequence folder, batch run folder, config file)``."""
     from echofusion.cli.main import main
     from echofusion.simulate import SimulationConfig, simulate_sequence
 
     root = tmp_path_factory.mktemp("live-sim")
-    seq = simulate_sequence(SimulationConfig(preset="fetal-head", frames=10, seed=3, size=48, spacing_mm=2.0),
+    seq = simulate_sequence(SimulationConfig(preset="fetal-head", frames=8, seed=3, size=48, spacing_mm=2.0),
                             root / "seq", progress=False)
     config = root / "config.toml"
     config.write_text("image_size_px = 96\nreport = false\n[compound]\nspacing_mm = 2.0\n")
