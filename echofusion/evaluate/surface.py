@@ -88,3 +88,21 @@ def coverage(compounded: Volume, reference_vertices_mm: np.ndarray, reference_tr
     mask = (covered if covered is not None else compounded).array
     hit[inside] = mask[i[:, 2], i[:, 1], i[:, 0]] != 0
     return float(hit.mean())
+
+
+def seen_fraction(reference_vertices_mm: np.ndarray, reference_triangles: np.ndarray, vertices_mm: np.ndarray,
+                  triangles: np.ndarray, T_reference_from_mesh: np.ndarray | None = None,
+                  tolerance_mm: float = 2.0) -> float:
+    """The share of the true surface's area that a reconstruction saw: the fraction, by area, of
+    the reference triangles whose centroid lies within ``tolerance_mm`` of the reconstructed
+    surface (``vertices_mm``/``triangles``, mapped by ``T_reference_from_mesh``). The ground-truth
+    counterpart of the live coverage (:mod:`echofusion.live.coverage`); 0 for an empty mesh."""
+    rv = np.asarray(reference_vertices_mm, float).reshape(-1, 3)
+    rt = np.asarray(reference_triangles, np.int64).reshape(-1, 3)
+    if len(np.asarray(triangles).reshape(-1, 3)) == 0:
+        return 0.0
+    a, b, c = rv[rt[:, 0]], rv[rt[:, 1]], rv[rt[:, 2]]
+    areas = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    T_mesh_from_reference = None if T_reference_from_mesh is None else se3.invert(np.asarray(T_reference_from_mesh))
+    d = surface_distances((a + b + c) / 3.0, vertices_mm, triangles, T_mesh_from_reference)
+    return float(areas[d <= tolerance_mm].sum() / areas.sum())

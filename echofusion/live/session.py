@@ -72,6 +72,7 @@ class LiveRun:
         self.coverage: Coverage | None = None
         self.history: list[tuple[int, float]] = []
         self._axis = None
+        self.view_seconds = 0.0                 # what the last refresh of the live view took
         self._start = time.monotonic()
 
     @property
@@ -125,6 +126,7 @@ class LiveRun:
         """Recompute the coverage from the pipeline's snapshot; rewrite the live view's files."""
         from echofusion.io.mesh import write_mesh
 
+        started = time.perf_counter()
         snap = self.pipeline.snapshot()
         self.coverage = surface_coverage(snap.vertices, snap.triangles)
         self.history.append((self.frames, self.coverage.fraction))
@@ -137,6 +139,7 @@ class LiveRun:
         write_coverage_png(self.live_dir / "coverage.png", self.coverage,
                            self._axis if self._axis is not None else near_axis(self.coverage), self.history,
                            title=f"{self.frames} frames")
+        self.view_seconds = time.perf_counter() - started
         write_status(self.live_dir, self.status())
 
     def status(self) -> dict:
@@ -144,6 +147,7 @@ class LiveRun:
         return {"frames": self.frames, "frames_given": self.given, "localised_frames": self.localised,
                 "last_status": None if last is None else last.status,
                 "frames_per_s": round(self.rate, 3), "out": str(self.out),
+                "view_refresh_s": round(self.view_seconds, 4),
                 "coverage": None if self.coverage is None else self.coverage.to_json()}
 
     def finish(self, why: str) -> dict:

@@ -60,3 +60,18 @@ def test_nothing_fused_is_no_coverage():
     c = surface_coverage(np.zeros((0, 3)), np.zeros((0, 3), int))
     assert c.fraction == 0.0 and c.radius_mm is None and not c.seen.any()
     assert c.to_json()["seen_cells"] == 0
+
+
+def test_the_ground_truth_counterpart_agrees_on_a_cap():
+    from echofusion.evaluate.surface import seen_fraction
+    from echofusion.geometry import se3
+
+    centre = np.array([10.0, -20.0, 5.0])
+    v, t = sphere_mesh(centre=centre)
+    part = cap(v, t, centre, np.array([0.3, -1.0, 0.2]), 70.0)
+    T_reference_from_mesh = se3.from_rotvec_deg([10, 20, -30], [5.0, 1.0, -2.0])
+    mesh_v = se3.apply(se3.invert(T_reference_from_mesh), v)      # the reconstruction in its own frame
+    truth = seen_fraction(v, t, mesh_v, part, T_reference_from_mesh, tolerance_mm=1.0)
+    assert truth == pytest.approx((1 - np.cos(np.radians(70))) / 2, abs=0.02)
+    assert truth == pytest.approx(surface_coverage(mesh_v, part).fraction, abs=0.02)
+    assert seen_fraction(v, t, np.zeros((0, 3)), np.zeros((0, 3), int)) == 0.0

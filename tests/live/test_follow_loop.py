@@ -100,3 +100,13 @@ def test_out_is_checked_before_the_run_starts(tmp_path):
         LiveRun(RecordingPipeline(), tmp_path / "taken", progress=False)
     with pytest.raises(OutputError, match="holds"):
         LiveRun(RecordingPipeline(), tmp_path, progress=False, inputs=[folder])
+
+
+def test_a_run_in_which_no_frame_came_writes_nothing_and_says_so(tmp_path):
+    from echofusion.errors import InputError
+
+    folder = tmp_path / "export"
+    folder.mkdir()
+    with pytest.raises(InputError, match="no frame came before the run stopped"):
+        follow(folder, tmp_path / "run", StopConditions(idle_timeout_s=0.3))
+    assert not (tmp_path / "run").exists()

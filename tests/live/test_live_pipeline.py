@@ -168,6 +168,26 @@ def test_openigtlink_loop_poses_against_the_truth(simulated, tmp_path, igtl_serv
     assert_same_poses(tmp_path / "run", batch, atol_mm=1e-4)   # the grid crossed the wire as float32
 
 
+def test_igtl_command_with_the_network(simulated, tmp_path, igtl_server):
+    """``echofusion run --igtl`` as a user runs it (its own process, the shipped network): a status
+    for every frame sent, a complete run folder."""
+    from .helpers import Scanner
+
+    seq_dir, _, config = simulated
+    seq = read_sequence(seq_dir)
+    server, port = igtl_server
+    scanner = Scanner(server, [seq.volume(i) for i in range(3)], [100.0, 100.5, 101.0])
+    scanner.start()
+    proc = echofusion("run", "--igtl", f"127.0.0.1:{port}", str(tmp_path / "run"), "--config", str(config),
+                      "--sector", str(seq_dir / "sequence.json"), "--max-frames", "3", "--idle-timeout-s", "300")
+    stdout, stderr = proc.communicate(timeout=600)
+    scanner.join(60)
+    assert proc.returncode in (0, 3), stderr          # 3: the network found the target in no frame
+    assert scanner.error is None and [k for k, _, _ in scanner.replies] == [0, 1, 2]
+    assert "receiving from OpenIGTLink" in stderr and "3 frames" in stdout
+    assert read_run(tmp_path / "run").record.frames == 3
+
+
 @pytest.mark.parametrize("argv, message", [
     (["run", "--follow", "/nonexistent/export", "OUT"], "no such folder to follow"),
     (["run", "--igtl", "localhost:notaport", "OUT"], "HOST:PORT"),
