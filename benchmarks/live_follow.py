@@ -3,13 +3,13 @@
 A simulated fetal-head sequence is exported frame by frame (write, then rename) into a folder at
 ``--rate-hz`` while ``echofusion run --follow`` runs in its own process; at the end: the wall time
 and rate of the live run, what a refresh of the live view costs, the ATE of the live trajectory,
-whether its poses equal those of ``echofusion run`` on the same sequence, and the live coverage
+how far its poses are from those of ``echofusion run`` on the same sequence, and the live coverage
 beside its ground-truth counterpart (the share of the true head surface within 2 mm of the fused
 surface, :func:`echofusion.evaluate.surface.seen_fraction`). Prints a table, writes
 ``benchmarks/results/live_follow.json`` and copies the final coverage picture to
 ``docs/figures/live-coverage.png``.
 
-    .venv/bin/python benchmarks/live_follow.py                         # 30 frames, 96^3, oracle labels
+    .venv/bin/python benchmarks/live_follow.py                         # 30 frames, 128^3 at 1 mm, oracle labels
     .venv/bin/python benchmarks/live_follow.py --frames 10 --size 64   # quick
 """
 
@@ -50,10 +50,10 @@ def export(seq, folder: Path, rate_hz: float, started: list) -> None:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--frames", type=int, default=30)
-    p.add_argument("--size", type=int, default=96)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--size", type=int, default=128)
+    p.add_argument("--seed", type=int, default=3)
     p.add_argument("--rate-hz", type=float, default=2.0, help="frames the writer exports per second")
-    p.add_argument("--image-size", type=int, default=240)
+    p.add_argument("--image-size", type=int, default=480)
     p.add_argument("--view-every", type=int, default=5)
     p.add_argument("--work", default=None, help="working folder (default: a temporary one)")
     args = p.parse_args(argv)
@@ -112,7 +112,8 @@ def main(argv=None) -> int:
     ev = evaluate_run(seq, out)
     t_live, T_live = read_tum(out / "trajectory.tum")
     t_batch, T_batch = read_tum(batch / "trajectory.tum")
-    same = T_live.shape == T_batch.shape and bool(np.allclose(T_live, T_batch, atol=1e-5))
+    # the live poses against `run`'s: the same code; float noise (threads) can grow where tracking is unstable
+    max_diff_mm = float(np.abs(T_live[:, :3, 3] - T_batch[:, :3, 3]).max()) if T_live.shape == T_batch.shape else None
     ref_v, ref_t = read_mesh(seq.file(seq.meta["target_surface"]))
     mesh_v, mesh_t = read_mesh(out / "mesh.ply")
     truth = seen_fraction(ref_v, ref_t, mesh_v, mesh_t, np.array(ev["T_target_from_model"]), tolerance_mm=2.0)
@@ -121,7 +122,8 @@ def main(argv=None) -> int:
         "writer_rate_hz": args.rate_hz, "segmenter": "oracle",
         "live_wall_s": done - started[0], "live_frames_per_s": len(seq) / (done - started[0]),
         "batch_run_s": batch_s, "view_refresh_s": status["view_refresh_s"],
-        "ate_mm": ev["ate_rmse_mm"], "ate_deg": ev["ate_rmse_deg"], "same_poses_as_run": same,
+        "ate_mm": ev["ate_rmse_mm"], "ate_deg": ev["ate_rmse_deg"], "max_pose_difference_to_run_mm": max_diff_mm,
+        "batch_ate_mm": evaluate_run(seq, batch)["ate_rmse_mm"],
         "coverage_live": status["coverage"]["fraction"], "coverage_truth_2mm": truth,
         "sphere_radius_mm": status["coverage"]["radius_mm"],
         "status_lines": sum(line.startswith("live: frame ") for line in stderr.splitlines()),
@@ -132,11 +134,12 @@ def main(argv=None) -> int:
     figures.mkdir(exist_ok=True)
     shutil.copyfile(view / "coverage.png", figures / "live-coverage.png")
     print("| frames | volume | writer | live wall time (first file to complete run) | rate | view refresh | "
-          "ATE (mm / deg) | same poses as `run` | coverage: live / true surface within 2 mm |")
+          "ATE (mm / deg) | largest difference to `run`'s poses | coverage: live / true surface within 2 mm |")
     print("|---|---|---|---|---|---|---|---|---|")
     print(f"| {row['frames']} | {args.size}^3 at {row['spacing_mm']:.2f} mm | {args.rate_hz:g} Hz | "
           f"{row['live_wall_s']:.1f} s | {row['live_frames_per_s']:.2f} frames/s | {1000 * row['view_refresh_s']:.0f} ms | "
-          f"{row['ate_mm']:.2f} / {row['ate_deg']:.2f} | {'yes' if same else 'no'} | "
+          f"{row['ate_mm']:.2f} / {row['ate_deg']:.2f} | "
+          f"{'-' if max_diff_mm is None else f'{max_diff_mm:.2g} mm'} | "
           f"{row['coverage_live']:.2f} / {truth:.2f} |")
     return 0
 

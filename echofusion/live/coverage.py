@@ -32,6 +32,7 @@ DEFAULT_CELLS = 1000
 BAND = 0.3
 MIN_FILL = 0.5
 MIN_TRIANGLES = 20
+FIT_TRIANGLES = 20000
 
 
 def fibonacci_directions(n: int) -> np.ndarray:
@@ -115,7 +116,8 @@ def surface_coverage(vertices_mm: np.ndarray, triangles: np.ndarray, cells: int 
     centroids, areas = centroids[keep], areas[keep]
     if len(areas) < MIN_TRIANGLES:
         return empty
-    centre, radius = _robust_fit(centroids, areas, band)
+    step = max(1, len(areas) // FIT_TRIANGLES)          # the sphere from a subsample: a large mesh fits as well
+    centre, radius = _robust_fit(centroids[::step], areas[::step], band)
     if centre is None:
         return empty
     offset = centroids - centre

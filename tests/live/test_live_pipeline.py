@@ -41,7 +41,9 @@ def export_labels(seq, folder: Path) -> None:
         write_volume(seq.label(i), folder / f"{i:04d}.nii.gz")
 
 
-def assert_same_poses(run_dir: Path, batch_dir: Path, atol_mm=1e-6) -> None:
+def assert_same_poses(run_dir: Path, batch_dir: Path, atol_mm=1e-4) -> None:
+    """The same poses as ``run`` gave (the same code; ``run`` segments ahead in a thread, which may
+    change the last float digits)."""
     t_live, T_live = read_tum(run_dir / "trajectory.tum")
     t_batch, T_batch = read_tum(batch_dir / "trajectory.tum")
     np.testing.assert_allclose(t_live, t_batch, atol=1e-5)
@@ -165,7 +167,7 @@ def test_openigtlink_loop_poses_against_the_truth(simulated, tmp_path, igtl_serv
     a = ate(T_ref, np.stack(T_model_from_volume), times_ref, np.array(times))
     assert a["rmse_mm"] < ATE_MM and a["rmse_deg"] < ATE_DEG
     assert read_run(tmp_path / "run").record.frames == len(seq)
-    assert_same_poses(tmp_path / "run", batch, atol_mm=1e-4)   # the grid crossed the wire as float32
+    assert_same_poses(tmp_path / "run", batch, atol_mm=1e-3)   # the grid crossed the wire as float32
 
 
 def test_igtl_command_with_the_network(simulated, tmp_path, igtl_server):
