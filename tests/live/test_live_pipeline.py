@@ -95,7 +95,7 @@ def follow_until(seq_dir, config, export, labels, out, frames_given, *extra):
     return proc
 
 
-def test_ctrl_c_finishes_the_run_and_twice_aborts_it(simulated, tmp_path):
+def test_ctrl_c_finishes_the_run_and_a_second_signal_aborts_it(simulated, tmp_path):
     seq_dir, batch, config = simulated
     seq = read_sequence(seq_dir)
     export, labels = tmp_path / "export", tmp_path / "labels"
@@ -109,12 +109,12 @@ def test_ctrl_c_finishes_the_run_and_twice_aborts_it(simulated, tmp_path):
     assert proc.returncode == 0, stderr
     assert "stopped: Ctrl-C (SIGINT) received" in stdout
     assert read_run(out).record.frames == 4
-    # SIGINT twice: the run is aborted, or (had it finished first) complete; never a partial OUT
+    # SIGTERM twice: the run is aborted, or (had it finished first) complete; never a partial OUT
     out2 = tmp_path / "run2"
     proc = follow_until(seq_dir, config, export, labels, out2, 4, "--stop-file", str(tmp_path / "never"))
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(signal.SIGTERM)
     time.sleep(0.05)
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(signal.SIGTERM)
     stdout, stderr = proc.communicate(timeout=300)
     assert proc.returncode in (0, 130), stderr
     if proc.returncode == 130:
