@@ -110,3 +110,33 @@ def test_a_run_in_which_no_frame_came_writes_nothing_and_says_so(tmp_path):
     with pytest.raises(InputError, match="no frame came before the run stopped"):
         follow(folder, tmp_path / "run", StopConditions(idle_timeout_s=0.3))
     assert not (tmp_path / "run").exists()
+
+
+class InterruptedWhileWriting(RecordingPipeline):
+    """Ctrl-C twice while the run folder is being written (after some of its files, before its seal)."""
+
+    def finish(self, out, overwrite=False):
+        import os
+        import signal
+
+        from echofusion.io.run_folder import write_run
+        from echofusion.io.trajectory import write_tum
+
+        with write_run(out, overwrite=overwrite) as run:
+            write_tum(run.trajectory, [0.0], [np.eye(4)])
+            os.kill(os.getpid(), signal.SIGINT)      # the first: "finishing the run"
+            os.kill(os.getpid(), signal.SIGINT)      # the second: abort
+            raise AssertionError("not interrupted")
+
+
+def test_ctrl_c_twice_while_the_run_is_written_leaves_no_run(tmp_path, capsys):
+    folder, out = tmp_path / "export", tmp_path / "run"
+    folder.mkdir()
+    Exporter(folder, random_volumes(2)).run()
+    run = LiveRun(InterruptedWhileWriting(), out, progress=False, inputs=[folder])
+    source = FolderSource(FolderWatcher(folder, settle_s=0))
+    with pytest.raises(KeyboardInterrupt):
+        run_live(source, run, StopWatch(StopConditions(max_frames=2)), poll_s=0.01)
+    assert not out.exists()                                    # nothing that could pass for a run
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".run")] == []   # no staging left
+    assert "again to abort" in capsys.readouterr().err
