@@ -1,6 +1,6 @@
 """Depth rendering speed and accuracy: a head-sized ellipsoid in a 128^3 volume seen by a 480 x 480 camera.
 
-Ours: :class:`echofusion.depth.DepthRenderer` (marching cubes on the foreground's bounding box,
+Ours: :class:`echofusion.probe.depth.DepthRenderer` (marching cubes on the foreground's bounding box,
 back faces culled, Open3D ``RaycastingScene`` with the cached ray bundle, rays only over the mesh's
 projected box): the default (1-voxel Gaussian smoothing of the mask, marching-cube step 2) and steps
 1 and 2 with and without smoothing. Baseline in the same run:
@@ -32,9 +32,9 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests" / "depth"))   # depth_helpers: the simulator's true surface depth
 
 from run_all import machine  # noqa: E402  (CPU, cores, library versions)
-from echofusion.depth import DepthConfig, DepthImage, DepthRenderer, surface_mesh  # noqa: E402
+from echofusion.probe.depth import DepthConfig, DepthImage, DepthRenderer, surface_mesh  # noqa: E402
 from echofusion.geometry import se3  # noqa: E402
-from echofusion.geometry.camera import camera_from_sector  # noqa: E402
+from echofusion.probe.camera import camera_from_sector  # noqa: E402
 from echofusion.geometry.sector import SectorGeometry  # noqa: E402
 from echofusion.io.volume import Volume  # noqa: E402
 

@@ -48,7 +48,7 @@ from sector_helpers import (fan_grid, fill_sector, ie33_case, rotation, signed_a
 from run_all import machine  # noqa: E402  (CPU, cores, library versions)
 from echofusion.errors import SectorNotFoundError  # noqa: E402
 from echofusion.geometry.sector import SectorGeometry  # noqa: E402
-from echofusion.geometry.sector_detect import SectorDetectConfig, detect_sector, fan_overlap  # noqa: E402
+from echofusion.probe.sector_detect import SectorDetectConfig, detect_sector, fan_overlap  # noqa: E402
 from echofusion.io.volume import Volume  # noqa: E402
 
 APEX_TOL_MM, ANGLE_TOL_DEG, MIN_OVERLAP = 1.0, 1.0, 0.95

@@ -84,3 +84,14 @@ def test_compound_refuses_zero_spacing(tmp_path, capsys):
                  "--spacing-mm", "0", "--sector", "none"]) == 2
     assert "spacing" in capsys.readouterr().err
     assert not (tmp_path / "c.nii.gz").exists()
+
+
+def test_run_help_documents_the_exit_status_of_a_run_without_the_target(capsys):
+    import pytest
+
+    from echofusion.cli.main import main
+
+    with pytest.raises(SystemExit):
+        main(["run", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "Exit status: 0 done, 2 bad input or settings, 3 done but the target was localised in no frame" in text

@@ -89,3 +89,29 @@ def test_bad_config_and_unlabelled_sequence_exit_2(small_sequence, tmp_path, cap
     assert main(["run", str(plain), str(tmp_path / "o2"), "--segmenter", "oracle"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "labels" in err[0]
+
+
+def test_a_run_that_never_localises_the_target_says_so_and_exits_3(small_sequence, tmp_path, capsys):
+    """Labels without the target (the oracle then sees nothing): the run folder is complete, the
+    summary and a plain line say that no frame was localised, exit status 3 (not 0, not 2)."""
+    import shutil
+
+    from echofusion.cli.run import NOT_LOCALISED_EXIT
+    from echofusion.io.run_folder import read_run
+    from echofusion.io.volume import read_volume, write_volume
+
+    seq = tmp_path / "seq"
+    shutil.copytree(small_sequence, seq)
+    for label in sorted((seq / "labels").iterdir()):
+        volume = read_volume(label)
+        write_volume(volume.with_array(np.zeros_like(volume.array)), label)
+    config = tmp_path / "config.toml"
+    config.write_text("image_size_px = 64\nreport = false\n")
+    out = tmp_path / "run"
+    rc = main(["run", str(seq), str(out), "--segmenter", "oracle", "--config", str(config), "--quiet"])
+    captured = capsys.readouterr()
+    assert rc == NOT_LOCALISED_EXIT == 3
+    assert "8 frames, 0 localised" in captured.out
+    err = captured.err.strip().splitlines()
+    assert len(err) == 1 and "not localised in any of the 8 frames" in err[0]
+    assert read_run(out).record.frames == 8 and json.loads((out / "metrics.json").read_text())["tracked_frames"] == 0

@@ -51,7 +51,7 @@ def _choose_sector(frames, sequence, policy: str, beam_axis="auto") -> None:
     import sys
 
     from echofusion.errors import SectorNotFoundError
-    from echofusion.geometry.sector_detect import choose_sector
+    from echofusion.probe.sector_detect import choose_sector
 
     sector = None
     if policy != "none":

@@ -62,7 +62,7 @@ def run(args) -> int:
 def geometry_report(sector, width_px: int = 480) -> dict:
     """The JSON of ``probe-geometry``: the issue's keys, plus ``sector`` (the whole geometry, as in
     ``sequence.json``'s ``probe``)."""
-    from echofusion.geometry.camera import camera_from_sector
+    from echofusion.probe.camera import camera_from_sector
 
     camera = camera_from_sector(sector, width_px)
     return {"apex_mm": [float(c) for c in sector.apex_mm], "azimuth_fov_deg": float(sector.azimuth_fov_deg),
@@ -72,7 +72,7 @@ def geometry_report(sector, width_px: int = 480) -> dict:
 
 def _measure(path, policy: str, beam_axis, frames: int, threshold: float = 0.0):
     """(sector, where it came from, its overlap with the first volume's non-zero region)."""
-    from echofusion.geometry.sector_detect import SectorDetectConfig, choose_sector, fan_overlap
+    from echofusion.probe.sector_detect import SectorDetectConfig, choose_sector, fan_overlap
 
     config = SectorDetectConfig(threshold=threshold)
     if _is_sequence(path):

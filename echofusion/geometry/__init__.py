@@ -1,1 +1,2 @@
-"""Geometry: rigid poses (``se3``), the ultrasound sector (``sector``), the virtual camera."""
+"""Geometry: rigid poses (``se3``) and the ultrasound sector model (``sector``); the sector detection,
+the virtual camera and the depth image are the probe stage (:mod:`echofusion.probe`)."""

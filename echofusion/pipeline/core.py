@@ -121,10 +121,10 @@ class Pipeline:
         self._store = FrameStore(config.keep_volumes_mb, config.work_dir or None)
         self._write_labels = config.write_segmentations and not getattr(segmenter, "is_oracle", False)
         self._progress = Progress(config.progress, expected_frames)
-        from echofusion.geometry.sector_detect import SECTOR_POLICIES
+        from echofusion.probe.sector_detect import SECTOR_POLICIES
 
         if sector is None and config.sector not in SECTOR_POLICIES:
-            from echofusion.geometry.sector_detect import choose_sector
+            from echofusion.probe.sector_detect import choose_sector
 
             sector = choose_sector(config.sector, None, None, 0)   # a sector file, read now
         if sector is not None:
@@ -136,7 +136,7 @@ class Pipeline:
         """A pipeline for ``sequence``: the sector by ``config.sector`` from its probe geometry or
         detected on frames spread over it; its frames are read again from it for the compounding."""
         from echofusion.geometry.sector import parse_beam_direction
-        from echofusion.geometry.sector_detect import choose_sector
+        from echofusion.probe.sector_detect import choose_sector
 
         config = config or PipelineConfig()
         if len(sequence) == 0:
@@ -296,7 +296,7 @@ class Pipeline:
 
     def _release_held(self) -> list[FrameResult]:
         from echofusion.geometry.sector import parse_beam_direction
-        from echofusion.geometry.sector_detect import estimate_sequence_sector
+        from echofusion.probe.sector_detect import estimate_sequence_sector
 
         with timed(self.setup_seconds, "geometry"):
             sector = estimate_sequence_sector([f.volume for f in self._held],

@@ -77,8 +77,8 @@ class Geometry:
 def make_geometry(sector, config) -> Geometry:
     """The stage objects of a run with ``sector`` (volume frame) and ``config`` (PipelineConfig).
     The model frame of each fragment is the volume frame of its first frame."""
-    from echofusion.depth import DepthRenderer
-    from echofusion.geometry.camera import camera_from_sector
+    from echofusion.probe.depth import DepthRenderer
+    from echofusion.probe.camera import camera_from_sector
     from echofusion.slam.tracker import Tracker
 
     camera = camera_from_sector(sector, config.image_size_px)

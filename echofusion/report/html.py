@@ -173,8 +173,8 @@ def _frames_sections(run_dir: Path, sequence: Sequence | None, metrics: dict | N
     camera = (metrics or {}).get("camera")
     if not camera:
         return "<p class='note'>no camera in metrics.json: no depth images</p>", slider
-    from echofusion.depth import DepthRenderer
-    from echofusion.geometry.camera import VirtualCamera
+    from echofusion.probe.depth import DepthRenderer
+    from echofusion.probe.camera import VirtualCamera
 
     renderer = DepthRenderer(VirtualCamera.from_json(camera))
     items = []

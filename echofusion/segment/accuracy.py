@@ -2,7 +2,7 @@
 
 Per frame: Dice against the full label (frames showing the target); the mean distance (mm) of the
 probe-facing surface of the prediction (the surface the virtual camera at the probe apex sees,
-from :mod:`echofusion.depth`) to the true target surface (the sequence's ``target_surface`` mesh
+from :mod:`echofusion.probe.depth`) to the true target surface (the sequence's ``target_surface`` mesh
 moved into the volume frame with the ground-truth pose, or else the boundary of the full label);
 and on frames without the target, the predicted foreground as a fraction of the volume.
 """
@@ -78,8 +78,8 @@ def evaluate_sequence(segmenter, sequence, name: str = "", max_frames: int | Non
                       min_visible_voxels: int = 1) -> list[FrameAccuracy]:
     """Segment every frame of ``sequence`` (which must have labels and a probe geometry for the
     surface distance) and measure it against the full labels."""
-    from echofusion.depth import DepthRenderer
-    from echofusion.geometry.camera import camera_from_sector
+    from echofusion.probe.depth import DepthRenderer
+    from echofusion.probe.camera import camera_from_sector
 
     renderer = DepthRenderer(camera_from_sector(sequence.probe)) if sequence.probe is not None else None
     distance = SurfaceDistance(sequence) if renderer is not None else None

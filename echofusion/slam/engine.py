@@ -45,7 +45,22 @@ def _o3d():
         raise MissingDependencyError(
             f"Open3D is needed for tracking ({exc}); install it with `pip install open3d-cpu` "
             "(and the system library libusb-1.0: `apt-get install libusb-1.0-0`)") from None
+    quiet(o3d)
     return o3d, o3c
+
+
+def open3d():
+    """The ``open3d`` module, its console messages silenced (:func:`quiet`); for the other modules
+    that call Open3D (the depth renderer)."""
+    return _o3d()[0]
+
+
+def quiet(o3d) -> None:
+    """Only Open3D's errors on the console. Its infos and warnings go to stdout, coloured, whatever
+    ``--quiet`` says, and break the progress line: about 90 lines per 40-frame run, e.g. "Reallocating
+    N fragments for EstimateRange" and "Could not generate full range map" from ``ray_cast``, a
+    condition :meth:`TSDFEngine.render` handles (it casts again)."""
+    o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 
 
 def _check(tsdf: TSDFConfig, icp: ICPConfig) -> None:

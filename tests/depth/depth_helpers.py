@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from echofusion.depth import DepthConfig, DepthImage, DepthRenderer
+from echofusion.probe.depth import DepthConfig, DepthImage, DepthRenderer
 from echofusion.geometry import se3
 
 

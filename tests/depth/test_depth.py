@@ -5,9 +5,9 @@ import pytest
 
 from echofusion.errors import InputError
 from echofusion.geometry import se3
-from echofusion.geometry.camera import camera_from_sector
+from echofusion.probe.camera import camera_from_sector
 from echofusion.geometry.sector import SectorGeometry
-from echofusion.depth import DepthConfig, DepthRenderer, DepthImage, render_depth, surface_mesh, vertex_map, normal_map
+from echofusion.probe.depth import DepthConfig, DepthRenderer, DepthImage, render_depth, surface_mesh, vertex_map, normal_map
 from echofusion.io.volume import Volume
 from echofusion.segment.base import SegmentationResult
 

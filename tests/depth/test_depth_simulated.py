@@ -3,8 +3,8 @@
 import numpy as np
 
 from depth_helpers import true_surface_depth
-from echofusion.depth import DepthConfig, DepthRenderer
-from echofusion.geometry.camera import camera_from_sector
+from echofusion.probe.depth import DepthConfig, DepthRenderer
+from echofusion.probe.camera import camera_from_sector
 from echofusion.simulate import SimulationConfig, iter_frames
 
 

@@ -8,7 +8,7 @@ import pytest
 from echofusion.conventions import BEAM_AXES
 from echofusion.errors import InputError
 from echofusion.geometry import se3
-from echofusion.geometry.camera import VirtualCamera, camera_from_sector
+from echofusion.probe.camera import VirtualCamera, camera_from_sector
 from echofusion.geometry.sector import SectorGeometry
 
 

@@ -7,7 +7,7 @@ import pytest
 
 from echofusion.errors import InputError, SectorNotFoundError
 from echofusion.geometry.sector import SectorGeometry
-from echofusion.geometry.sector_detect import detect_sector, estimate_sequence_sector, infer_beam_axis
+from echofusion.probe.sector_detect import detect_sector, estimate_sequence_sector, infer_beam_axis
 from echofusion.io.volume import Volume
 from sector_helpers import assert_sector_close
 
@@ -180,7 +180,7 @@ def test_non_finite_volume_is_an_input_error():
 def test_annotation_outside_and_noise_floor(make_sector_volume, rng):
     """A burnt-in annotation block outside the sector is ignored; a noise floor outside the sector
     is cut by the threshold."""
-    from echofusion.geometry.sector_detect import SectorDetectConfig
+    from echofusion.probe.sector_detect import SectorDetectConfig
 
     truth = CASES["pyramid"]
     volume = make_sector_volume(truth, blob_mm=6.0, seed=8)
@@ -202,7 +202,7 @@ def test_pyramid_is_detected_as_one_apex(make_sector_volume):
 
 
 def test_spread_indices_cover_the_sequence():
-    from echofusion.geometry.sector_detect import spread_indices
+    from echofusion.probe.sector_detect import spread_indices
 
     assert spread_indices(60, 3) == [0, 30, 59]   # np.round: 29.5 -> 30
     assert spread_indices(2, 3) == [0, 1]

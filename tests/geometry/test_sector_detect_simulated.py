@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from echofusion.geometry.sector_detect import detect_sector, estimate_sequence_sector
+from echofusion.probe.sector_detect import detect_sector, estimate_sequence_sector
 from echofusion.simulate import SimulationConfig, iter_frames, simulate_sequence
 from sector_helpers import assert_sector_close
 

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from echofusion.errors import InputError, SectorNotFoundError
-from echofusion.geometry.camera import camera_from_sector
+from echofusion.probe.camera import camera_from_sector
 from echofusion.geometry.sector import SectorGeometry, parse_beam_direction, sector_axes
-from echofusion.geometry.sector_detect import detect_sector, fan_overlap
+from echofusion.probe.sector_detect import detect_sector, fan_overlap
 from sector_helpers import fan_grid, fill_sector, ie33_case, rotation, signed_axis_rotation, turned
 
 APEX_TOL_MM, ANGLE_TOL_DEG = 1.0, 1.0   # the figures

@@ -9,7 +9,7 @@ import pytest
 
 from echofusion.cli.main import build_parser, main
 from echofusion.geometry.sector import SectorGeometry
-from echofusion.geometry.sector_detect import EXPLICIT_HINT, choose_sector
+from echofusion.probe.sector_detect import EXPLICIT_HINT, choose_sector
 from echofusion.io.sector_file import read_sector_file
 from echofusion.io.volume import write_volume
 from sector_helpers import fill_sector, sector_grid

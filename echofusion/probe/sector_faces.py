@@ -65,7 +65,7 @@ def detect_faces(volume: Volume, mask3d: np.ndarray, config, beam_hint: np.ndarr
         if score > best_score:
             best, best_score = candidate, score
     if best is None:
-        from echofusion.geometry.sector_detect import EXPLICIT_HINT
+        from echofusion.probe.sector_detect import EXPLICIT_HINT
 
         where = "" if beam_hint is None else f" with a beam within {config.max_hint_angle_deg:g} deg of the one given"
         raise SectorNotFoundError(f"no ultrasound sector: no two pairs of flat sides of the non-zero region converge "

@@ -16,9 +16,9 @@ import dataclasses
 
 import numpy as np
 
-from echofusion.errors import InputError, MissingDependencyError
+from echofusion.errors import InputError
 from echofusion.geometry import se3
-from echofusion.geometry.camera import VirtualCamera
+from echofusion.probe.camera import VirtualCamera
 from echofusion.io.volume import Volume
 
 
@@ -52,11 +52,9 @@ class DepthImage:
 
 
 def _open3d():
-    try:
-        import open3d as o3d
-    except ImportError as exc:  # pragma: no cover - depends on the installation
-        raise MissingDependencyError(f"the depth renderer needs Open3D: pip install open3d-cpu ({exc})") from None
-    return o3d
+    from echofusion.slam.engine import open3d   # the one Open3D adapter: imported and silenced there
+
+    return open3d()
 
 
 class DepthRenderer:

@@ -12,7 +12,7 @@ With ``refine`` each Hough line is refined by a total-least-squares fit to the s
 contour (``skimage.measure.find_contours``) near it and the pair is fitted jointly as a fan
 symmetric about the beam direction; without it this is the paper's plain Hough step, the baseline
 of ``benchmarks/probe_geometry.py``. It assumes a beam along a volume axis and a fan symmetric
-about it; :mod:`echofusion.geometry.sector_faces` does not.
+about it; :mod:`echofusion.probe.sector_faces` does not.
 """
 
 from __future__ import annotations

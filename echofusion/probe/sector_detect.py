@@ -4,11 +4,11 @@ wide (and how tilted) its fans are.
 Two methods (``SectorDetectConfig.method``):
 
 - ``"faces"`` (default): each of the four faces of the sector fitted on its own in 3D
-  (:mod:`echofusion.geometry.sector_faces`): tilted and asymmetric fans, beams in any direction
+  (:mod:`echofusion.probe.sector_faces`): tilted and asymmetric fans, beams in any direction
   (found from the data), pyramid and curvilinear probes, coarse (6 mm) and fine (0.3 mm) voxels,
   any direction matrix;
 - ``"hough"``: the paper's procedure on the two central slices through a named beam axis
-  (:mod:`echofusion.geometry.sector_hough`; with ``refine=False`` exactly the paper's plain Hough
+  (:mod:`echofusion.probe.sector_hough`; with ``refine=False`` exactly the paper's plain Hough
   lines, the baseline of ``benchmarks/probe_geometry.py``).
 
 Both check the result against the data (the fitted sector must cover the non-zero region with a high
@@ -95,10 +95,10 @@ def detect_sector(volume: Volume, beam_axis="auto", config: SectorDetectConfig |
     if int(mask3d.sum()) < config.min_voxels:
         raise SectorNotFoundError(f"no ultrasound sector: only {int(mask3d.sum())} voxels above {config.threshold:g}")
     if config.method == "faces":
-        from echofusion.geometry.sector_faces import detect_faces
+        from echofusion.probe.sector_faces import detect_faces
 
         return detect_faces(volume, mask3d, config, hint)
-    from echofusion.geometry.sector_hough import detect_hough
+    from echofusion.probe.sector_hough import detect_hough
 
     # Physical points (x, y, z) of the non-zero voxels; a regular subsample of at most
     # ``max_points`` is plenty for the beam axis, the slice extents (padded) and the radii.
