@@ -12,19 +12,11 @@ from echofusion.compound.config import CompoundConfig
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.io.volume import Volume
 
-def _voxel_points_mm(volume: Volume) -> np.ndarray:
-    """(Z, Y, X, 3) physical points (x, y, z) of every voxel centre, mm."""
-    nz, ny, nx = volume.shape
-    k, j, i = np.meshgrid(np.arange(nz), np.arange(ny), np.arange(nx), indexing="ij")
-    idx = np.stack([i, j, k], axis=-1).reshape(-1, 3).astype(np.float64)
-    return volume.physical_points(idx).reshape(nz, ny, nx, 3)
-
-
 def sector_mask(volume: Volume, sector: SectorGeometry | None) -> np.ndarray:
     """(Z, Y, X) float32: 1 for voxels inside ``sector`` (all voxels when it is None), else 0."""
     if sector is None:
         return np.ones(volume.shape, np.float32)
-    return sector.contains(_voxel_points_mm(volume)).astype(np.float32)
+    return sector.grid_contains(volume.T_volume_from_index(), volume.shape).astype(np.float32)
 
 
 def _ramp(x: np.ndarray, width: float) -> np.ndarray:
@@ -69,7 +61,7 @@ def shadow_weight(volume: Volume, sector: SectorGeometry | None, threshold: floa
     in_front = np.cumsum(excess, axis=axis) - excess
     if sign < 0:
         in_front = np.flip(in_front, axis)
-    return np.exp(-strength * in_front).astype(np.float32)
+    return np.exp(-strength * in_front).astype(np.float32, copy=False)
 
 
 def geometric_weights(volume: Volume, sector: SectorGeometry | None,
@@ -79,10 +71,8 @@ def geometric_weights(volume: Volume, sector: SectorGeometry | None,
     to 1 over the falloffs inside it. The same for every frame of a sequence: cache it."""
     face = _ramp(_face_distance_mm(volume), config.edge_falloff_mm)
     if sector is not None:
-        pts = _voxel_points_mm(volume)
-        az, el, r = sector.beam_coordinates(pts)
-        inside = sector.contains(pts)
-        del pts
+        az, el, r = sector.grid_beam_coordinates(volume.T_volume_from_index(), volume.shape)
+        inside = sector.beam_inside(az, el, r)
         margin_deg = np.minimum(sector.azimuth_fov_deg / 2 - np.degrees(np.abs(az)),
                                 sector.elevation_fov_deg / 2 - np.degrees(np.abs(el)))
         edge = _ramp(margin_deg, config.edge_falloff_deg)
@@ -113,4 +103,4 @@ def quality_weights(volume: Volume, sector: SectorGeometry | None, config: Compo
     quality = depth_weight * shadow_weight(volume, sector, config.shadow_threshold, config.shadow_strength)
     quality = np.maximum(quality, np.float32(config.min_weight))
     # the edge taper multiplies after the floor, so that the weight still falls to 0 at the edge
-    return (quality * taper).astype(np.float32)
+    return (quality * taper).astype(np.float32, copy=False)

@@ -221,6 +221,35 @@ class SectorGeometry:
         radius = np.sqrt(du**2 + dv**2 + (w + self.azimuth_offset_mm) ** 2)
         return azimuth, elevation, radius
 
+    def grid_beam_coordinates(self, T_volume_from_index: np.ndarray, shape_zyx) -> tuple[np.ndarray, ...]:
+        """:meth:`beam_coordinates` of every voxel centre of a grid (``T_volume_from_index``: 4x4
+        from (x, y, z) voxel index to the volume frame, mm): (Z, Y, X) float32 azimuth (rad),
+        elevation (rad) and range (mm). The grid is affine, so each component along ``b``, ``u``,
+        ``v`` is a sum of three 1D terms: no (N, 3) array of points (a 128^3 grid in a few tens
+        of ms, not seconds)."""
+        T = np.asarray(T_volume_from_index, float)
+        nz, ny, nx = (int(n) for n in shape_zyx)
+        b, u, v = self.axes()
+        origin = T[:3, 3] - np.asarray(self.apex_mm, float)
+
+        def along(axis):   # (Z, Y, X) float32 component of (p - apex) along ``axis``
+            step = T[:3, :3].T @ axis          # per unit index step in x, y, z
+            return (np.float32(origin @ axis) + (np.arange(nz, dtype=np.float32) * np.float32(step[2]))[:, None, None]
+                    + (np.arange(ny, dtype=np.float32) * np.float32(step[1]))[None, :, None]
+                    + (np.arange(nx, dtype=np.float32) * np.float32(step[0]))[None, None, :])
+
+        w, du, dv = along(b), along(u), along(v)
+        wa = w + np.float32(self.azimuth_offset_mm)
+        azimuth = np.arctan2(du, wa)
+        elevation = np.arctan2(dv, w + np.float32(self.elevation_offset_mm))
+        radius = np.sqrt(du * du + dv * dv + wa * wa)
+        return azimuth, elevation, radius
+
+    def grid_contains(self, T_volume_from_index: np.ndarray, shape_zyx) -> np.ndarray:
+        """(Z, Y, X) bool: :meth:`contains` of every voxel centre of a grid (see
+        :meth:`grid_beam_coordinates`)."""
+        return self.beam_inside(*self.grid_beam_coordinates(T_volume_from_index, shape_zyx))
+
     def points_from_beam(self, azimuth_rad, elevation_rad, radius_mm) -> np.ndarray:
         """Inverse of :meth:`beam_coordinates`: (..., 3) points (x, y, z) in the volume frame, mm."""
         ta, te = np.tan(azimuth_rad), np.tan(elevation_rad)
@@ -241,7 +270,10 @@ class SectorGeometry:
 
     def contains(self, points_mm: np.ndarray) -> np.ndarray:
         """Boolean mask of (..., 3) points (x, y, z, mm) that lie inside the sector."""
-        az, el, r = self.beam_coordinates(points_mm)
+        return self.beam_inside(*self.beam_coordinates(points_mm))
+
+    def beam_inside(self, az, el, r) -> np.ndarray:
+        """Boolean mask of beam coordinates (azimuth, elevation rad; range mm) inside the sector."""
         half_az = math.radians(self.azimuth_fov_deg) / 2
         half_el = math.radians(self.elevation_fov_deg) / 2
         az = az - math.radians(self.azimuth_tilt_deg)

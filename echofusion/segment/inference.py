@@ -40,8 +40,11 @@ def pad_to_multiple(array: np.ndarray, multiple: int = 8) -> tuple[np.ndarray, t
 
 def foreground_probability(logits: np.ndarray) -> np.ndarray:
     """(2, Z, Y, X) logits (background, target) -> (Z, Y, X) float32 softmax probability of the target."""
-    diff = np.clip(logits[0].astype(np.float32) - logits[1].astype(np.float32), -80.0, 80.0)
-    return (1.0 / (1.0 + np.exp(diff))).astype(np.float32)
+    p = np.subtract(logits[0], logits[1], dtype=np.float32)      # in place from here: one array
+    np.clip(p, -80.0, 80.0, out=p)
+    np.exp(p, out=p)
+    p += np.float32(1.0)
+    return np.reciprocal(p, out=p)
 
 
 class TorchRunner:

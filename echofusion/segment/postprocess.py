@@ -59,12 +59,21 @@ def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
                          mode: str = "largest") -> tuple[np.ndarray, np.ndarray]:
     """(probability, mask): the mask ``probability >= threshold`` after :func:`clean_mask`, and the
     probability zeroed farther than 2 voxels from it (so a depth renderer thresholding the
-    probability sees the same surface)."""
+    probability sees the same surface). The work runs on the bounding box of the raw mask (grown
+    by the 2-voxel neighbourhood); outside it the mask is empty and the probability below the
+    threshold is set to 0 as well: the same result as on the whole grid, at the box's cost."""
     raw = probability >= threshold
-    keep = clean_mask(raw, mode)
-    if np.array_equal(keep, raw):
-        return probability, keep.astype(np.uint8)
-    near = ndimage.binary_dilation(keep, iterations=2)
-    prob = np.where(near, probability, 0.0).astype(np.float32)
-    prob[keep] = np.maximum(prob[keep], np.float32(threshold))       # filled holes count as target
-    return prob, keep.astype(np.uint8)
+    if not raw.any():
+        return probability, raw.astype(np.uint8)
+    box = _bounding_box(raw, margin=3)
+    keep_box = clean_mask(raw[box], mode)
+    keep = np.zeros(raw.shape, np.uint8)
+    keep[box] = keep_box
+    if np.array_equal(keep_box, raw[box]):
+        return probability, keep
+    near = ndimage.binary_dilation(keep_box, iterations=2)
+    prob = np.zeros(probability.shape, np.float32)
+    prob[box] = np.where(near, probability[box], 0.0)
+    inner = prob[box]
+    inner[keep_box] = np.maximum(inner[keep_box], np.float32(threshold))       # filled holes count as target
+    return prob, keep

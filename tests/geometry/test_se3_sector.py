@@ -85,3 +85,28 @@ def test_sector_from_json_rejects_bad_values(bad):
     d = bad if isinstance(bad, str) else {**d, **bad}
     with pytest.raises(InputError):
         SectorGeometry.from_json(d)
+
+
+def test_grid_beam_coordinates_match_the_pointwise_ones_on_an_oblique_grid():
+    """The separable per-grid computation equals beam_coordinates/contains of every voxel centre
+    (float32 against float64), on a rotated, anisotropic grid and a curvilinear, tilted sector."""
+    from scipy.spatial.transform import Rotation
+
+    from echofusion.io.volume import Volume
+
+    direction = Rotation.from_euler("xyz", [12, -25, 40], degrees=True).as_matrix()
+    volume = Volume(np.zeros((20, 24, 28), np.float32), (1.5, 1.0, 0.8), (-10.0, 3.0, 5.0), direction)
+    sector = SectorGeometry(apex_mm=(2.0, -4.0, 8.0), beam_axis="+y", azimuth_fov_deg=70.0, elevation_fov_deg=50.0,
+                            azimuth_offset_mm=0.0, elevation_offset_mm=6.0, azimuth_tilt_deg=5.0,
+                            radius_min_mm=3.0, radius_max_mm=30.0)
+    nz, ny, nx = volume.shape
+    k, j, i = np.meshgrid(np.arange(nz), np.arange(ny), np.arange(nx), indexing="ij")
+    points = volume.physical_points(np.stack([i, j, k], -1).reshape(-1, 3).astype(float)).reshape(nz, ny, nx, 3)
+    expected = sector.beam_coordinates(points)
+    got = sector.grid_beam_coordinates(volume.T_volume_from_index(), volume.shape)
+    for e, g, atol in zip(expected, got, (1e-5, 1e-5, 1e-4)):
+        assert g.shape == (nz, ny, nx) and g.dtype == np.float32
+        np.testing.assert_allclose(g, e, atol=atol)
+    inside = sector.contains(points)
+    assert 0.05 < inside.mean() < 0.95
+    assert np.mean(sector.grid_contains(volume.T_volume_from_index(), volume.shape) != inside) < 1e-3

@@ -257,3 +257,29 @@ def test_segment_cli_writes_a_slicer_segmentation(weights_file, tmp_path):
     assert slicerio.segment_names(seg) == ["fetal-head"]
     np.testing.assert_array_equal(slicerio.segment_mask(seg, "fetal-head"), plain.array.transpose(2, 1, 0) > 0)
     np.testing.assert_allclose(seg["ijkToLPS"], plain.T_volume_from_index(), atol=1e-6)
+
+
+@pytest.mark.parametrize("mode", ["largest", "clean"])
+def test_restrict_probability_on_the_box_equals_the_whole_grid(mode):
+    """The post-processing runs on the raw mask's bounding box; the answer is the whole-grid one
+    (written out here: clean the full mask, dilate it by 2, zero the probability elsewhere)."""
+    from scipy import ndimage
+
+    from echofusion.segment.postprocess import clean_mask, restrict_probability
+
+    rng = np.random.default_rng(4)
+    prob = np.zeros((40, 44, 48), np.float32)
+    z, y, x = np.ogrid[:40, :44, :48]
+    prob[((z - 20) ** 2 + (y - 22) ** 2 + (x - 20) ** 2) < 80] = 0.9         # the target
+    prob[30:33, 5:8, 40:44] = 0.7                                            # a false detection
+    prob += rng.random(prob.shape, dtype=np.float32) * 0.3                 # below the threshold
+    prob[0, 0, 0] = 0.6                                                      # at the grid's corner
+    raw = prob >= 0.5
+    keep = clean_mask(raw, mode)
+    near = ndimage.binary_dilation(keep, iterations=2)
+    expected = np.where(near, prob, 0.0).astype(np.float32)
+    expected[keep] = np.maximum(expected[keep], np.float32(0.5))
+    got_prob, got_mask = restrict_probability(prob, 0.5, mode)
+    np.testing.assert_array_equal(got_mask, keep.astype(np.uint8))
+    np.testing.assert_array_equal(got_prob, expected)
+    assert got_mask[0, 0, 0] == 0 and got_mask[20, 22, 20] == 1
