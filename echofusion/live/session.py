@@ -119,7 +119,8 @@ class LiveRun:
     def status_line(self, frame: LiveFrame, result) -> str:
         reason = f" ({result.reason})" if getattr(result, "reason", None) else ""
         coverage = "" if self.coverage is None else f", coverage {100 * self.coverage.fraction:.0f} %"
-        return (f"live: frame {result.index + 1} {frame.name}: {result.status}{reason}; {self.localised} localised, "
+        localised = sum(r.T_model_from_volume is not None for r in self.results[:result.index + 1])
+        return (f"live: frame {result.index + 1} {frame.name}: {result.status}{reason}; {localised} localised, "
                 f"{self.rate:.2f} frames/s{coverage}")
 
     def refresh_view(self) -> None:
