@@ -167,7 +167,8 @@ def test_openigtlink_loop_poses_against_the_truth(simulated, tmp_path, igtl_serv
     a = ate(T_ref, np.stack(T_model_from_volume), times_ref, np.array(times))
     assert a["rmse_mm"] < ATE_MM and a["rmse_deg"] < ATE_DEG
     assert read_run(tmp_path / "run").record.frames == len(seq)
-    assert_same_poses(tmp_path / "run", batch, atol_mm=1e-3)   # the grid crossed the wire as float32
+    assert_same_poses(tmp_path / "run", batch, atol_mm=1e-3)
+    assert all(r.segmentation is None for r in run.pipeline.results)   # memory stays bounded on a long scan   # the grid crossed the wire as float32
 
 
 def test_igtl_command_with_the_network(simulated, tmp_path, igtl_server):
