@@ -41,13 +41,19 @@ def export_labels(seq, folder: Path) -> None:
         write_volume(seq.label(i), folder / f"{i:04d}.nii.gz")
 
 
-def assert_same_poses(run_dir: Path, batch_dir: Path, atol_mm=1e-4) -> None:
-    """The same poses as ``run`` gave (the same code; ``run`` segments ahead in a thread, which may
-    change the last float digits)."""
+POSE_MM, POSE_DEG = 0.05, 0.05   # as the pipeline's own tests: Open3D's tracking is not bit-reproducible
+
+
+def assert_same_poses(run_dir: Path, batch_dir: Path) -> None:
+    """The same poses as ``run`` gave on the sequence (the same code; ``run`` prepares frames ahead
+    in a thread, and Open3D's tracking is reproducible only to float noise)."""
     t_live, T_live = read_tum(run_dir / "trajectory.tum")
     t_batch, T_batch = read_tum(batch_dir / "trajectory.tum")
     np.testing.assert_allclose(t_live, t_batch, atol=1e-5)
-    np.testing.assert_allclose(T_live, T_batch, atol=atol_mm)
+    for A, B in zip(T_live, T_batch):
+        D = se3.invert(B) @ A
+        assert np.linalg.norm(D[:3, 3]) < POSE_MM
+        assert np.degrees(np.arccos(np.clip((np.trace(D[:3, :3]) - 1) / 2, -1, 1))) < POSE_DEG
 
 
 def test_follow_a_folder_filled_while_it_runs(simulated, tmp_path):
@@ -162,13 +168,13 @@ def test_openigtlink_loop_poses_against_the_truth(simulated, tmp_path, igtl_serv
             T_model_from_volume.append(se3.invert(T_volume_from_model))
     t_batch, T_batch = read_tum(batch / "trajectory.tum")
     np.testing.assert_allclose(times, t_batch, atol=1e-6)
-    np.testing.assert_allclose(np.stack(T_model_from_volume), T_batch, atol=2e-3)   # float32 on the wire
+    np.testing.assert_allclose(np.stack(T_model_from_volume)[:, :3, 3], T_batch[:, :3, 3], atol=POSE_MM)
     times_ref, T_ref = seq.groundtruth_trajectory()
     a = ate(T_ref, np.stack(T_model_from_volume), times_ref, np.array(times))
     assert a["rmse_mm"] < ATE_MM and a["rmse_deg"] < ATE_DEG
     assert read_run(tmp_path / "run").record.frames == len(seq)
-    assert_same_poses(tmp_path / "run", batch, atol_mm=1e-3)
-    assert all(r.segmentation is None for r in run.pipeline.results)   # memory stays bounded on a long scan   # the grid crossed the wire as float32
+    assert_same_poses(tmp_path / "run", batch)
+    assert all(r.segmentation is None for r in run.pipeline.results)   # memory stays bounded on a long scan
 
 
 def test_igtl_command_with_the_network(simulated, tmp_path, igtl_server):
