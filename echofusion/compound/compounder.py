@@ -1,7 +1,7 @@
 """The compounder: resample each volume into the model-frame grid and combine.
 
-Each volume's weighted data ``data * w`` and its weight ``w`` are resampled by ONE SimpleITK
-``ResampleImageFilter`` with one setting (grid, transform, interpolator, default value), so both
+Each volume's weighted data ``data * w`` and its weight ``w`` are resampled by ONE
+:class:`~echofusion.geometry.resample.Resampler` (a SimpleITK ``ResampleImageFilter``) with one setting (grid, transform, interpolator, default value), so both
 see exactly the same interpolation and border handling (two scalar executions: about 1.6x faster than one
 two-component image, measured); the value a volume gives a grid voxel is ``R(data * w) / R(w)``
 (normalised interpolation), which keeps the zeros outside the sector from bleeding into the result.
@@ -17,10 +17,10 @@ from echofusion.compound.grid import footprint_points_mm, grid_for_volumes
 from echofusion.compound.weights import geometric_weights, quality_weights, sector_mask
 from echofusion.errors import InputError
 from echofusion.geometry import se3
+from echofusion.geometry.resample import Resampler
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.io.volume import Volume
 
-_INTERPOLATORS = {"linear": sitk.sitkLinear, "nearest": sitk.sitkNearestNeighbor}
 _EPS = 1e-6
 
 
@@ -100,21 +100,11 @@ class Compounder:
             image.SetSpacing(volume.spacing_xyz_mm)
             image.SetOrigin(volume.origin_xyz_mm)
             image.SetDirection(volume.direction.flatten().tolist())
-        T_volume_from_model = se3.invert(T)
-        transform = sitk.AffineTransform(3)
-        transform.SetMatrix(T_volume_from_model[:3, :3].flatten().tolist())
-        transform.SetTranslation(T_volume_from_model[:3, 3].tolist())
         start_xyz = [region[2].start, region[1].start, region[0].start]
-        resampler = sitk.ResampleImageFilter()  # one filter, one setting, for data and weight
-        resampler.SetSize([int(region[a].stop - region[a].start) for a in (2, 1, 0)])
-        resampler.SetOutputOrigin(self.grid.physical_points(np.array([start_xyz], float))[0].tolist())
-        resampler.SetOutputSpacing(self.grid.spacing_xyz_mm)
-        resampler.SetOutputDirection(self.grid.direction.flatten().tolist())
-        resampler.SetTransform(transform)
-        resampler.SetInterpolator(_INTERPOLATORS[self.config.interpolation])
-        resampler.SetDefaultPixelValue(0.0)
-        resampler.SetOutputPixelType(sitk.sitkFloat32)
-        num, den = resampler.Execute(weighted), resampler.Execute(weight)
+        resampler = Resampler([int(region[a].stop - region[a].start) for a in (2, 1, 0)],   # one setting for both
+                              self.grid.physical_points(np.array([start_xyz], float))[0], self.grid.spacing_xyz_mm,
+                              self.grid.direction, se3.invert(T), self.config.interpolation, 0.0, sitk.sitkFloat32)
+        num, den = resampler(weighted), resampler(weight)
         # views valid while the images live: the caller keeps them
         return region, sitk.GetArrayViewFromImage(num), sitk.GetArrayViewFromImage(den), (num, den)
 

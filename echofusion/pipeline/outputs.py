@@ -42,7 +42,7 @@ def make_segmenter(kind: str, sequence, weights: str | Path | None = None,
         from echofusion.segment.inference import load_segmenter
         from echofusion.segment.weights import choose_target
 
-        return load_segmenter(weights, target=choose_target(target, sequence.target if sequence else None, weights),
+        return load_segmenter(weights, target=choose_target(target, sequence.target if sequence is not None else None, weights),
                               threads=threads)
     raise InputError(f"unknown segmenter '{kind}' (unet or oracle)")
 

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from echofusion.errors import InputError
+from echofusion.geometry.resample import resample_to_spacing
 from echofusion.io.volume import Volume
 from echofusion.segment.network import Normalisation
 
@@ -128,20 +129,6 @@ def split_by_sequence(entries: list[SequenceEntry], val_fraction: float = 0.2, s
     if not train:
         raise InputError("no training sequences left after the train/validation split")
     return sorted(train, key=lambda e: e.name), sorted(val, key=lambda e: e.name)
-
-
-def resample_to_spacing(volume: Volume, spacing_mm: float, label: bool = False) -> Volume:
-    """``volume`` resampled to isotropic ``spacing_mm`` over the same extent (SimpleITK; linear for
-    images, nearest neighbour for labels). Returned unchanged when already on that spacing."""
-    if np.allclose(volume.spacing_zyx_mm, spacing_mm, rtol=1e-4):
-        return volume
-    import SimpleITK as sitk
-
-    image = volume.to_sitk()
-    size = [max(1, int(round(n * s / spacing_mm))) for n, s in zip(image.GetSize(), image.GetSpacing())]
-    out = sitk.Resample(image, size, sitk.Transform(), sitk.sitkNearestNeighbor if label else sitk.sitkLinear,
-                        image.GetOrigin(), (spacing_mm,) * 3, image.GetDirection(), 0.0, image.GetPixelID())
-    return Volume.from_sitk(out)
 
 
 def load_frames(entry: SequenceEntry, labels: str = "weak", spacing_mm: float | None = None,

@@ -120,15 +120,6 @@ def make_runner(net, backend: str = "auto", device: str = "cpu", threads: int | 
     return OpenVINORunner(net, threads)
 
 
-def _resample_like(array: np.ndarray, src: Volume, dst: Volume, linear: bool) -> np.ndarray:
-    import SimpleITK as sitk
-
-    image = src.with_array(array).to_sitk()
-    out = sitk.Resample(image, dst.to_sitk(), sitk.Transform(), sitk.sitkLinear if linear else sitk.sitkNearestNeighbor,
-                        0.0, image.GetPixelID())
-    return sitk.GetArrayFromImage(out)
-
-
 @dataclasses.dataclass
 class UNetSegmenter:
     """The tissue discriminator as a :class:`~echofusion.segment.base.Segmenter`.
@@ -149,7 +140,7 @@ class UNetSegmenter:
 
     def probability(self, volume: Volume) -> np.ndarray:
         """(Z, Y, X) float32 foreground probability on ``volume``'s grid."""
-        from echofusion.segment.data import resample_to_spacing
+        from echofusion.geometry.resample import resample_onto, resample_to_spacing
 
         if volume.array.ndim != 3:
             raise InputError(f"expected a 3D volume, got shape {volume.array.shape}")
@@ -161,7 +152,7 @@ class UNetSegmenter:
         logits = self.runner(padded[None, None])
         prob = foreground_probability(logits)[crop]
         if work.array.shape != volume.array.shape or not np.allclose(work.spacing_zyx_mm, volume.spacing_zyx_mm):
-            prob = _resample_like(prob, work, volume, linear=True).astype(np.float32)
+            prob = resample_onto(prob, work, volume, "linear").astype(np.float32)
         return np.clip(prob, 0.0, 1.0)
 
     def segment(self, volume: Volume, frame_index: int | None = None) -> SegmentationResult:

@@ -58,13 +58,13 @@ def resample_linear(source_zyx: np.ndarray, T_source_index_from_target_index: np
     voxel plane ignores a NaN neighbour across it; its value is exact)."""
     import SimpleITK as sitk
 
+    from echofusion.geometry.resample import Resampler
+
     # one NaN voxel around the source: SimpleITK would clamp samples within half a voxel outside it
     A = np.asarray(T_source_index_from_target_index, float).copy()
     A[:3, 3] += 1.0
     padded = np.pad(np.asarray(source_zyx, np.float32), 1, constant_values=np.nan)
     source = sitk.GetImageFromArray(padded)                       # spacing 1, origin 0: physical = index
-    reference = sitk.Image([int(n) for n in np.asarray(target_shape_zyx)[::-1]], sitk.sitkFloat32)
-    reference.SetOrigin([float(v) for v in target_lo_xyz])                            # physical = target index
-    transform = sitk.AffineTransform(A[:3, :3].ravel().tolist(), A[:3, 3].tolist())
-    out = sitk.Resample(source, reference, transform, sitk.sitkLinear, float("nan"), sitk.sitkFloat32)
-    return sitk.GetArrayFromImage(out)
+    resampler = Resampler(np.asarray(target_shape_zyx)[::-1], target_lo_xyz, (1.0, 1.0, 1.0),   # physical = target index
+                          T_source_from_output=A, interpolation="linear", default=float("nan"))
+    return sitk.GetArrayFromImage(resampler(source))
