@@ -11,8 +11,9 @@ The sequence: ``echofusion simulate --seed 9400 --frames 40 --size 128 --appeara
   the next frame segmented in a background thread (``lookahead = 1``); the run folder complete
   (trajectory, mesh, compounded volume, segmentations, metrics, record), the HTML report apart
   (its time is its own column).
-* ``ours, sequential`` -- the same with ``lookahead = 0`` (every stage in one thread): the poses
-  must be the same.
+* ``ours, sequential`` -- the same with ``lookahead = 0`` (every stage in one thread). The labels
+  are the same; the poses need not be (Open3D's parallel sums differ from run to run, and a
+  chaotic track amplifies it): the largest difference is printed.
 * ``sitk`` -- :func:`echofusion.baselines.sitk_registration.register_chain` (Euler3D, Mattes MI,
   3 levels), whose time is that of the registrations alone (reading the volumes apart).
 
@@ -134,7 +135,8 @@ def main(argv=None) -> int:
     if not args.no_sequential:
         rows["ours, sequential"] = _ours(sequence, segmenter, work / "run_sequential", lookahead=0)
         print(f"sequential: {rows['ours, sequential']['wall_ms_per_frame']:.0f} ms/frame", file=sys.stderr)
-        same = np.array_equal(rows["ours"]["poses"], rows["ours, sequential"]["poses"])
+        a, b = rows["ours"]["poses"], rows["ours, sequential"]["poses"]
+        same = float(np.abs(a[:, :3, 3] - b[:, :3, 3]).max()) if a.shape == b.shape else float("inf")
     else:
         same = None
     if not args.no_baseline:
@@ -158,14 +160,14 @@ def main(argv=None) -> int:
         print(line)
     print(f"goal: <= {GOAL_MS:.0f} ms/frame: {'met' if ours['wall_ms_per_frame'] <= GOAL_MS else 'NOT met'}"
           + (f"; {ratio:.1f}x faster than the SimpleITK baseline (goal >= {GOAL_RATIO:.0f}x)" if ratio else "")
-          + (f"; threaded poses {'==' if same else '!='} sequential poses" if same is not None else "")
+          + (f"; threaded vs sequential poses: {same:.3g} mm apart at most" if same is not None else "")
           + f"; report {ours['report_ms_per_frame']:.0f} ms/frame more")
     for r in rows.values():
         r.pop("poses", None)
     result = {"command": " ".join(["python", "benchmarks/end_to_end.py"] + list(argv if argv is not None else sys.argv[1:])),
               "machine": machine_before, "machine_after": machine_after, "settings": vars(args),
               "backend": getattr(segmenter, "backend", None), "rows": rows, "ratio_vs_sitk": ratio,
-              "threaded_equals_sequential": same, "goal_ms": GOAL_MS, "goal_ratio": GOAL_RATIO}
+              "threaded_vs_sequential_max_mm": same, "goal_ms": GOAL_MS, "goal_ratio": GOAL_RATIO}
     out = Path(args.output) if args.output else ROOT / "benchmarks" / "results" / "end_to_end.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1, default=float))

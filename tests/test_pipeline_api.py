@@ -3,6 +3,7 @@ segmenter, poses against the ground truth, threaded against sequential, the sect
 the first volumes, snapshot and finish."""
 
 import dataclasses
+import itertools
 import json
 
 import numpy as np
@@ -64,13 +65,41 @@ def test_process_gives_poses_near_the_truth(sequence, sequential):
     assert {"segment", "depth", "track", "integrate"} <= set(r.seconds) and r.seconds["segment"] > 0
 
 
+def assert_same_run(a, b):
+    """The same statuses, the same labels, the same poses up to Open3D's own spread: the first run
+    in a process can differ from the next ones by a few hundredths of a mm (more with a network's
+    labels), since Open3D's ray casting grows a process-wide buffer on its first casts
+    (slam/engine.py); later runs agree to 1e-6 mm (measured)."""
+    assert [r.status for r in a] == [r.status for r in b]
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x.segmentation.mask, y.segmentation.mask)
+        delta = se3.invert(x.T_model_from_volume) @ y.T_model_from_volume
+        assert np.linalg.norm(delta[:3, 3]) < 0.05 and se3.rotation_angle_deg(delta) < 0.05
+
+
 def test_threaded_lookahead_gives_the_sequential_poses(sequence, sequential):
     _, results = sequential
     pipe = Pipeline.for_sequence(sequence, dataclasses.replace(CONFIG, lookahead=2), OracleSegmenter(sequence))
-    threaded = list(pipe.process_sequence())
-    assert [r.status for r in threaded] == [r.status for r in results]
-    for a, b in zip(threaded, results):
-        np.testing.assert_array_equal(a.T_model_from_volume, b.T_model_from_volume)
+    assert_same_run(list(pipe.process_sequence()), results)
+
+
+def test_threaded_network_segmentation_is_the_sequential_one(sequence):
+    """The shipped network (OpenVINO when installed) in the background thread gives the labels and
+    probabilities it gives in the calling thread, frame by frame. (The poses are not compared here:
+    with a network's labels this short 64^3 sequence tracks chaotically, and Open3D's parallel
+    sums make runs differ by up to millimetres whatever the threading; see docs/architecture.md.)"""
+    from echofusion.pipeline import make_segmenter
+
+    segmenter = make_segmenter("unet", sequence)
+    config = dataclasses.replace(CONFIG, write_segmentations=False, compound_enabled=False, lookahead=2)
+    pipe = Pipeline.for_sequence(sequence, config, segmenter)
+    threaded = list(itertools.islice(pipe.process_sequence(), 4))
+    assert [r.index for r in threaded] == [0, 1, 2, 3] and all(r.status != "pending" for r in threaded)
+    for r in threaded:
+        alone = segmenter.segment(sequence.volume(r.index))
+        assert alone.mask.sum() > 1000
+        np.testing.assert_array_equal(r.segmentation.mask, alone.mask)
+        np.testing.assert_array_equal(r.segmentation.probability, alone.probability)
 
 
 def test_sector_detected_from_the_first_volumes(sequence):

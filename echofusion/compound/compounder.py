@@ -84,13 +84,23 @@ class Compounder:
             return None
         return tuple(slice(int(lo[a]), int(hi[a])) for a in (2, 1, 0))
 
-    def resample(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None):
+    def reach(self, volume: Volume, T_model_from_volume: np.ndarray, sector=None) -> tuple[slice, ...] | None:
+        """The (Z, Y, X) slices of the grid that the volume can reach (None when it misses the grid)."""
+        return self._subgrid(volume, _check_pose(T_model_from_volume), sector)
+
+    def resample(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None,
+                 within: tuple[slice, ...] | None = None):
         """Resample one volume into the grid: ``(slices, num, den, images)`` on the part of the grid
-        it reaches, with ``num = R(data * w)`` and ``den = R(w)`` (float32 (Z, Y, X) views of the
-        SimpleITK ``images``, valid while they are referenced); the volume's value at a voxel is
-        ``num / den`` where ``den > 0``. None when the volume misses the grid."""
+        it reaches (and of ``within``, (Z, Y, X) slices of the grid, when given), with
+        ``num = R(data * w)`` and ``den = R(w)`` (float32 (Z, Y, X) views of the SimpleITK
+        ``images``, valid while they are referenced); the volume's value at a voxel is
+        ``num / den`` where ``den > 0``. None when the volume misses the grid (or ``within``)."""
         T = _check_pose(T_model_from_volume)
         region = self._subgrid(volume, T, sector)
+        if region is not None and within is not None:
+            region = tuple(slice(max(a.start, b.start), min(a.stop, b.stop)) for a, b in zip(region, within))
+            if any(r.stop <= r.start for r in region):
+                region = None
         if region is None:
             return None
         w = self._source_weights(volume, sector)
@@ -108,19 +118,21 @@ class Compounder:
         # views valid while the images live: the caller keeps them
         return region, sitk.GetArrayViewFromImage(num), sitk.GetArrayViewFromImage(den), (num, den)
 
-    def add(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None) -> bool:
-        """Compound one volume (pose ``T_model_from_volume``, optional sector in its volume frame).
-        Returns False when the volume does not reach the grid."""
-        res = self.resample(volume, T_model_from_volume, sector)
+    def add(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None,
+            within: tuple[slice, ...] | None = None) -> tuple[slice, ...] | None:
+        """Compound one volume (pose ``T_model_from_volume``, optional sector in its volume frame),
+        on the part of the grid it reaches (and of ``within``). Returns that part ((Z, Y, X)
+        slices), None when the volume does not reach it."""
+        res = self.resample(volume, T_model_from_volume, sector, within)
         self.frames_added += 1
         if res is None:
-            return False
+            return None
         region, num, den, _keep_alive = res
         mode = self.config.mode
         if mode in ("mean", "weighted"):
             self._value[region] += num
             self._weight[region] += den
-            return True
+            return region
         seen = den > self.config.coverage_threshold
         value = num[seen] / den[seen]
         current = self._value[region]
@@ -130,7 +142,7 @@ class Compounder:
         else:  # latest
             current[seen] = value
         self._weight[region] += seen
-        return True
+        return region
 
     def result(self) -> Volume:
         """The compounded volume: float32 (Z, Y, X) on the grid, 0 where no volume reached."""

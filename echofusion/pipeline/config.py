@@ -23,9 +23,9 @@ class PipelineConfig:
     ``sector_frames``: how many volumes the detection looks at (spread over a sequence; the first
     ones given to :meth:`Pipeline.process` otherwise). ``lookahead``: frames segmented ahead, in a
     background thread, while the current one is tracked (0: everything in the calling thread;
-    results are the same). ``keep_volumes_mb``: volumes given to ``process`` without a way to read
-    them again are kept in memory up to this size for the compounding at ``finish``, then spilled
-    to a temporary folder (``work_dir``, default the system's)."""
+    results are the same). ``keep_volumes_mb``: the volumes are kept in memory up to this size for
+    the compounding at ``finish``; beyond it they are read again (a sequence's frames, or through
+    ``process``'s ``source``) or spilled to a temporary folder (``work_dir``, default the system's)."""
 
     tracking: TrackingConfig = dataclasses.field(default_factory=TrackingConfig)
     image_size_px: int = 480
@@ -39,7 +39,7 @@ class PipelineConfig:
     progress: bool = True
     trajectory_units: str = "mm"        # of trajectory.tum and fragments/*.tum: "mm" or "m" (TUM's and evo's metres)
     lookahead: int = 1
-    keep_volumes_mb: int = 1024
+    keep_volumes_mb: int = 512
     work_dir: str = ""
 
     # sector: auto, detect or a JSON file, checked by geometry.sector_detect.choose_sector

@@ -114,6 +114,7 @@ class Pipeline:
         self.sequence: Sequence | None = None
         self.setup_seconds = stages.zero_seconds()
         self.geometry: stages.Geometry | None = None
+        self.compounder = None                  # IncrementalCompounder, once the sector is known
         self._frame_index: list[int] = []
         self._times: list[float] = []
         self._held: list[Frame] = []
@@ -220,8 +221,7 @@ class Pipeline:
         if compound:
             from echofusion.pipeline.outputs import compound_run
 
-            compounded = compound_run(self._main_poses(), vertices, self.geometry.sector, self.config.compound,
-                                      self._store.reader)[0]
+            compounded = compound_run(self.compounder, vertices, self._store.volume)[0]
         return Snapshot(vertices, triangles, surface_coverage(vertices), len(self._frame_index), localised,
                         compounded)
 
@@ -263,8 +263,11 @@ class Pipeline:
     # --- internals --------------------------------------------------------------------------
 
     def _set_sector(self, sector) -> None:
+        from echofusion.compound.incremental import IncrementalCompounder
+
         with timed(self.setup_seconds, "geometry"):
             self.geometry = stages.make_geometry(sector, self.config)
+        self.compounder = IncrementalCompounder(self.config.compound, sector)
 
     def _admit(self, volume, time_s, frame_index, source) -> Frame:
         now = time.perf_counter()
@@ -312,12 +315,11 @@ class Pipeline:
             T = record.T_model_from_camera @ self.geometry.T_camera_from_volume
         result = FrameResult(frame.number, frame.frame_index, frame.time_s, record.status, record.reason,
                              record.fragment, T, frame.seconds, frame.segmentation)
+        if self.config.compound_enabled and record.fragment == 0 and T is not None:
+            stages.compound(frame, T, self.compounder)
         self.results.append(result)
         self._progress.update(result)
         if self.on_result is not None:
             self.on_result(result)
         return result
 
-    def _main_poses(self) -> dict[int, np.ndarray]:
-        """Frame number -> ``T_model_from_volume`` of the frames localised in fragment 0."""
-        return {r.index: r.T_model_from_volume for r in self.results if r.fragment == 0 and r.localised}

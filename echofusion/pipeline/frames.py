@@ -2,11 +2,11 @@
 again for the compounding, and the network's label for ``segmentations/``.
 
 Compounding happens once, at the end, around the fused surface (its grid is only known then), so
-it needs the localised frames' volumes again. A frame of a sequence is read again from the
-sequence (a :class:`~echofusion.compound.FrameSource` callback, nothing kept); a volume given to
-``process`` with a ``source`` callback (e.g. re-reading the scanner's exported file) is read again
-through it; any other volume is kept in memory up to ``keep_volumes_mb`` and, beyond, saved as
-``.npy`` into a temporary spill folder, so memory stays bounded on a long live scan.
+it needs the localised frames' volumes again. Volumes are kept in memory up to ``keep_volumes_mb``
+(a 40-frame sequence of 128^3 uint8 volumes: 80 MB); beyond that a frame of a sequence is read
+again from the sequence, a volume given to ``process`` with a ``source`` callback (e.g. re-reading
+the scanner's exported file) through it, and any other is saved as ``.npy`` into a temporary spill
+folder, so memory stays bounded on a long live scan.
 
 Labels are written as they come into the spill folder (``NNNN.nii.gz``, lightly compressed), and
 moved into the run folder by :meth:`FrameStore.move_labels`.
@@ -44,12 +44,13 @@ class FrameStore:
         return self._spill
 
     def keep(self, number: int, volume: Volume, source: Callable[[], Volume] | None) -> None:
-        """Remember how to get frame ``number``'s volume again."""
-        if source is not None:
-            self._sources[number] = source
-        elif self._kept_bytes + volume.array.nbytes <= self.budget_bytes:
+        """Remember how to get frame ``number``'s volume again: in memory while the budget lasts
+        (no second read or decompression at the end), then through ``source``, else spilled."""
+        if self._kept_bytes + volume.array.nbytes <= self.budget_bytes:
             self._kept[number] = volume
             self._kept_bytes += volume.array.nbytes
+        elif source is not None:
+            self._sources[number] = source
         else:
             path = self._folder() / f"{number:06d}.npy"
             np.save(path, volume.array)

@@ -76,8 +76,7 @@ def write_outputs(pipe, run: RunFolder) -> dict:
         pipe._store.move_labels(lambda number: run.segmentation(frame_index[number]))
     if config.compound_enabled:
         with timed(seconds, "compound"):
-            result, covered = compound_run(pipe._main_poses(), vertices, geometry.sector, config.compound,
-                                           pipe._store.reader, pipe._store.volume(0))
+            result, covered = compound_run(pipe.compounder, vertices, pipe._store.volume, pipe._store.volume(0))
             from echofusion.io.volume import write_volume
 
             write_volume(result, run.compounded)
@@ -119,16 +118,15 @@ def write_outputs(pipe, run: RunFolder) -> dict:
     return metrics
 
 
-def compound_run(T_model_from_volume: dict, vertices: np.ndarray, sector, config, reader, first=None):
-    """The compounded volume (model frame) of the frames ``number -> T_model_from_volume`` (their
-    volumes from ``reader(number)()``) on a grid around the fused surface ``vertices``, and where a
-    volume reached ((Z, Y, X) bool). Nothing localised: an empty volume on the grid of ``first``."""
-    from echofusion.compound.sources import FrameSource, compound_frames
+def compound_run(compounder, vertices: np.ndarray, volume, first=None):
+    """The compounded volume (model frame) of the frames of ``compounder``
+    (:class:`~echofusion.compound.incremental.IncrementalCompounder`; ``volume(number)`` reads a
+    frame again) on the lattice grid around the fused surface ``vertices``, and where a volume
+    reached ((Z, Y, X) bool). Nothing localised: an empty volume on the grid of ``first``."""
     from echofusion.io.volume import Volume
 
-    if T_model_from_volume and len(vertices):
-        frames = [FrameSource(i, reader(i), T, sector) for i, T in sorted(T_model_from_volume.items())]
-        comp = compound_frames(frames, config, grid_points_model_mm=vertices)
+    if compounder.poses and len(vertices):
+        comp = compounder.result(vertices, volume)
         return comp.result(), comp.covered()
     if first is None:
         return None, None

@@ -2,7 +2,8 @@
 
 Per frame: :func:`segment` (the segmenter, the label kept for ``segmentations/``) ->
 :func:`depth` (the near-surface depth image from the volume's virtual camera) -> :func:`label`
-(the label's boundary for the volumetric alignment) -> :func:`track` (localise and fuse). The
+(the label's boundary for the volumetric alignment) -> :func:`track` (localise and fuse) ->
+:func:`compound` (a frame of the main model into the compounded volume). The
 first three need no state of earlier frames, so they may run ahead in a background thread
 (:func:`prepare`); :func:`track` runs in frame order. :func:`make_geometry` builds the stage
 objects once the sector is known (sector -> camera -> depth renderer, tracker, label observer).
@@ -127,6 +128,17 @@ def track(frame: Frame, geometry: Geometry):
     for stage in TRACKER_STAGES:
         frame.seconds[stage] += tracker.timings.get(stage, 0.0)
     return record
+
+
+def compound(frame: Frame, T_model_from_volume: np.ndarray, compounder) -> None:
+    """The frame, localised in the main model, into the compounding (its canvas placed around the
+    first frame's target: :class:`~echofusion.compound.incremental.IncrementalCompounder`)."""
+    from echofusion.compound.incremental import target_box_mm
+
+    with timed(frame.seconds, "compound"):
+        box = target_box_mm(frame.segmentation.mask, frame.volume, T_model_from_volume) \
+            if compounder.canvas is None else None
+        compounder.add(frame.number, frame.volume, T_model_from_volume, *(box or (None, None)))
 
 
 class LabelObserver:
