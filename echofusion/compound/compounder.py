@@ -1,7 +1,7 @@
 """The compounder: resample each volume into the model-frame grid and combine.
 
-Each volume's weighted data ``data * w`` and its weight ``w`` are resampled by ONE SimpleITK
-``ResampleImageFilter`` with one setting (grid, transform, interpolator, default value), so both
+Each volume's weighted data ``data * w`` and its weight ``w`` are resampled by ONE
+:class:`~echofusion.geometry.resample.Resampler` (a SimpleITK ``ResampleImageFilter``) with one setting (grid, transform, interpolator, default value), so both
 see exactly the same interpolation and border handling (two scalar executions: about 1.6x faster than one
 two-component image, measured); the value a volume gives a grid voxel is ``R(data * w) / R(w)``
 (normalised interpolation), which keeps the zeros outside the sector from bleeding into the result.
@@ -17,10 +17,10 @@ from echofusion.compound.grid import footprint_points_mm, grid_for_volumes
 from echofusion.compound.weights import geometric_weights, quality_weights, sector_mask
 from echofusion.errors import InputError
 from echofusion.geometry import se3
+from echofusion.geometry.resample import Resampler
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.io.volume import Volume
 
-_INTERPOLATORS = {"linear": sitk.sitkLinear, "nearest": sitk.sitkNearestNeighbor}
 _EPS = 1e-6
 
 
@@ -84,13 +84,23 @@ class Compounder:
             return None
         return tuple(slice(int(lo[a]), int(hi[a])) for a in (2, 1, 0))
 
-    def resample(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None):
+    def reach(self, volume: Volume, T_model_from_volume: np.ndarray, sector=None) -> tuple[slice, ...] | None:
+        """The (Z, Y, X) slices of the grid that the volume can reach (None when it misses the grid)."""
+        return self._subgrid(volume, _check_pose(T_model_from_volume), sector)
+
+    def resample(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None,
+                 within: tuple[slice, ...] | None = None):
         """Resample one volume into the grid: ``(slices, num, den, images)`` on the part of the grid
-        it reaches, with ``num = R(data * w)`` and ``den = R(w)`` (float32 (Z, Y, X) views of the
-        SimpleITK ``images``, valid while they are referenced); the volume's value at a voxel is
-        ``num / den`` where ``den > 0``. None when the volume misses the grid."""
+        it reaches (and of ``within``, (Z, Y, X) slices of the grid, when given), with
+        ``num = R(data * w)`` and ``den = R(w)`` (float32 (Z, Y, X) views of the SimpleITK
+        ``images``, valid while they are referenced); the volume's value at a voxel is
+        ``num / den`` where ``den > 0``. None when the volume misses the grid (or ``within``)."""
         T = _check_pose(T_model_from_volume)
         region = self._subgrid(volume, T, sector)
+        if region is not None and within is not None:
+            region = tuple(slice(max(a.start, b.start), min(a.stop, b.stop)) for a, b in zip(region, within))
+            if any(r.stop <= r.start for r in region):
+                region = None
         if region is None:
             return None
         w = self._source_weights(volume, sector)
@@ -100,37 +110,29 @@ class Compounder:
             image.SetSpacing(volume.spacing_xyz_mm)
             image.SetOrigin(volume.origin_xyz_mm)
             image.SetDirection(volume.direction.flatten().tolist())
-        T_volume_from_model = se3.invert(T)
-        transform = sitk.AffineTransform(3)
-        transform.SetMatrix(T_volume_from_model[:3, :3].flatten().tolist())
-        transform.SetTranslation(T_volume_from_model[:3, 3].tolist())
         start_xyz = [region[2].start, region[1].start, region[0].start]
-        resampler = sitk.ResampleImageFilter()  # one filter, one setting, for data and weight
-        resampler.SetSize([int(region[a].stop - region[a].start) for a in (2, 1, 0)])
-        resampler.SetOutputOrigin(self.grid.physical_points(np.array([start_xyz], float))[0].tolist())
-        resampler.SetOutputSpacing(self.grid.spacing_xyz_mm)
-        resampler.SetOutputDirection(self.grid.direction.flatten().tolist())
-        resampler.SetTransform(transform)
-        resampler.SetInterpolator(_INTERPOLATORS[self.config.interpolation])
-        resampler.SetDefaultPixelValue(0.0)
-        resampler.SetOutputPixelType(sitk.sitkFloat32)
-        num, den = resampler.Execute(weighted), resampler.Execute(weight)
+        resampler = Resampler([int(region[a].stop - region[a].start) for a in (2, 1, 0)],   # one setting for both
+                              self.grid.physical_points(np.array([start_xyz], float))[0], self.grid.spacing_xyz_mm,
+                              self.grid.direction, se3.invert(T), self.config.interpolation, 0.0, sitk.sitkFloat32)
+        num, den = resampler(weighted), resampler(weight)
         # views valid while the images live: the caller keeps them
         return region, sitk.GetArrayViewFromImage(num), sitk.GetArrayViewFromImage(den), (num, den)
 
-    def add(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None) -> bool:
-        """Compound one volume (pose ``T_model_from_volume``, optional sector in its volume frame).
-        Returns False when the volume does not reach the grid."""
-        res = self.resample(volume, T_model_from_volume, sector)
+    def add(self, volume: Volume, T_model_from_volume: np.ndarray, sector: SectorGeometry | None = None,
+            within: tuple[slice, ...] | None = None) -> tuple[slice, ...] | None:
+        """Compound one volume (pose ``T_model_from_volume``, optional sector in its volume frame),
+        on the part of the grid it reaches (and of ``within``). Returns that part ((Z, Y, X)
+        slices), None when the volume does not reach it."""
+        res = self.resample(volume, T_model_from_volume, sector, within)
         self.frames_added += 1
         if res is None:
-            return False
+            return None
         region, num, den, _keep_alive = res
         mode = self.config.mode
         if mode in ("mean", "weighted"):
             self._value[region] += num
             self._weight[region] += den
-            return True
+            return region
         seen = den > self.config.coverage_threshold
         value = num[seen] / den[seen]
         current = self._value[region]
@@ -140,7 +142,7 @@ class Compounder:
         else:  # latest
             current[seen] = value
         self._weight[region] += seen
-        return True
+        return region
 
     def result(self) -> Volume:
         """The compounded volume: float32 (Z, Y, X) on the grid, 0 where no volume reached."""

@@ -42,10 +42,13 @@ def pad_to_multiple(array: np.ndarray, multiple: int = 8) -> tuple[np.ndarray, t
 def foreground_probability(logits: np.ndarray) -> np.ndarray:
     """(C, Z, Y, X) logits (background, target[, structures]) -> (Z, Y, X) float32 softmax probability
     of the target (every class but the background)."""
-    if len(logits) == 2:
-        diff = np.clip(logits[0].astype(np.float32) - logits[1].astype(np.float32), -80.0, 80.0)
-        return (1.0 / (1.0 + np.exp(diff))).astype(np.float32)
-    return (1.0 - class_probability(logits, 0)).astype(np.float32)
+    if len(logits) != 2:
+        return (1.0 - class_probability(logits, 0)).astype(np.float32)
+    p = np.subtract(logits[0], logits[1], dtype=np.float32)      # in place from here: one array
+    np.clip(p, -80.0, 80.0, out=p)
+    np.exp(p, out=p)
+    p += np.float32(1.0)
+    return np.reciprocal(p, out=p)
 
 
 def class_probability(logits: np.ndarray, k: int) -> np.ndarray:
@@ -129,15 +132,6 @@ def make_runner(net, backend: str = "auto", device: str = "cpu", threads: int | 
     return OpenVINORunner(net, threads)
 
 
-def _resample_like(array: np.ndarray, src: Volume, dst: Volume, linear: bool) -> np.ndarray:
-    import SimpleITK as sitk
-
-    image = src.with_array(array).to_sitk()
-    out = sitk.Resample(image, dst.to_sitk(), sitk.Transform(), sitk.sitkLinear if linear else sitk.sitkNearestNeighbor,
-                        0.0, image.GetPixelID())
-    return sitk.GetArrayFromImage(out)
-
-
 @dataclasses.dataclass
 class UNetSegmenter:
     """The tissue discriminator as a :class:`~echofusion.segment.base.Segmenter`.
@@ -150,6 +144,7 @@ class UNetSegmenter:
     info: WeightsInfo
     threshold: float = 0.5
     postprocess: str = "largest"       # segment/postprocess.py: none, largest, clean
+    is_oracle = False                  # a network's labels (not a dataclass field)
 
     @property
     def backend(self) -> str:
@@ -162,7 +157,7 @@ class UNetSegmenter:
     def _probabilities(self, volume: Volume) -> tuple[np.ndarray, np.ndarray | None]:
         """The target's probability and, for a network with structures, theirs (both (Z, Y, X)
         float32 on ``volume``'s grid; None without structures)."""
-        from echofusion.segment.data import resample_to_spacing
+        from echofusion.geometry.resample import resample_onto, resample_to_spacing
 
         if volume.array.ndim != 3:
             raise InputError(f"expected a 3D volume, got shape {volume.array.shape}")
@@ -176,7 +171,7 @@ class UNetSegmenter:
         if self.info.network.has_structures:
             probs.append(class_probability(logits, STRUCTURE_CLASS)[crop])
         if work.array.shape != volume.array.shape or not np.allclose(work.spacing_zyx_mm, volume.spacing_zyx_mm):
-            probs = [_resample_like(p, work, volume, linear=True).astype(np.float32) for p in probs]
+            probs = [resample_onto(p, work, volume, "linear").astype(np.float32) for p in probs]
         probs = [np.clip(p, 0.0, 1.0) for p in probs]
         return probs[0], (probs[1] if len(probs) > 1 else None)
 

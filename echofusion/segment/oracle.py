@@ -15,6 +15,8 @@ class OracleSegmenter:
     """Returns label ``frame_index`` of ``sequence`` (uint8, 1 = target) as a :class:`SegmentationResult`,
     with the frame's internal structures (``structure_label``) when the sequence has them."""
 
+    is_oracle = True
+
     def __init__(self, sequence: Sequence):
         if not sequence.has_labels():
             raise InputError("--segmenter oracle needs a sequence with labels (labels/ in sequence.json)")
