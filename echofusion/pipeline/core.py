@@ -135,7 +135,8 @@ class Pipeline:
     def for_sequence(cls, sequence: Sequence, config: PipelineConfig | None = None, segmenter=None,
                      on_result=None) -> "Pipeline":
         """A pipeline for ``sequence``: the sector by ``config.sector`` from its probe geometry or
-        detected on frames spread over it; its frames are read again from it for the compounding."""
+        detected on frames spread over it; beyond the memory budget its frames are read again from it
+        for the compounding."""
         from echofusion.geometry.sector import parse_beam_direction
         from echofusion.probe.sector_detect import choose_sector
 
