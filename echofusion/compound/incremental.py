@@ -25,7 +25,7 @@ from echofusion.errors import InputError
 from echofusion.geometry import se3
 from echofusion.io.volume import Volume
 
-SLACK_MM = 20.0   # the canvas: the first frame's target box + the margin + this
+SLACK_MM = 0.0    # the canvas: the first frame's target box + the margin + this (more: fewer boxes at the end, more voxels per frame)
 
 
 def box_difference(need: tuple[slice, ...], done: tuple[slice, ...] | None) -> list[tuple[slice, ...]]:
