@@ -13,7 +13,6 @@ from echofusion import FrameResult, Pipeline, PipelineConfig
 from echofusion.geometry import se3
 from echofusion.io.run_folder import read_run
 from echofusion.io.sequence import read_sequence
-from echofusion.pipeline.coverage import sphere_directions, surface_coverage
 from echofusion.segment.oracle import OracleSegmenter
 
 CONFIG = PipelineConfig(image_size_px=96, report=False, progress=False)
@@ -149,10 +148,3 @@ def test_volumes_beyond_the_memory_budget_are_spilled_and_read_back(sequence, tm
     assert not list(tmp_path.iterdir())
 
 
-def test_surface_coverage_of_a_sphere_and_a_half():
-    d = sphere_directions(5000)
-    centre = np.array([3.0, -2.0, 10.0])
-    assert surface_coverage(centre + 40 * d, centre_mm=centre) == pytest.approx(1.0, abs=0.01)
-    half = d[d[:, 2] > 0]
-    assert surface_coverage(centre + 40 * half, centre_mm=centre) == pytest.approx(0.5, abs=0.06)  # bins on the rim
-    assert surface_coverage(np.zeros((0, 3))) == 0.0

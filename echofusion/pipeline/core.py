@@ -72,7 +72,8 @@ class FrameResult:
 class Snapshot:
     """The state of a run: the main model's fused surface (``vertices`` (N, 3) mm and ``triangles``
     (M, 3), model frame), ``coverage_fraction`` (the part of the target's surface seen so far,
-    :func:`~echofusion.pipeline.coverage.surface_coverage`), frames given and localised, and the
+    :func:`~echofusion.live.coverage.surface_coverage`: equal-area cells of a sphere fitted to the
+    fused mesh), frames given and localised, and the
     compounded volume (model frame) when asked for."""
 
     vertices: np.ndarray
@@ -211,7 +212,7 @@ class Pipeline:
     def snapshot(self, compound: bool = False) -> Snapshot:
         """The fused surface and coverage so far; with ``compound`` also the compounded volume of
         the localised frames of the main fragment (a full pass: seconds, not milliseconds)."""
-        from echofusion.pipeline.coverage import surface_coverage
+        from echofusion.live.coverage import surface_coverage
 
         if self.geometry is None:
             empty = np.zeros((0, 3))
@@ -223,8 +224,8 @@ class Pipeline:
             from echofusion.pipeline.outputs import compound_run
 
             compounded = compound_run(self.compounder, vertices, self._store.volume)[0]
-        return Snapshot(vertices, triangles, surface_coverage(vertices), len(self._frame_index), localised,
-                        compounded)
+        return Snapshot(vertices, triangles, surface_coverage(vertices, triangles).fraction, len(self._frame_index),
+                        localised, compounded)
 
     def finish(self, out: str | Path, overwrite: bool = False) -> dict:
         """Write the complete run folder ``out`` (:mod:`echofusion.io.run_folder`: built beside it,

@@ -32,7 +32,9 @@ def simulated(tmp_path_factory):
     seq = simulate_sequence(SimulationConfig(preset="fetal-head", frames=8, seed=3, size=48, spacing_mm=2.0),
                             root / "seq", progress=False)
     config = root / "config.toml"
-    config.write_text("image_size_px = 96\nreport = false\n[compound]\nspacing_mm = 2.0\n")
+    # --labels DIR gives the live oracle the outlines only: the batch run leaves the structures out too
+    config.write_text("image_size_px = 96\nreport = false\n[compound]\nspacing_mm = 2.0\n"
+                      "[tracking.structures]\nenabled = false\n")
     batch = root / "batch"
     assert main(["run", str(seq), str(batch), "--segmenter", "oracle", "--config", str(config), "--quiet"]) == 0
     return seq, batch, config

@@ -124,9 +124,11 @@ def test_ctrl_c_finishes_the_run_and_a_second_signal_aborts_it(simulated, tmp_pa
     stdout, stderr = proc.communicate(timeout=300)
     assert proc.returncode in (0, 130), stderr
     if proc.returncode == 130:
-        assert not out2.exists() and "interrupted" in stderr
-    else:
+        assert "interrupted" in stderr
+    if out2.exists():   # the second signal may land just after the run was put in place: then it is complete
         assert read_run(out2).record.frames == 4
+    else:
+        assert proc.returncode == 130
     leftovers = [p.name for p in tmp_path.iterdir() if ".partial-" in p.name or p.name.endswith(".lock")]
     assert leftovers == []
 
