@@ -176,7 +176,7 @@ def encoding_figures(segmenter, sequences, max_frames: int) -> dict:
             "min_dice_between_encodings": float(np.min(between)) if between else None}
 
 
-def end_to_end(sequences, make_segmenter, folder: Path) -> dict:
+def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network") -> dict:
     """The pipeline on every sequence; ATE, losses per 100 visible frames, longest run (means)."""
     from echofusion.evaluate.run import evaluate_run, visible_indices
     from echofusion.io.sequence import read_sequence
@@ -185,7 +185,7 @@ def end_to_end(sequences, make_segmenter, folder: Path) -> dict:
     rows = []
     for path in sequences:
         seq = read_sequence(path)
-        out = folder / f"run_{Path(path).name}_{len(rows)}"
+        out = folder / f"run_{name}_{Path(path).name}"      # the network's and the oracle's runs apart
         cfg = PipelineConfig(progress=False, report=False, write_segmentations=False)
         t = time.perf_counter()
         run_pipeline(seq, out, cfg, make_segmenter(path, seq))
@@ -276,7 +276,7 @@ def main() -> None:
             results = None                     # the cached labels of a set hold a few GB
             if not args.no_oracle and not args.no_end_to_end:
                 rows.append({"row": f"oracle labels, {style}", "style": style, "kind": "oracle",
-                             "end_to_end": end_to_end(seqs, lambda p, s: OracleSegmenter(s), Path(tmp))})
+                             "end_to_end": end_to_end(seqs, lambda p, s: OracleSegmenter(s), Path(tmp), "oracle")})
         in_style = sets.get(args.train_style) or next(iter(sets.values()))
         for mode in args.compare_postprocess:
             if mode == args.postprocess:
