@@ -101,6 +101,17 @@ def follow_until(seq_dir, config, export, labels, out, frames_given, *extra):
     return proc
 
 
+def communicate_or_kill(proc, timeout_s: float = 120.0):
+    """``proc.communicate()``; a child that has not ended within ``timeout_s`` is killed (so that a
+    hang cannot outlive the test) and the ``TimeoutExpired`` raised."""
+    try:
+        return proc.communicate(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        raise
+
+
 @pytest.mark.xfail(strict=False, raises=subprocess.TimeoutExpired,
                    reason="known defect: in one clean-clone CI run under load the first SIGINT got no answer "
                           "(no handler message, no exit) within 300 s; not reproduced in three other runs")
@@ -114,12 +125,7 @@ def test_ctrl_c_finishes_the_run_and_a_second_signal_aborts_it(simulated, tmp_pa
     out = tmp_path / "run"
     proc = follow_until(seq_dir, config, export, labels, out, 4)
     proc.send_signal(signal.SIGINT)
-    try:
-        stdout, stderr = proc.communicate(timeout=120)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.communicate()
-        raise
+    stdout, stderr = communicate_or_kill(proc)
     assert proc.returncode == 0, stderr
     assert "stopped: Ctrl-C (SIGINT) received" in stdout
     assert read_run(out).record.frames == 4
@@ -129,12 +135,7 @@ def test_ctrl_c_finishes_the_run_and_a_second_signal_aborts_it(simulated, tmp_pa
     proc.send_signal(signal.SIGTERM)
     time.sleep(0.05)
     proc.send_signal(signal.SIGTERM)
-    try:
-        stdout, stderr = proc.communicate(timeout=120)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.communicate()
-        raise
+    stdout, stderr = communicate_or_kill(proc)
     assert proc.returncode in (0, 130), stderr
     if proc.returncode == 130:
         assert "interrupted" in stderr
