@@ -2,8 +2,9 @@
 
 A volume is normalised (``segment/intensity.py``), resampled to the spacing the network was
 trained at (when it differs), zero-padded to a multiple of 8 on each axis, run through the network
-in one piece, and the foreground probability (softmax of the target channel) is cropped and
-resampled back to the input grid. The mask is ``probability >= threshold`` after the
+in one piece (:class:`~echofusion.segment.probability.ProbabilityNet`: the softmax inside the
+network), and the target's probability (and the structures') is cropped and resampled back to the
+input grid. The mask is ``probability >= threshold`` after the
 post-processing (``segment/postprocess.py``; by default its largest connected component: the
 target is one object, and small false detections near the probe would otherwise be the first
 surface the virtual camera sees); the probability is set to 0 outside the kept mask's 2-voxel
@@ -22,8 +23,8 @@ from echofusion.errors import InputError, MissingDependencyError, WeightsError
 from echofusion.io.volume import Volume
 from echofusion.segment.base import SegmentationResult
 from echofusion.segment.postprocess import MODES as POSTPROCESS_MODES
-from echofusion.segment.network import STRUCTURE_CLASS
 from echofusion.segment.postprocess import restrict_probability
+from echofusion.segment.probability import STRUCTURE_CHANNEL, TARGET_CHANNEL, ProbabilityNet
 from echofusion.segment.weights import WeightsInfo, load_network, shipped_weights
 
 BACKENDS = ("auto", "torch", "openvino")
@@ -39,28 +40,9 @@ def pad_to_multiple(array: np.ndarray, multiple: int = 8) -> tuple[np.ndarray, t
     return np.pad(array, pads), crop
 
 
-def foreground_probability(logits: np.ndarray) -> np.ndarray:
-    """(C, Z, Y, X) logits (background, target[, structures]) -> (Z, Y, X) float32 softmax probability
-    of the target (every class but the background)."""
-    if len(logits) != 2:
-        return (1.0 - class_probability(logits, 0)).astype(np.float32)
-    p = np.subtract(logits[0], logits[1], dtype=np.float32)      # in place from here: one array
-    np.clip(p, -80.0, 80.0, out=p)
-    np.exp(p, out=p)
-    p += np.float32(1.0)
-    return np.reciprocal(p, out=p)
-
-
-def class_probability(logits: np.ndarray, k: int) -> np.ndarray:
-    """(C, Z, Y, X) logits -> (Z, Y, X) float32 softmax probability of class ``k``."""
-    z = logits.astype(np.float32)
-    z = z - z.max(axis=0, keepdims=True)
-    e = np.exp(z)
-    return (e[k] / e.sum(axis=0)).astype(np.float32)
-
-
 class TorchRunner:
-    """Runs the torch module on (1, 1, Z, Y, X) float32 arrays; returns (2, Z, Y, X) logits."""
+    """Runs the torch module on (1, 1, Z, Y, X) float32 arrays; returns its first output, (K, Z, Y, X)
+    (for :class:`~echofusion.segment.probability.ProbabilityNet`: the probabilities)."""
 
     name = "torch"
 
@@ -166,14 +148,13 @@ class UNetSegmenter:
         work = resample_to_spacing(volume.with_array(self.info.normalisation.apply(volume.array)), spacing)
         x = work.array
         padded, crop = pad_to_multiple(x, self.info.network.size_multiple)
-        logits = self.runner(padded[None, None])
-        probs = [foreground_probability(logits)[crop]]
-        if self.info.network.has_structures:
-            probs.append(class_probability(logits, STRUCTURE_CLASS)[crop])
+        out = self.runner(padded[None, None])          # ProbabilityNet: (K, Z, Y, X) probabilities
+        probs = [np.ascontiguousarray(out[k][crop], np.float32) for k in range(len(out))]
         if work.array.shape != volume.array.shape or not np.allclose(work.spacing_zyx_mm, volume.spacing_zyx_mm):
             probs = [resample_onto(p, work, volume, "linear").astype(np.float32) for p in probs]
-        probs = [np.clip(p, 0.0, 1.0) for p in probs]
-        return probs[0], (probs[1] if len(probs) > 1 else None)
+        for p in probs:
+            np.clip(p, 0.0, 1.0, out=p)                  # float32 rounding of 1 - p(background)
+        return probs[TARGET_CHANNEL], (probs[STRUCTURE_CHANNEL] if len(probs) > 1 else None)
 
     @property
     def gives_structures(self) -> bool:
@@ -212,5 +193,5 @@ def load_segmenter(weights: str | Path | None = None, backend: str = "auto", tar
     net, info = load_network(path)
     if os.environ.get("ECHOFUSION_BACKEND") and backend == "auto":
         backend = os.environ["ECHOFUSION_BACKEND"]
-    return UNetSegmenter(runner=make_runner(net, backend, device, threads), info=info, threshold=threshold,
+    return UNetSegmenter(runner=make_runner(ProbabilityNet(net, info.network.out_channels), backend, device, threads), info=info, threshold=threshold,
                          postprocess=postprocess)

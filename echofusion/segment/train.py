@@ -153,23 +153,24 @@ def evaluate_frames(net, frames, normalisation: Normalisation, device, size_mult
     """Whole-volume predictions of ``frames`` against their full labels: mean/std Dice over frames
     showing the target, mean foreground fraction over frames without it. Inputs are zero-padded to
     ``size_multiple`` (the network's total stride, ``NetworkConfig.size_multiple``)."""
-    from echofusion.segment.inference import TorchRunner, class_probability, foreground_probability, pad_to_multiple
+    from echofusion.segment.inference import TorchRunner, pad_to_multiple
     from echofusion.segment.network import STRUCTURE_CLASS
+    from echofusion.segment.probability import STRUCTURE_CHANNEL, TARGET_CHANNEL, ProbabilityNet
 
     was_training = net.training
-    runner = TorchRunner(net, str(device))
+    runner = TorchRunner(ProbabilityNet(net), str(device))
     dices, empty_fg, structure_dices = [], [], []
     for f in frames:
         truth = f.full_label if f.full_label is not None else f.label
         x, crop = pad_to_multiple(normalisation.apply(f.image), size_multiple)
-        logits = runner(x[None, None])
-        mask = foreground_probability(logits)[crop] >= 0.5
+        probs = runner(x[None, None])
+        mask = probs[TARGET_CHANNEL][crop] >= 0.5
         if truth.any():
             dices.append(dice(mask, truth > 0))
         else:
             empty_fg.append(float(mask.mean()))
-        if len(logits) > STRUCTURE_CLASS and (truth == STRUCTURE_CLASS).any():
-            inner = (class_probability(logits, STRUCTURE_CLASS)[crop] >= 0.5) & mask
+        if len(probs) > STRUCTURE_CHANNEL and (truth == STRUCTURE_CLASS).any():
+            inner = (probs[STRUCTURE_CHANNEL][crop] >= 0.5) & mask
             structure_dices.append(dice(inner, truth == STRUCTURE_CLASS))
     net.train(was_training)
     return {"dice_mean": float(np.mean(dices)) if dices else float("nan"),

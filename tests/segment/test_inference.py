@@ -11,8 +11,8 @@ from echofusion.cli.main import main
 from echofusion.errors import WeightsError
 from echofusion.io.sequence import read_sequence
 from echofusion.io.volume import Volume, read_volume, write_volume
-from echofusion.segment.inference import (OpenVINORunner, TorchRunner, UNetSegmenter, foreground_probability,
-                                          load_segmenter, pad_to_multiple)
+from echofusion.segment.inference import OpenVINORunner, TorchRunner, UNetSegmenter, load_segmenter, pad_to_multiple
+from echofusion.segment.probability import ProbabilityNet
 from echofusion.segment.network import build_network
 from echofusion.segment.weights import SHIPPED_DIR, WeightsInfo, save_weights
 
@@ -50,18 +50,23 @@ def test_pad_to_multiple():
     assert p.shape == (56, 48, 64) and p[crop].shape == a.shape and p.sum() == a.sum()
 
 
-def test_foreground_probability_is_softmax():
-    logits = np.random.default_rng(0).normal(size=(2, 4, 5, 6)).astype(np.float32) * 5
-    ref = torch.softmax(torch.from_numpy(logits), dim=0)[1].numpy()
-    assert np.allclose(foreground_probability(logits), ref, atol=1e-6)
+@pytest.mark.parametrize("classes", [2, 3])
+def test_probability_net_gives_the_softmax_of_the_target_and_the_structures(classes):
+    logits = torch.from_numpy(np.random.default_rng(0).normal(size=(1, classes, 4, 5, 6)).astype(np.float32) * 5)
+    p = ProbabilityNet(torch.nn.Identity(), classes)(logits)[0].numpy()
+    ref = torch.softmax(logits[0], dim=0).numpy()
+    assert p.shape == (classes - 1, 4, 5, 6)
+    assert np.allclose(p[0], ref[1:].sum(axis=0), atol=1e-6)          # the target: every class but background
+    if classes == 3:
+        assert np.allclose(p[1], ref[2], atol=1e-6)
 
 
 def test_torch_and_openvino_agree(calibrated_net):
     rng = np.random.default_rng(1)
     image, _ = ellipsoid_frame(rng, 48)
     x = (image / 255.0).astype(np.float32)[None, None]
-    p_torch = foreground_probability(TorchRunner(calibrated_net)(x))
-    p_ov = foreground_probability(OpenVINORunner(calibrated_net)(x))
+    p_torch = TorchRunner(ProbabilityNet(calibrated_net))(x)[0]
+    p_ov = OpenVINORunner(ProbabilityNet(calibrated_net))(x)[0]
     assert np.abs(p_torch - p_ov).max() < 1e-3
     assert p_torch.std() > 1e-3                                   # not a constant output
     assert _dice(p_torch >= np.median(p_torch), p_ov >= np.median(p_torch)) > 0.99
