@@ -10,6 +10,7 @@ DESCRIPTION = (
     "own poses; give its configuration XML (Image-to-Probe calibration) with --plus-config.")
 
 VOLUME_SUFFIXES = (".nii", ".nii.gz", ".nrrd", ".mha", ".mhd")
+PLUS_SPACING_MM = 0.75     # a PLUS configuration without OutputSpacing (its 2D frames' pixels are far finer)
 
 
 def add_arguments(p) -> None:
@@ -24,8 +25,8 @@ def add_arguments(p) -> None:
                    "(or, for frames with ImageToReference as echofusion export writes, its VolumeReconstructor.xml)")
     p.add_argument("--mode", choices=("weighted", "mean", "max", "latest"), default=None,
                    help="compounding mode (default: weighted; mean for a PLUS file)")
-    p.add_argument("--spacing-mm", type=float, default=None, help="output spacing (default 0.75; "
-                   "a PLUS file: the configuration's OutputSpacing)")
+    p.add_argument("--spacing-mm", type=float, default=None, help="output spacing (default: the volumes' finest "
+                   "voxel spacing; a PLUS file: the configuration's OutputSpacing, else 0.75)")
     p.add_argument("--margin-mm", type=float, default=None, help="margin around the target/footprints (default 10)")
     p.add_argument("--interpolation", choices=("linear", "nearest"), default="linear")
     p.add_argument("--grid", metavar="VOLUME", help="use this volume's grid (origin, spacing, size) as the output grid")
@@ -84,7 +85,7 @@ def run(args) -> int:
         if not args.plus_config:
             raise InputError("a PLUS sequence needs --plus-config XML (the Image-to-Probe calibration)")
         frames, plus_spacing = plus_frames(args.sequence, args.plus_config, args.spacing_mm)
-        spacing = args.spacing_mm if args.spacing_mm is not None else (plus_spacing or defaults.spacing_mm)
+        spacing = args.spacing_mm if args.spacing_mm is not None else (plus_spacing or PLUS_SPACING_MM)
         mode = args.mode or "mean"
         target_pts = None
         volume_files = []
@@ -108,6 +109,6 @@ def run(args) -> int:
         write_volume(comp.result(), out)
     grid = comp.grid
     covered = float(comp.covered().mean())
-    print(f"{out}: {grid.shape[::-1]} voxels (x, y, z) at {config.spacing_mm} mm, mode {config.mode}, "
+    print(f"{out}: {grid.shape[::-1]} voxels (x, y, z) at {grid.spacing_zyx_mm[0]:g} mm, mode {config.mode}, "
           f"{len(frames)} frames, {100 * covered:.1f}% of the grid covered")
     return 0

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import SimpleITK as sitk
 
-from echofusion.compound.config import INTERPOLATIONS, MODES, CompoundConfig
+from echofusion.compound.config import INTERPOLATIONS, MODES, CompoundConfig, with_spacing_of
 from echofusion.compound.grid import footprint_points_mm, grid_for_volumes
 from echofusion.compound.weights import geometric_weights, quality_weights, sector_mask
 from echofusion.errors import InputError
@@ -172,7 +172,7 @@ def compound_volumes(volumes: list[Volume], T_model_from_volume: list[np.ndarray
     """Compound ``volumes`` placed with poses ``T_model_from_volume`` (4x4, mm) into one volume.
 
     grid: the output grid in the model frame; None -> :func:`grid_for_volumes` around all
-    footprints with ``config.spacing_mm`` / ``config.margin_mm``. sectors: one
+    footprints with ``config.spacing_mm`` (None: the first volume's finest) / ``config.margin_mm``. sectors: one
     :class:`SectorGeometry` for all volumes, one per volume, or None (whole volumes).
     Returns a float32 (Z, Y, X) :class:`Volume` in the model frame.
     """
@@ -188,6 +188,7 @@ def compound_volumes(volumes: list[Volume], T_model_from_volume: list[np.ndarray
         raise InputError(f"{len(volumes)} volumes but {len(sectors)} sectors")
     poses = [_check_pose(T) for T in T_model_from_volume]
     if grid is None:
+        config = with_spacing_of(config, volumes[0])
         grid = grid_for_volumes(volumes, poses, config.spacing_mm, config.margin_mm, sectors, config.max_voxels)
     compounder = Compounder(grid, config)
     for volume, T, sector in zip(volumes, poses, sectors):

@@ -16,7 +16,10 @@ class CompoundConfig:
 
     mode: ``weighted`` | ``mean`` | ``max`` | ``latest`` (PLUS toolkit's MEAN / MAXIMUM / LATEST,
         plus a quality-weighted mean).
-    spacing_mm: isotropic output spacing of a grid made by :func:`grid_around`.
+    spacing_mm: isotropic output spacing of a grid made by :func:`grid_around`; None (default): the
+        finest voxel spacing of the (first) volume compounded, :func:`with_spacing_of` (a finer grid
+        adds voxels, and time, not detail: 0.75 mm for 1 mm volumes took 142 instead of 80 ms per
+        frame, ``docs/performance.md``).
     margin_mm: margin added on every side of the bounding box the grid is made around.
     interpolation: ``linear`` or ``nearest`` (SimpleITK interpolator of the resampling).
     coverage_threshold: a grid voxel counts as seen by a volume when the resampled mask exceeds
@@ -33,7 +36,7 @@ class CompoundConfig:
     """
 
     mode: str = "weighted"
-    spacing_mm: float = 0.75
+    spacing_mm: float | None = None
     margin_mm: float = 10.0
     interpolation: str = "linear"
     coverage_threshold: float = 0.5
@@ -50,3 +53,11 @@ class CompoundConfig:
               "depth_attenuation_per_mm": NON_NEGATIVE, "shadow_threshold": NON_NEGATIVE,
               "shadow_strength": NON_NEGATIVE, "edge_falloff_deg": NON_NEGATIVE, "edge_falloff_mm": NON_NEGATIVE,
               "min_weight": FRACTION, "max_voxels": between(1, 10**12)}
+
+
+def with_spacing_of(config: CompoundConfig, volume) -> CompoundConfig:
+    """``config`` with its grid spacing decided: its own ``spacing_mm``, or (None) the finest voxel
+    spacing of ``volume`` (an :class:`~echofusion.io.volume.Volume`)."""
+    if config.spacing_mm is not None:
+        return config
+    return dataclasses.replace(config, spacing_mm=float(min(volume.spacing_zyx_mm)))

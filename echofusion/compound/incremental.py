@@ -20,7 +20,7 @@ from typing import Callable
 import numpy as np
 
 from echofusion.compound.compounder import Compounder
-from echofusion.compound.config import CompoundConfig
+from echofusion.compound.config import CompoundConfig, with_spacing_of
 from echofusion.errors import InputError
 from echofusion.geometry import se3
 from echofusion.io.volume import Volume
@@ -65,6 +65,7 @@ class IncrementalCompounder:
         """Frame ``number`` localised at ``T_model_from_volume``; ``target_lo/hi_mm``: the box (model
         frame, x, y, z) where its target lies, which places the canvas on the first call."""
         self.poses[number] = np.asarray(T_model_from_volume, float)
+        self.config = with_spacing_of(self.config, volume)        # the lattice's spacing, from the first frame
         if not self.incremental:
             return
         if self.canvas is None:

@@ -8,6 +8,7 @@ from typing import Callable
 
 import numpy as np
 
+from echofusion.compound.config import with_spacing_of
 from echofusion.errors import InputError
 from echofusion.geometry import se3
 from echofusion.geometry.sector import SectorGeometry
@@ -53,7 +54,8 @@ def sequence_frames(sequence_path: str | Path, poses_path: str | Path, max_diff_
 def compound_frames(frames: list[FrameSource], config, grid: Volume | None = None,
                     grid_points_model_mm: np.ndarray | None = None, progress: bool = False):
     """Compound ``frames`` into ``grid`` (None: around ``grid_points_model_mm`` when given, e.g. the
-    fused surface's vertices, else around the frames' footprints), with ``config.spacing_mm`` and
+    fused surface's vertices, else around the frames' footprints), with ``config.spacing_mm`` (None:
+    the first frame's finest voxel spacing) and
     ``config.margin_mm``. Returns the :class:`~echofusion.compound.Compounder` (``.result()``,
     ``.covered()``). ``progress`` prints frames done and the rate on stderr."""
     import sys
@@ -65,6 +67,7 @@ def compound_frames(frames: list[FrameSource], config, grid: Volume | None = Non
     if not frames:
         raise InputError("no frames to compound")
     if grid is None:
+        config = with_spacing_of(config, frames[0].volume())
         if grid_points_model_mm is not None and len(grid_points_model_mm):
             grid = grid_around(grid_points_model_mm, config.spacing_mm, config.margin_mm, config.max_voxels)
         else:
