@@ -50,18 +50,25 @@ def shadow_weight(volume: Volume, sector: SectorGeometry | None, threshold: floa
     E sums ``max(I / max(I) - threshold, 0) * step_mm`` over the voxels between the probe and this
     voxel along the grid axis nearest to the beam (parallel-beam approximation of the fan).
     """
-    array = volume.array.astype(np.float32)
+    array = volume.array
     peak = float(array.max())
     if peak <= 0 or strength <= 0:
         return np.ones(volume.shape, np.float32)
     axis, sign = _beam_axis_of_array(volume, sector)
-    excess = np.maximum(array / peak - threshold, 0.0) * volume.spacing_zyx_mm[axis]
+    step_mm = volume.spacing_zyx_mm[axis]
+    if array.dtype == np.uint8:          # the excess of every grey value from a table: one pass, no temporaries
+        grey = np.arange(256, dtype=np.float32)
+        excess = (np.maximum(grey / np.float32(peak) - np.float32(threshold), 0) * np.float32(step_mm))[array]
+    else:
+        excess = np.maximum(array.astype(np.float32) / np.float32(peak) - np.float32(threshold), 0)
+        excess *= np.float32(step_mm)
     if sign < 0:
         excess = np.flip(excess, axis)
-    in_front = np.cumsum(excess, axis=axis) - excess
-    if sign < 0:
-        in_front = np.flip(in_front, axis)
-    return np.exp(-strength * in_front).astype(np.float32, copy=False)
+    in_front = np.cumsum(excess, axis=axis, dtype=np.float32)
+    in_front -= excess
+    in_front *= np.float32(-strength)
+    np.exp(in_front, out=in_front)
+    return np.flip(in_front, axis) if sign < 0 else in_front
 
 
 def geometric_weights(volume: Volume, sector: SectorGeometry | None,
@@ -100,7 +107,9 @@ def quality_weights(volume: Volume, sector: SectorGeometry | None, config: Compo
     geometry: :func:`geometric_weights` of this grid and sector, when cached by the caller.
     """
     depth_weight, taper = geometry if geometry is not None else geometric_weights(volume, sector, config)
-    quality = depth_weight * shadow_weight(volume, sector, config.shadow_threshold, config.shadow_strength)
-    quality = np.maximum(quality, np.float32(config.min_weight))
+    quality = shadow_weight(volume, sector, config.shadow_threshold, config.shadow_strength)   # a new array: in place
+    quality *= depth_weight
+    np.maximum(quality, np.float32(config.min_weight), out=quality)
     # the edge taper multiplies after the floor, so that the weight still falls to 0 at the edge
-    return (quality * taper).astype(np.float32, copy=False)
+    quality *= taper
+    return quality
