@@ -218,10 +218,16 @@ class Tracker:
 
     def _best_structures(self, starts: list[np.ndarray]) -> tuple[np.ndarray | None, VolumetricCheck | None]:
         """:meth:`_align_structures` from each start; the passing pose with the smallest median
-        residual (else None, and the last check)."""
+        residual (else None, and the last check). A start within ``SAME_START_MM`` / ``_DEG`` of a
+        pose already found is skipped: it lies in that pose's basin and would end there."""
         best, best_check, last = None, None, None
+        found = []
         for T0 in starts:
+            if any(_close(T0, T) for T in found):
+                continue
             T, check = self._align_structures(T0)
+            if T is not None:
+                found.append(T)
             last = check
             if T is not None and (best_check is None or check.median_abs_mm < best_check.median_abs_mm):
                 best, best_check = T, check
@@ -274,18 +280,20 @@ class Tracker:
         structures decided."""
         good = self.good_poses()
         centre = se3.apply(self._model_from_volume(good[-1]), self._label.points_volume_mm).mean(axis=0)
-        best, best_check = None, None
+        starts = [self._predicted()] + candidate_poses(good, centre, self.config.relocalise)
         best_structures, best_structures_check = None, None
-        for T0 in [self._predicted()] + candidate_poses(good, centre, self.config.relocalise):
-            T, check, ok, _ = self._align_label(T0)
-            if ok and (best_check is None or check.median_abs_mm < best_check.median_abs_mm):
-                best, best_check = T, check
+        for T0 in starts:
             T_structures, scheck = self._align_structures(T0)
             if T_structures is not None and (best_structures_check is None
                                              or scheck.median_abs_mm < best_structures_check.median_abs_mm):
                 best_structures, best_structures_check = T_structures, scheck
-        if best_structures is not None:
+        if best_structures is not None:       # the structures decide: the outline alone is not searched
             return best_structures, best_structures_check, True
+        best, best_check = None, None
+        for T0 in starts:
+            T, check, ok, _ = self._align_label(T0)
+            if ok and (best_check is None or check.median_abs_mm < best_check.median_abs_mm):
+                best, best_check = T, check
         return best, best_check, False
 
     def _start_fragment(self, index: int, depth: np.ndarray, status: str) -> FrameRecord:
@@ -355,3 +363,11 @@ class Tracker:
             return FrameRecord(index, "lost", None, None, reason or "not relocalised", found.check or check)
         return self._accept(index, depth, found.T_model_from_camera, "relocalised", reason, found.check)
 
+
+SAME_START_MM, SAME_START_DEG = 0.5, 0.5     # _best_structures: a start this close to a found pose is not tried
+
+
+def _close(T_a: np.ndarray, T_b: np.ndarray) -> bool:
+    """Two 4x4 poses within SAME_START_MM and SAME_START_DEG of each other."""
+    D = se3.invert(T_a) @ T_b
+    return float(np.linalg.norm(D[:3, 3])) <= SAME_START_MM and se3.rotation_angle_deg(D) <= SAME_START_DEG
