@@ -74,6 +74,8 @@ class Normalisation:
         x = np.asarray(array)
         if self.kind == "linear":
             return ((x.astype(np.float32) - self.offset) / self.scale).astype(np.float32)
+        if x.dtype == np.uint8:
+            return self._apply_uint8(x)
         inside = sector_mask(x)
         inner = x[inside].astype(np.float64)            # gathered once: percentiles and mapping
         out = np.full(x.shape, self.outside_value, np.float32)
@@ -85,6 +87,26 @@ class Normalisation:
         gain = (self.upper_value - self.lower_value) / (hi - lo)
         out[inside] = (self.lower_value + (inner - lo) * gain).astype(np.float32)
         return out
+
+    def _apply_uint8(self, x: np.ndarray) -> np.ndarray:
+        """:meth:`apply`'s percentile kind for uint8 volumes through a 256-value table: the same
+        numbers (NumPy's linear-interpolated percentiles from the counts of the sampled voxels, the
+        same float64 mapping), without gathering the in-sector voxels."""
+        c = outside_value(x)
+        inside = np.ones(x.shape, bool) if c is None else x != np.uint8(c)
+        counts = np.bincount(x[inside][::_SAMPLE_STRIDE], minlength=256)
+        n = int(counts.sum())
+        if n == 0:
+            return np.full(x.shape, self.outside_value, np.float32)
+        below = np.cumsum(counts)                           # order statistic k has the value searchsorted(below, k + 1)
+        lo, hi = (_order_statistic(below, n, p) for p in (self.lower_percentile, self.upper_percentile))
+        if not hi > lo:
+            hi = lo + max(abs(lo) * 1e-3, 1e-6)
+        gain = (self.upper_value - self.lower_value) / (hi - lo)
+        table = (self.lower_value + (np.arange(256, dtype=np.float64) - lo) * gain).astype(np.float32)
+        if c is not None:
+            table[int(c)] = self.outside_value
+        return table[x]
 
     def to_json(self) -> dict:
         if self.kind == "linear":
@@ -105,6 +127,16 @@ class Normalisation:
             return cls(kind=kind, **{k: float(d[k]) for k in fields if k in d})
         except (TypeError, ValueError) as exc:
             raise InputError(f"bad normalisation setting: {exc}") from None
+
+
+def _order_statistic(below: np.ndarray, n: int, percentile: float) -> float:
+    """NumPy's default (linear) ``percentile`` of ``n`` integer samples given by ``below``, the
+    cumulative counts of the values 0, 1, 2, ..."""
+    position = percentile / 100.0 * (n - 1)
+    k = int(np.floor(position))
+    v0 = float(np.searchsorted(below, k + 1))
+    v1 = float(np.searchsorted(below, min(k + 1, n - 1) + 1))
+    return v0 + (position - k) * (v1 - v0)
 
 
 def encodings(grey: np.ndarray) -> dict[str, np.ndarray]:

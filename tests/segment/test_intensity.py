@@ -49,6 +49,18 @@ def test_percentile_normalisation_is_affine_invariant(rng):
         assert np.abs(out - ref).max() < tol, name
 
 
+@pytest.mark.parametrize("case", ["fan", "no outside", "constant", "empty"])
+def test_uint8_table_gives_exactly_the_generic_numbers(rng, case):
+    vol = {"fan": lambda: _fan(rng)[0], "no outside": lambda: rng.integers(0, 256, (20, 21, 22)).astype(np.uint8),
+           "constant": lambda: np.full((12, 12, 12), 7, np.uint8),
+           "empty": lambda: np.zeros((12, 12, 12), np.uint8)}[case]()
+    norm = Normalisation(kind="percentile", lower_percentile=2.5, upper_percentile=97.0, lower_value=-1.0,
+                         upper_value=2.0, outside_value=-3.0)
+    fast = norm.apply(vol)                                   # the uint8 path (a table)
+    generic = norm.apply(vol.astype(np.uint16))              # the same values through the gathered path
+    assert fast.dtype == np.float32 and np.array_equal(fast, generic)
+
+
 def test_linear_normalisation_and_json_round_trip():
     lin = Normalisation()
     assert np.allclose(lin.apply(np.array([0, 255], np.uint8)), [0.0, 1.0])
