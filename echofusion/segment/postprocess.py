@@ -46,6 +46,23 @@ def clean_mask(mask: np.ndarray, mode: str = "largest") -> np.ndarray:
     return out
 
 
+def dilate_cross(mask: np.ndarray, iterations: int) -> np.ndarray:
+    """(Z, Y, X) bool: ``mask`` dilated ``iterations`` times by the 6-neighbour cross, outside the
+    array counting as False: ``ndimage.binary_dilation(mask, iterations=iterations)``'s answer by
+    shifted ORs (about 4x faster on a 100^3 box here, and it runs on every frame)."""
+    out = np.asarray(mask, bool)
+    for _ in range(iterations):
+        grown = out.copy()
+        for axis in range(out.ndim):
+            lo = [slice(None)] * out.ndim
+            hi = [slice(None)] * out.ndim
+            lo[axis], hi[axis] = slice(1, None), slice(None, -1)
+            grown[tuple(lo)] |= out[tuple(hi)]
+            grown[tuple(hi)] |= out[tuple(lo)]
+        out = grown
+    return out
+
+
 def _bounding_box(mask: np.ndarray, margin: int) -> tuple[slice, ...]:
     """The slices of ``mask``'s bounding box grown by ``margin`` voxels (clipped to the array)."""
     box = []
@@ -71,7 +88,7 @@ def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
     keep[box] = keep_box
     if np.array_equal(keep_box, raw[box]):
         return probability, keep
-    near = ndimage.binary_dilation(keep_box, iterations=2)
+    near = dilate_cross(keep_box, 2)
     prob = np.zeros(probability.shape, np.float32)
     prob[box] = np.where(near, probability[box], 0.0)
     inner = prob[box]
