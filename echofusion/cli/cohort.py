@@ -36,7 +36,8 @@ def run(args) -> int:
     from echofusion.cohort.table import format_table2
 
     config = dataclasses.replace(config_from_args(args), progress=False)   # one progress: the cohort's
-    options = TaskOptions(segmenter=args.segmenter, weights=args.weights, target=args.target, config=config)
+    options = TaskOptions(segmenter=args.segmenter, weights=args.weights, target=args.target,
+                          precision=args.precision, config=config)
     result = run_cohort(args.seqs, args.out, options, scheduler=args.scheduler, workers=args.workers,
                         progress=not args.quiet)
     print(format_table2(result.summary, result.complete))

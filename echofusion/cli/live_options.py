@@ -55,7 +55,8 @@ def _segmenter(args):
     from echofusion.segment.inference import load_segmenter
     from echofusion.segment.weights import choose_target
 
-    return load_segmenter(args.weights, target=choose_target(args.target, None, args.weights)), None
+    return load_segmenter(args.weights, target=choose_target(args.target, None, args.weights),
+                          precision=args.precision), None
 
 
 def run_live_command(args) -> int:

@@ -23,6 +23,7 @@ COMMANDS = {
     "segment": "segment",
     "annotate-interpolate": "annotate_interpolate",
     "train": "train",
+    "quantize": "quantize",
     "run": "run",
     "compound": "compound",
     "evaluate": "evaluate",

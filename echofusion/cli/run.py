@@ -33,6 +33,7 @@ def add_pipeline_arguments(p) -> None:
     p.add_argument("--weights", default=None, help="network weights (.safetensors); default: the shipped ones")
     p.add_argument("--target", default=None,
                    help="which shipped weights: fetal-head or phantom (default: the sequence's target, else fetal-head)")
+    add_precision_argument(p)
     p.add_argument("--config", default=None, help="TOML/JSON file overlaid on the pipeline settings")
     p.add_argument("--on-loss", choices=("relocalise", "reset"), default=None,
                    help="after a tracking loss: keep the model and relocalise (default) or start a new fragment")
@@ -43,6 +44,14 @@ def add_pipeline_arguments(p) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     add_sector_arguments(p)
     p.add_argument("--frame-interval-s", type=float, default=None, metavar="S", help=FRAME_INTERVAL_HELP)
+
+
+def add_precision_argument(p) -> None:
+    """``--precision`` of the network (shared by ``run``, ``cohort`` and ``segment``)."""
+    p.add_argument("--precision", choices=("auto", "f32", "int8"), default="auto",
+                   help="the network's OpenVINO precision: int8 = the quantized model beside the weights "
+                        "(echofusion quantize), f32, or auto (default): int8 when that model was made from these "
+                        "weights, else f32; env ECHOFUSION_PRECISION replaces auto")
 
 
 def config_from_args(args):
@@ -85,7 +94,8 @@ def run(args) -> int:
     config = config_from_args(args)
     sequence = read_sequence(args.sequence, args.frame_interval_s)
     out = Path(args.out)
-    metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights, args.target),
+    metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights, args.target,
+                                                                precision=args.precision),
                            overwrite=args.overwrite)
     spf = metrics["seconds_per_frame"]
     print(f"{metrics['frames']} frames, {metrics['tracked_frames']} localised, {metrics['tracking_losses']} losses, "

@@ -23,6 +23,9 @@ def add_arguments(p) -> None:
                         "fetal-head)")
     p.add_argument("--backend", choices=["auto", "torch", "openvino"], default="auto",
                    help="inference engine (auto: OpenVINO when installed, else torch)")
+    from echofusion.cli.run import add_precision_argument
+
+    add_precision_argument(p)
     p.add_argument("--threshold", type=float, default=0.5, help="probability threshold of the mask (0.5)")
     p.add_argument("--all-components", action="store_true",
                    help="keep every connected component of the mask (the same as --postprocess none)")
@@ -72,6 +75,7 @@ def run(args) -> int:
         raise InputError(f"the volumes of {src} do not have distinct names")
     weights_target = choose_target(args.target, sequence_target, args.weights)
     segmenter = load_segmenter(args.weights, backend=args.backend, target=weights_target, threshold=args.threshold,
+                               precision=args.precision,
                                postprocess="none" if args.all_components else args.postprocess)
     if len(jobs) == 1 and jobs[0][0] == out:     # one label file: written under a temporary name, then renamed
         with claim_output(out, args.overwrite, folder=False, inputs=[src]):

@@ -30,13 +30,15 @@ FROM_EVALUATION = ("frames", "tracking_losses", "losses_per_100_frames", "longes
 @dataclasses.dataclass(frozen=True)
 class TaskOptions:
     """What every task of a cohort runs with: the segmenter (``unet`` or ``oracle``), weights and
-    target as ``echofusion run`` takes them, the pipeline settings, and ``threads``: the threads
+    target and the network's ``precision`` as ``echofusion run`` takes them, the pipeline settings,
+    and ``threads``: the threads
     torch and OpenVINO may use in one task (None: the worker's ``OMP_NUM_THREADS``, which Dask's
     nanny sets to 1 unless told otherwise)."""
 
     segmenter: str = "unet"
     weights: str | None = None
     target: str | None = None
+    precision: str = "auto"
     config: PipelineConfig = dataclasses.field(default_factory=PipelineConfig)
     threads: int | None = None
 
@@ -117,7 +119,8 @@ def run_sequence(name: str, sequence_path: str, run_dir: str, options: TaskOptio
     try:
         threads = limit_threads(options.threads)
         sequence = read_sequence(sequence_path)
-        segmenter = make_segmenter(options.segmenter, sequence, options.weights, options.target, threads=threads)
+        segmenter = make_segmenter(options.segmenter, sequence, options.weights, options.target, threads=threads,
+                                   precision=options.precision)
         # not complete (else it would have been skipped): an earlier, unfinished attempt is replaced,
         # and only once this run is complete itself
         metrics = run_pipeline(sequence, run_dir, options.config, segmenter, overwrite=True)

@@ -29,11 +29,12 @@ from echofusion.segment.base import Segmenter
 
 
 def make_segmenter(kind: str, sequence, weights: str | Path | None = None,
-                   target: str | None = None, threads: int | None = None) -> Segmenter:
+                   target: str | None = None, threads: int | None = None, precision: str = "auto") -> Segmenter:
     """The segmenter a command asks for: ``"unet"`` (the network: ``weights``, or the weights shipped
     for ``target``, by default the sequence's own ``target`` when weights are shipped for it and the
     fetal head otherwise) or ``"oracle"`` (the sequence's own labels). ``threads``: the network's
-    inference threads (None: the backend's default)."""
+    inference threads (None: the backend's default); ``precision``: ``auto``, ``f32`` or ``int8``
+    (:func:`~echofusion.segment.inference.make_runner`)."""
     if kind == "oracle":
         from echofusion.segment.oracle import OracleSegmenter
 
@@ -43,7 +44,7 @@ def make_segmenter(kind: str, sequence, weights: str | Path | None = None,
         from echofusion.segment.weights import choose_target
 
         return load_segmenter(weights, target=choose_target(target, sequence.target if sequence is not None else None, weights),
-                              threads=threads)
+                              threads=threads, precision=precision)
     raise InputError(f"unknown segmenter '{kind}' (unet or oracle)")
 
 

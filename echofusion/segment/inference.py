@@ -9,6 +9,10 @@ post-processing (``segment/postprocess.py``; by default its largest connected co
 target is one object, and small false detections near the probe would otherwise be the first
 surface the virtual camera sees); the probability is set to 0 outside the kept mask's 2-voxel
 neighbourhood, so a depth renderer thresholding the probability sees the same surface.
+
+Precision (OpenVINO only): ``f32``, or ``int8``, the quantized IR that ``echofusion quantize``
+writes beside the weights (``segment/quantize.py``); ``auto`` takes the IR when it is there and
+was made from these very weights (the sha256 it records), else f32.
 """
 
 from __future__ import annotations
@@ -25,9 +29,10 @@ from echofusion.segment.base import SegmentationResult
 from echofusion.segment.postprocess import MODES as POSTPROCESS_MODES
 from echofusion.segment.postprocess import restrict_probability
 from echofusion.segment.probability import STRUCTURE_CHANNEL, TARGET_CHANNEL, ProbabilityNet
-from echofusion.segment.weights import WeightsInfo, load_network, shipped_weights
+from echofusion.segment.weights import WeightsInfo, load_network, weights_file
 
 BACKENDS = ("auto", "torch", "openvino")
+PRECISIONS = ("auto", "f32", "int8")
 
 
 def pad_to_multiple(array: np.ndarray, multiple: int = 8) -> tuple[np.ndarray, tuple[slice, ...]]:
@@ -38,6 +43,41 @@ def pad_to_multiple(array: np.ndarray, multiple: int = 8) -> tuple[np.ndarray, t
     if not any(p for _, p in pads):
         return array, crop
     return np.pad(array, pads), crop
+
+
+def prepare_input(volume: Volume, info: WeightsInfo) -> tuple[np.ndarray, tuple[slice, ...], Volume]:
+    """The network's input for ``volume``: normalised (on the input grid, where the outside constant
+    is still exact), resampled to the weights' ``spacing_mm`` when it differs, zero-padded to the
+    network's size multiple. Returns ``(x, crop, work)``: x (1, 1, Z, Y, X) float32, the slices
+    that crop the padding off, and the unpadded volume on the network's grid."""
+    from echofusion.geometry.resample import resample_to_spacing
+
+    if volume.array.ndim != 3:
+        raise InputError(f"expected a 3D volume, got shape {volume.array.shape}")
+    work = resample_to_spacing(volume.with_array(info.normalisation.apply(volume.array)), info.spacing_mm)
+    padded, crop = pad_to_multiple(work.array, info.network.size_multiple)
+    return np.ascontiguousarray(padded[None, None], np.float32), crop, work
+
+
+def openvino_module():
+    """The ``openvino`` module, or :class:`MissingDependencyError` saying how to install it."""
+    try:
+        import openvino
+    except ImportError:
+        raise MissingDependencyError("the OpenVINO backend needs openvino: pip install 'echofusion[fast]' "
+                                     "(or pip install openvino)") from None
+    return openvino
+
+
+def convert_to_openvino(net):
+    """``net`` (a torch module taking (1, 1, Z, Y, X) float32) as an ``openvino.Model`` with a
+    dynamic input shape (1, 1, -1, -1, -1)."""
+    import torch
+
+    ov = openvino_module()
+    with torch.no_grad():
+        return ov.convert_model(net.cpu().eval(), example_input=torch.zeros(1, 1, 32, 32, 32),
+                                input=[(1, 1, -1, -1, -1)])
 
 
 class TorchRunner:
@@ -60,26 +100,17 @@ class TorchRunner:
 
 
 class OpenVINORunner:
-    """The same network converted with ``openvino.convert_model`` and compiled for the CPU with an
-    explicit f32 inference precision (OpenVINO would otherwise pick bf16 on CPUs that have it).
-    One compiled model is cached per input shape."""
+    """The network converted with ``openvino.convert_model`` (or ``model``: an ``openvino.Model``
+    read from an IR, e.g. the INT8 one) and compiled for the CPU with an explicit f32 inference
+    precision (OpenVINO would otherwise pick bf16 on CPUs that have it; an INT8 model's quantized
+    layers stay INT8). One compiled model is cached per input shape. ``name``: "openvino", or
+    "openvino-int8" for the quantized model."""
 
-    name = "openvino"
-
-    def __init__(self, net, threads: int | None = None):
-        try:
-            import openvino as ov
-        except ImportError:
-            raise MissingDependencyError("the OpenVINO backend needs openvino: pip install 'echofusion[fast]' "
-                                         "(or pip install openvino)") from None
-        import torch
-
-        self.ov = ov
-        self.core = ov.Core()
-        net = net.cpu().eval()
-        with torch.no_grad():
-            self.model = ov.convert_model(net, example_input=torch.zeros(1, 1, 32, 32, 32),
-                                          input=[(1, 1, -1, -1, -1)])
+    def __init__(self, net=None, threads: int | None = None, model=None, name: str = "openvino"):
+        self.ov = openvino_module()
+        self.core = self.ov.Core()
+        self.model = model if model is not None else convert_to_openvino(net)
+        self.name = name
         self.config = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
         if threads:
             self.config["INFERENCE_NUM_THREADS"] = int(threads)
@@ -98,19 +129,36 @@ class OpenVINORunner:
         return np.asarray(result[compiled.output(0)])[0]
 
 
-def make_runner(net, backend: str = "auto", device: str = "cpu", threads: int | None = None):
+def make_runner(net, backend: str = "auto", device: str = "cpu", threads: int | None = None,
+                precision: str = "f32", weights: str | Path | None = None):
     """A runner for ``backend``: ``torch``, ``openvino``, or ``auto`` (OpenVINO on CPU when
     installed, else torch; torch on CUDA). ``threads``: OpenVINO's inference threads (None: all
-    cores; torch's are the process-wide ``torch.set_num_threads``)."""
+    cores; torch's are the process-wide ``torch.set_num_threads``). ``precision``: ``f32``,
+    ``int8`` (OpenVINO only: the IR beside ``weights``, the .safetensors file ``net`` came from) or
+    ``auto`` (int8 when that IR was made from these weights, else f32)."""
     if backend not in BACKENDS:
         raise InputError(f"unknown backend {backend!r} (choose from {', '.join(BACKENDS)})")
+    if precision not in PRECISIONS:
+        raise InputError(f"unknown precision {precision!r} (choose from {', '.join(PRECISIONS)})")
     if backend == "torch" or (backend == "auto" and device != "cpu"):
+        if precision == "int8":
+            raise InputError("precision int8 is OpenVINO's (the quantized IR): use the openvino backend on the CPU")
         return TorchRunner(net, device)
-    if backend == "auto":
+    if backend == "auto" and precision != "int8":
         try:
-            return OpenVINORunner(net, threads)
+            openvino_module()
         except MissingDependencyError:
             return TorchRunner(net, device)
+    if precision != "f32":
+        from echofusion.segment.quantize import find_int8_model
+
+        if weights is None:
+            if precision == "int8":
+                raise WeightsError("precision int8 needs the weights file its IR was made from")
+        else:
+            model = find_int8_model(weights, required=precision == "int8")
+            if model is not None:
+                return OpenVINORunner(threads=threads, model=model, name="openvino-int8")
     return OpenVINORunner(net, threads)
 
 
@@ -139,16 +187,10 @@ class UNetSegmenter:
     def _probabilities(self, volume: Volume) -> tuple[np.ndarray, np.ndarray | None]:
         """The target's probability and, for a network with structures, theirs (both (Z, Y, X)
         float32 on ``volume``'s grid; None without structures)."""
-        from echofusion.geometry.resample import resample_onto, resample_to_spacing
+        from echofusion.geometry.resample import resample_onto
 
-        if volume.array.ndim != 3:
-            raise InputError(f"expected a 3D volume, got shape {volume.array.shape}")
-        spacing = self.info.spacing_mm
-        # normalise on the input grid (the outside constant is still exact there), then resample
-        work = resample_to_spacing(volume.with_array(self.info.normalisation.apply(volume.array)), spacing)
-        x = work.array
-        padded, crop = pad_to_multiple(x, self.info.network.size_multiple)
-        out = self.runner(padded[None, None])          # ProbabilityNet: (K, Z, Y, X) probabilities
+        x, crop, work = prepare_input(volume, self.info)
+        out = self.runner(x)                             # ProbabilityNet: (K, Z, Y, X) probabilities
         probs = [np.ascontiguousarray(out[k][crop], np.float32) for k in range(len(out))]
         if work.array.shape != volume.array.shape or not np.allclose(work.spacing_zyx_mm, volume.spacing_zyx_mm):
             probs = [resample_onto(p, work, volume, "linear").astype(np.float32) for p in probs]
@@ -175,23 +217,20 @@ class UNetSegmenter:
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
                    device: str = "cpu", threshold: float = 0.5, postprocess: str = "largest",
-                   threads: int | None = None) -> UNetSegmenter:
+                   threads: int | None = None, precision: str = "auto") -> UNetSegmenter:
     """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
     or a training output folder holding ``model.safetensors``); None = the weights shipped in
     ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``). ``postprocess``: one of
-    ``POSTPROCESS_MODES`` (see the module docstring). ``threads``: see :func:`make_runner`."""
+    ``POSTPROCESS_MODES`` (see the module docstring). ``threads``, ``precision``: see
+    :func:`make_runner`. ``ECHOFUSION_BACKEND`` and ``ECHOFUSION_PRECISION`` replace an ``auto``
+    backend and precision."""
     if postprocess not in POSTPROCESS_MODES:
         raise InputError(f"unknown post-processing {postprocess!r} (choose {', '.join(POSTPROCESS_MODES)})")
-    if weights is None:
-        path = shipped_weights(target)
-    else:
-        path = Path(weights)
-        if path.is_dir():
-            path = path / "model.safetensors"
-        if not path.is_file():
-            raise WeightsError(f"no such weights file: {path}")
+    path = weights_file(weights, target)
     net, info = load_network(path)
     if os.environ.get("ECHOFUSION_BACKEND") and backend == "auto":
         backend = os.environ["ECHOFUSION_BACKEND"]
-    return UNetSegmenter(runner=make_runner(ProbabilityNet(net, info.network.out_channels), backend, device, threads), info=info, threshold=threshold,
-                         postprocess=postprocess)
+    if os.environ.get("ECHOFUSION_PRECISION") and precision == "auto":
+        precision = os.environ["ECHOFUSION_PRECISION"]
+    runner = make_runner(ProbabilityNet(net, info.network.out_channels), backend, device, threads, precision, path)
+    return UNetSegmenter(runner=runner, info=info, threshold=threshold, postprocess=postprocess)

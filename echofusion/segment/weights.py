@@ -9,6 +9,7 @@ nothing is ever unpickled, and a pickle (``torch.save``) file is refused with :c
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import math
 import subprocess
@@ -72,6 +73,28 @@ def shipped_weights(target: str = "fetal-head") -> Path:
         known = shipped_targets()
         raise WeightsError(f"no shipped weights for target '{target}' (shipped: {', '.join(known) or 'none'})")
     return path
+
+
+def weights_file(weights: str | Path | None = None, target: str = "fetal-head") -> Path:
+    """The .safetensors file that ``weights`` names: the file itself, ``model.safetensors`` in a
+    training output folder, or (None) the weights shipped for ``target``."""
+    if weights is None:
+        return shipped_weights(target)
+    path = Path(weights)
+    if path.is_dir():
+        path = path / "model.safetensors"
+    if not path.is_file():
+        raise WeightsError(f"no such weights file: {path}")
+    return path
+
+
+def file_sha256(path: str | Path) -> str:
+    """The hex sha256 of a file's bytes."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
 
 
 def shipped_targets() -> list[str]:
