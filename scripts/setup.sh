@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up EchoFusion in .venv/ (idempotent; quick when already done).
 #  - installs missing system libraries (libusb-1.0-0 for Open3D) via apt-get when run as root
-#  - creates .venv/ with torch 2.13.0 (CPU) and the package with its [fast,dev,cluster,live] extras
+#  - creates .venv/ with torch 2.13.0 (CPU) and the package with its [fast,dev,cluster,live,quantize] extras
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -36,8 +36,8 @@ echo "setup: installing Python packages into .venv (first run takes a few minute
 .venv/bin/python -m pip install -q --upgrade pip wheel setuptools 2>&1 | grep -v "is ignored" || true
 # torch first, pinned: the CPU build on this machine's disk (an unpinned torch pulls a CUDA build)
 .venv/bin/python -m pip install -q "torch==2.13.0" 2>&1 | grep -v "is ignored" || true
-.venv/bin/python -m pip install -q -e ".[fast,dev,cluster,live]" 2>&1 | grep -v "is ignored" || true
-.venv/bin/python -c "import echofusion, torch, monai, open3d, SimpleITK, openvino, distributed, pyigtl" \
+.venv/bin/python -m pip install -q -e ".[fast,dev,cluster,live,quantize]" 2>&1 | grep -v "is ignored" || true
+.venv/bin/python -c "import echofusion, torch, monai, open3d, SimpleITK, openvino, distributed, pyigtl, nncf" \
   || { echo "setup: installation failed" >&2; exit 1; }
 echo "$HASH" > "$STAMP"
 echo "setup: ready in $ROOT/.venv"

@@ -16,6 +16,7 @@ unpickled) when its record names the sha256 of the weights. The model keeps its 
 
 from __future__ import annotations
 
+import contextlib
 import datetime
 import json
 import os
@@ -118,7 +119,8 @@ def quantize_weights(weights: str | Path, data: str | Path, frames: int = 24, ou
         say(f"calibration frame {n}/{len(picks)}: {name} #{index} {volume.shape}")
     model = convert_to_openvino(ProbabilityNet(net, info.network.out_channels))
     say(f"calibrating NNCF post-training INT8 quantization on {len(inputs)} frames")
-    quantized = nncf.quantize(model, nncf.Dataset(inputs), subset_size=len(inputs))
+    with contextlib.redirect_stdout(sys.stderr):        # NNCF's progress bars: stderr, like ours
+        quantized = nncf.quantize(model, nncf.Dataset(inputs), subset_size=len(inputs))
     xml, bin_, record = int8_paths(out if out is not None else path)
     doc = {"format": FORMAT, "version": 1, "weights": path.name, "weights_sha256": file_sha256(path),
            "calibration": {"data": str(Path(data).resolve()), "frames_asked": frames,

@@ -13,8 +13,7 @@ from echofusion.io.sequence import read_sequence
 from echofusion.io.volume import Volume, read_volume, write_volume
 from echofusion.segment.inference import OpenVINORunner, TorchRunner, UNetSegmenter, load_segmenter, pad_to_multiple
 from echofusion.segment.probability import ProbabilityNet
-from echofusion.segment.network import build_network
-from echofusion.segment.weights import SHIPPED_DIR, WeightsInfo, save_weights
+from echofusion.segment.weights import SHIPPED_DIR
 
 from segment_synthetic import ellipsoid_frame, write_synthetic_dataset
 
@@ -22,26 +21,6 @@ from segment_synthetic import ellipsoid_frame, write_synthetic_dataset
 def _dice(a, b):
     a, b = a > 0, b > 0
     return 2 * (a & b).sum() / max(1, a.sum() + b.sum())
-
-
-@pytest.fixture(scope="module")
-def calibrated_net():
-    """A random network whose batch-norm statistics were set on real-looking inputs (so its output
-    varies over the volume rather than sitting at one value)."""
-    torch.manual_seed(3)
-    net = build_network()
-    rng = np.random.default_rng(0)
-    net.train()
-    with torch.no_grad():
-        for _ in range(3):
-            image, _ = ellipsoid_frame(rng, 48)
-            net(torch.from_numpy(image[None, None] / 255.0).float())
-    return net.eval()
-
-
-@pytest.fixture(scope="module")
-def weights_file(calibrated_net, tmp_path_factory):
-    return save_weights(tmp_path_factory.mktemp("w") / "net.safetensors", calibrated_net.state_dict(), WeightsInfo())
 
 
 def test_pad_to_multiple():
@@ -112,7 +91,7 @@ def test_shipped_weights_load_and_both_backends_agree(target):
     image, _ = ellipsoid_frame(rng, 64)
     vol = Volume(image)
     a = load_segmenter(target=target, backend="torch").segment(vol)
-    b = load_segmenter(target=target, backend="openvino").segment(vol)
+    b = load_segmenter(target=target, backend="openvino", precision="f32").segment(vol)
     assert np.abs(a.probability - b.probability).max() < 1e-3
     if a.mask.sum() + b.mask.sum() > 100:
         assert _dice(a.mask, b.mask) > 0.99
