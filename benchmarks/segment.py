@@ -1,11 +1,17 @@
-"""Inference speed of the tissue discriminator: torch vs OpenVINO (f32), ms per volume.
+"""Inference speed of the tissue discriminator: torch vs OpenVINO (f32), and OpenVINO f32 vs INT8.
 
-    .venv/bin/python benchmarks/segment.py [--sizes 64 128] [--repeats 5] [--weights W]
+    .venv/bin/python benchmarks/segment.py [--sizes 64 128] [--repeats 5] [--weights W] [--heldout SEQ]
 
 Whole-volume inference of the shipped fetal-head weights (or W) on volumes of N^3 voxels at 1 mm
 (the simulator's grid, what the pipeline passes): resampling to the network's training spacing,
 normalisation, padding, forward, softmax, resampling back, threshold — all of ``segment()``. Prints a
 table and writes it to benchmarks/results/segment.json. Goal: <= 150 ms per 128^3 on the fast path.
+
+Then OpenVINO at f32 and INT8 (the quantized IR beside the weights, ``echofusion quantize``) on the
+frames of a held-out simulated sequence (SEQ; default runs/generalisation/beam_randomised_9400_40,
+simulated into a temporary folder from seed 9400 when absent): ms per volume (median over the
+frames and repeats) and the Dice of the INT8 masks against the f32 masks (the head; and the
+internal structures, for a network that has them), every 5th frame showing the head.
 """
 
 from __future__ import annotations
@@ -22,19 +28,75 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from echofusion.io.volume import Volume  # noqa: E402
-from echofusion.segment.inference import load_segmenter  # noqa: E402
+from echofusion.segment.inference import load_segmenter, prepare_input  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "segment.json"
 
 
 def time_segmenter(seg, volume, repeats: int) -> dict:
-    seg.segment(volume)                      # warm-up (OpenVINO compiles for this shape here)
+    return time_call(seg.segment, volume, repeats)
+
+
+def time_call(call, argument, repeats: int) -> dict:
+    """Median and minimum ms of ``call(argument)`` over ``repeats`` calls after one warm-up call
+    (OpenVINO compiles for the shape there)."""
+    call(argument)
     times = []
     for _ in range(repeats):
         t = time.perf_counter()
-        seg.segment(volume)
+        call(argument)
         times.append(1000.0 * (time.perf_counter() - t))
     return {"median_ms": float(np.median(times)), "min_ms": float(np.min(times))}
+
+
+def heldout_frames(path: Path | None, every: int = 5) -> list:
+    """Every ``every``-th frame showing the head of the held-out sequence ``path`` (simulated from
+    seed 9400, beam style, randomised appearance, when absent)."""
+    import tempfile
+
+    from echofusion.io.sequence import read_sequence
+    from echofusion.simulate import SimulationConfig, simulate_sequence
+
+    if path is None or not (path / "sequence.json").is_file():
+        path = Path(tempfile.mkdtemp(prefix="segment-bench-")) / "beam_randomised_9400_40"
+        simulate_sequence(SimulationConfig(frames=40, seed=9400, style="beam", appearance="randomised"), path,
+                          progress=False)
+    seq = read_sequence(path)
+    return [seq.volume(i) for i, f in enumerate(seq.frames) if i % every == 0 and f.extra.get("target_visible", True)]
+
+
+def precision_rows(weights, frames: list, repeats: int) -> list[dict]:
+    """OpenVINO f32 and INT8 on ``frames``: median ms of the network's forward pass (the runner on
+    the prepared input) and of the whole ``segment()``, and the Dice of the INT8 masks to f32's."""
+    segmenters = {p: load_segmenter(weights, backend="openvino", precision=p) for p in ("f32", "int8")}
+    timing = {p: {"forward": [], "segment": []} for p in segmenters}
+    head, structures = [], []
+    for volume in frames:
+        results = {}
+        for name, seg in segmenters.items():
+            x = prepare_input(volume, seg.info)[0]
+            timing[name]["forward"].append(time_call(seg.runner, x, repeats)["median_ms"])
+            timing[name]["segment"].append(time_segmenter(seg, volume, repeats)["median_ms"])
+            results[name] = seg.segment(volume)
+        head.append(_dice(results["f32"].mask, results["int8"].mask))
+        if results["f32"].structures is not None:
+            structures.append(_dice(results["f32"].structures, results["int8"].structures))
+    rows = []
+    for name in segmenters:
+        row = {"precision": name, "backend": segmenters[name].backend, "frames": len(frames),
+               **{f"{k}_ms": round(float(np.median(v)), 1) for k, v in timing[name].items()}}
+        if name == "int8":
+            row["dice_head_vs_f32"] = [round(float(np.min(head)), 4), round(float(np.mean(head)), 4)]
+            if structures:
+                row["dice_structures_vs_f32"] = [round(float(np.min(structures)), 4),
+                                                 round(float(np.mean(structures)), 4)]
+        rows.append(row)
+    return rows
+
+
+def _dice(a: np.ndarray, b: np.ndarray) -> float:
+    a, b = a > 0, b > 0
+    return 2.0 * float((a & b).sum()) / max(1, int(a.sum() + b.sum()))
 
 
 def main(argv=None) -> int:
@@ -42,6 +104,8 @@ def main(argv=None) -> int:
     p.add_argument("--sizes", type=int, nargs="+", default=[64, 128])
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--weights", default=None)
+    p.add_argument("--heldout", type=Path, default=Path(__file__).resolve().parents[1] / "runs" / "generalisation"
+                   / "beam_randomised_9400_40", help="held-out sequence of the f32/INT8 comparison")
     args = p.parse_args(argv)
     import torch
 
@@ -66,8 +130,18 @@ def main(argv=None) -> int:
         print(f"{r['size']:>11} {r['network_input']:>18} {r['torch_ms']:>10.1f} {r['openvino_ms']:>12.1f} "
               f"{r['speedup']:>9.2f}")
     print(f"(median of {args.repeats}; {meta['torch_threads']} torch threads, load average {meta['load_average']:.1f})")
+    frames = heldout_frames(args.heldout)
+    precision = precision_rows(args.weights, frames, args.repeats)
+    meta["load_average_after"] = os.getloadavg()[0]
+    print(f"\n{'OpenVINO':>9} {'forward ms':>11} {'segment() ms':>13} {'Dice head vs f32 (min, mean)':>30} "
+          f"{'structures (min, mean)':>24}")
+    for r in precision:
+        print(f"{r['precision']:>9} {r['forward_ms']:>11.1f} {r['segment_ms']:>13.1f} "
+              f"{str(r.get('dice_head_vs_f32', '-')):>30} "
+              f"{str(r.get('dice_structures_vs_f32', '-')):>24}")
+    print(f"({len(frames)} held-out frames {frames[0].shape}; load average {meta['load_average_after']:.1f})")
     RESULTS.parent.mkdir(exist_ok=True)
-    RESULTS.write_text(json.dumps({"rows": rows, "meta": meta}, indent=1))
+    RESULTS.write_text(json.dumps({"rows": rows, "precision_rows": precision, "meta": meta}, indent=1))
     return 0
 
 
