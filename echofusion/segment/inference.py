@@ -130,7 +130,7 @@ class OpenVINORunner:
 
 
 def make_runner(net, backend: str = "auto", device: str = "cpu", threads: int | None = None,
-                precision: str = "f32", weights: str | Path | None = None):
+                precision: str = "auto", weights: str | Path | None = None):
     """A runner for ``backend``: ``torch``, ``openvino``, or ``auto`` (OpenVINO on CPU when
     installed, else torch; torch on CUDA). ``threads``: OpenVINO's inference threads (None: all
     cores; torch's are the process-wide ``torch.set_num_threads``). ``precision``: ``f32``,

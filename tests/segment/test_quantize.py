@@ -54,12 +54,15 @@ def test_int8_model_is_close_to_f32_on_held_out_frames_of_other_shapes(int8_weig
         assert not np.array_equal(p32, p8)         # really the other model
 
 
-def test_auto_takes_int8_only_when_made_from_these_weights(int8_weights, calibrated_net, tmp_path):
+def test_auto_takes_int8_only_when_made_from_these_weights(int8_weights, calibrated_net, tmp_path, monkeypatch):
     for path in [int8_weights, int8_weights.with_suffix(".json"), *int8_paths(int8_weights)]:
         shutil.copy(path, tmp_path / path.name)
     weights = tmp_path / int8_weights.name
     assert load_segmenter(weights).backend == "openvino-int8"
     assert load_segmenter(weights, backend="torch").backend == "torch"
+    monkeypatch.setenv("ECHOFUSION_PRECISION", "f32")
+    assert load_segmenter(weights).backend == "openvino"
+    monkeypatch.delenv("ECHOFUSION_PRECISION")
     with pytest.raises(InputError, match="OpenVINO"):
         load_segmenter(weights, backend="torch", precision="int8")
     # other weights under the same name: the IR is stale
@@ -97,9 +100,14 @@ def test_quantize_cli_bad_inputs_exit_2_with_one_line(calibrated_net, tmp_path, 
              ([str(weights_file), str(tmp_path / "nowhere")], "no such data folder"),
              ([str(weights_file), str(tmp_path / "empty")], "no sequence folders"),
              ([str(weights_file), str(data), "--frames", "0"], "--frames")]
-    for argv, message in cases:
+    volume = str(data / "seq_00")
+    segment_cases = [(["--precision", "int8"], "no INT8 model"),
+                     (["--precision", "int8", "--backend", "torch"], "OpenVINO")]
+    for argv, message in [(["quantize", *a], m) for a, m in cases] + [
+            (["segment", volume, str(tmp_path / "out"), "--weights", str(weights_file), *a], m)
+            for a, m in segment_cases]:
         capsys.readouterr()
-        assert main(["quantize", *argv]) == 2
+        assert main(argv) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and message in err[0], err
     monkeypatch.setitem(__import__("sys").modules, "nncf", None)     # nncf not installed
