@@ -94,8 +94,9 @@ class VolumetricConfig:
     grid_margin_mm: float = 25.0         # model grid: the first label's extent plus the volume's, plus this
     max_points: int = 3000               # boundary points used per alignment (an even subsample)
     iterations: int = 30
-    converged_deg: float = 0.0057        # an alignment step smaller than this (and converged_mm) ends it
-    converged_mm: float = 0.001
+    converged_deg: float = 0.05          # an alignment step smaller than this (and converged_mm) ends it
+    converged_mm: float = 0.01           # (0.0057 deg / 0.001 mm ran most alignments to `iterations`: the
+                                         # same ATE on held-out seed 9400, 1.10 mm / 1.02 deg, a third less time)
     huber_mm: float = 1.0
     min_points: int = 200                # fewer boundary points: the target is not seen well enough
     inlier_mm: float = 1.0               # |signed distance| below this after alignment: inlier
