@@ -57,6 +57,7 @@ class Compounder:
         self._T_index_from_model = np.linalg.inv(grid.T_volume_from_index())
         self.frames_added = 0
         self._geometry_cache: dict = {}
+        self._last_source = None           # (volume, sector, images) of the last volume resampled
 
     def _source_weights(self, volume: Volume, sector: SectorGeometry | None) -> np.ndarray:
         # the geometric part of the weights is the same for every volume on one grid with one sector
@@ -71,6 +72,21 @@ class Compounder:
         if self.config.mode == "weighted":
             return quality_weights(volume, sector, self.config, cached)
         return cached
+
+    def _source_images(self, volume: Volume, sector: SectorGeometry | None) -> tuple[sitk.Image, sitk.Image]:
+        """SimpleITK images of ``data * w`` and ``w`` on the volume's grid; those of the last volume
+        are kept, so the boxes of one frame (``IncrementalCompounder.result``) share them."""
+        if self._last_source is not None and self._last_source[0] is volume and self._last_source[1] == sector:
+            return self._last_source[2]
+        w = self._source_weights(volume, sector)
+        weighted = sitk.GetImageFromArray(np.multiply(volume.array, w, dtype=np.float32))
+        weight = sitk.GetImageFromArray(w)
+        for image in (weighted, weight):
+            image.SetSpacing(volume.spacing_xyz_mm)
+            image.SetOrigin(volume.origin_xyz_mm)
+            image.SetDirection(volume.direction.flatten().tolist())
+        self._last_source = (volume, sector, (weighted, weight))
+        return weighted, weight
 
     def _subgrid(self, volume: Volume, T_model_from_volume: np.ndarray, sector) -> tuple[slice, ...] | None:
         """The (Z, Y, X) slices of the grid that the volume can reach (None when it misses the grid)."""
@@ -103,13 +119,7 @@ class Compounder:
                 region = None
         if region is None:
             return None
-        w = self._source_weights(volume, sector)
-        weighted = sitk.GetImageFromArray(np.multiply(volume.array, w, dtype=np.float32))
-        weight = sitk.GetImageFromArray(w)
-        for image in (weighted, weight):
-            image.SetSpacing(volume.spacing_xyz_mm)
-            image.SetOrigin(volume.origin_xyz_mm)
-            image.SetDirection(volume.direction.flatten().tolist())
+        weighted, weight = self._source_images(volume, sector)
         start_xyz = [region[2].start, region[1].start, region[0].start]
         resampler = Resampler([int(region[a].stop - region[a].start) for a in (2, 1, 0)],   # one setting for both
                               self.grid.physical_points(np.array([start_xyz], float))[0], self.grid.spacing_xyz_mm,
