@@ -88,7 +88,8 @@ def test_the_shipped_fetal_head_int8_model_matches_its_weights():
     assert find_int8_model(weights, required=True) is not None
     xml, bin_, record = int8_paths(weights)
     assert xml.stat().st_size + bin_.stat().st_size < 2**20
-    assert "data5" in json.loads(record.read_text())["calibration"]["data"]
+    calibration = json.loads(record.read_text())["calibration"]
+    assert calibration["data"] and len(calibration["frames"]) == calibration["frames_asked"]     # recorded frames
     assert load_segmenter(target="fetal-head").backend == "openvino-int8"
 
 
