@@ -68,12 +68,14 @@ def assert_same_run(a, b):
     """The same statuses, the same labels, the same poses up to Open3D's own spread: the first run
     in a process can differ from the next ones by a few hundredths of a mm (more with a network's
     labels), since Open3D's ray casting grows a process-wide buffer on its first casts
-    (slam/engine.py); later runs agree to 1e-6 mm (measured)."""
+    (slam/engine.py); later runs agree to 1e-6 mm (measured). The label alignment stops at steps of
+    0.01 mm / 0.05 deg (VolumetricConfig), so such a start difference can survive it: 0.073 mm seen
+    once in a clean-clone CI run; the bound is 0.15 mm / 0.1 deg, a tenth of the accuracy goal."""
     assert [r.status for r in a] == [r.status for r in b]
     for x, y in zip(a, b):
         np.testing.assert_array_equal(x.segmentation.mask, y.segmentation.mask)
         delta = se3.invert(x.T_model_from_volume) @ y.T_model_from_volume
-        assert np.linalg.norm(delta[:3, 3]) < 0.05 and se3.rotation_angle_deg(delta) < 0.05
+        assert np.linalg.norm(delta[:3, 3]) < 0.15 and se3.rotation_angle_deg(delta) < 0.1
 
 
 def test_threaded_lookahead_gives_the_sequential_poses(sequence, sequential):
