@@ -41,7 +41,7 @@ def export_labels(seq, folder: Path) -> None:
         write_volume(seq.label(i), folder / f"{i:04d}.nii.gz")
 
 
-POSE_MM, POSE_DEG = 0.05, 0.05   # as the pipeline's own tests: Open3D's tracking is not bit-reproducible
+POSE_MM, POSE_DEG = 0.15, 0.1    # as the pipeline's own tests (test_pipeline_api.assert_same_run): Open3D's tracking is not bit-reproducible
 
 
 def assert_same_poses(run_dir: Path, batch_dir: Path) -> None:
