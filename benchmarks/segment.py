@@ -27,6 +27,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from echofusion.evaluate.segmentation import dice  # noqa: E402
 from echofusion.io.volume import Volume  # noqa: E402
 from echofusion.segment.inference import load_segmenter, prepare_input  # noqa: E402
 
@@ -78,9 +79,9 @@ def precision_rows(weights, frames: list, repeats: int) -> list[dict]:
             timing[name]["forward"].append(time_call(seg.runner, x, repeats)["median_ms"])
             timing[name]["segment"].append(time_segmenter(seg, volume, repeats)["median_ms"])
             results[name] = seg.segment(volume)
-        head.append(_dice(results["f32"].mask, results["int8"].mask))
+        head.append(dice(results["f32"].mask, results["int8"].mask))
         if results["f32"].structures is not None:
-            structures.append(_dice(results["f32"].structures, results["int8"].structures))
+            structures.append(dice(results["f32"].structures, results["int8"].structures))
     rows = []
     for name in segmenters:
         row = {"precision": name, "backend": segmenters[name].backend, "frames": len(frames),
@@ -92,11 +93,6 @@ def precision_rows(weights, frames: list, repeats: int) -> list[dict]:
                                                  round(float(np.mean(structures)), 4)]
         rows.append(row)
     return rows
-
-
-def _dice(a: np.ndarray, b: np.ndarray) -> float:
-    a, b = a > 0, b > 0
-    return 2.0 * float((a & b).sum()) / max(1, int(a.sum() + b.sum()))
 
 
 def main(argv=None) -> int:

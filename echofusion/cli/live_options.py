@@ -52,11 +52,9 @@ def _segmenter(args):
         return labels, labels.expect
     if args.labels is not None:
         raise InputError("--labels is for --segmenter oracle")
-    from echofusion.segment.inference import load_segmenter
-    from echofusion.segment.weights import choose_target
+    from echofusion.pipeline import make_segmenter
 
-    return load_segmenter(args.weights, target=choose_target(args.target, None, args.weights),
-                          precision=args.precision), None
+    return make_segmenter("unet", None, args.weights, args.target, precision=args.precision), None
 
 
 def run_live_command(args) -> int:

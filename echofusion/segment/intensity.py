@@ -42,7 +42,11 @@ def outside_value(array: np.ndarray) -> float | None:
 
 def sector_mask(array: np.ndarray) -> np.ndarray:
     """(Z, Y, X) bool: the voxels that differ from the outside constant (all True when there is none)."""
-    c = outside_value(array)
+    return _differs_from(array, outside_value(array))
+
+
+def _differs_from(array: np.ndarray, c: float | None) -> np.ndarray:
+    """(Z, Y, X) bool: the voxels that differ from the outside constant ``c`` (all, for None)."""
     if c is None:
         return np.ones(np.shape(array), bool)
     return np.asarray(array) != np.asarray(c, dtype=np.asarray(array).dtype)
@@ -82,9 +86,7 @@ class Normalisation:
         if inner.size == 0:
             return out
         lo, hi = np.percentile(inner[::_SAMPLE_STRIDE], [self.lower_percentile, self.upper_percentile])
-        if not hi > lo:
-            hi = lo + max(abs(lo) * 1e-3, 1e-6)
-        gain = (self.upper_value - self.lower_value) / (hi - lo)
+        gain = self._gain(lo, hi)
         out[inside] = (self.lower_value + (inner - lo) * gain).astype(np.float32)
         return out
 
@@ -93,20 +95,25 @@ class Normalisation:
         numbers (NumPy's linear-interpolated percentiles from the counts of the sampled voxels, the
         same float64 mapping), without gathering the in-sector voxels."""
         c = outside_value(x)
-        inside = np.ones(x.shape, bool) if c is None else x != np.uint8(c)
+        inside = _differs_from(x, c)
         counts = np.bincount(x[inside][::_SAMPLE_STRIDE], minlength=256)
         n = int(counts.sum())
         if n == 0:
             return np.full(x.shape, self.outside_value, np.float32)
         below = np.cumsum(counts)                           # order statistic k has the value searchsorted(below, k + 1)
         lo, hi = (_order_statistic(below, n, p) for p in (self.lower_percentile, self.upper_percentile))
-        if not hi > lo:
-            hi = lo + max(abs(lo) * 1e-3, 1e-6)
-        gain = (self.upper_value - self.lower_value) / (hi - lo)
+        gain = self._gain(lo, hi)
         table = (self.lower_value + (np.arange(256, dtype=np.float64) - lo) * gain).astype(np.float32)
         if c is not None:
             table[int(c)] = self.outside_value
         return table[x]
+
+    def _gain(self, lo: float, hi: float) -> float:
+        """The slope mapping the in-sector percentiles ``lo``, ``hi`` onto ``lower_value``,
+        ``upper_value`` (a flat volume, ``hi <= lo``, gets a tiny range instead of a division by 0)."""
+        if not hi > lo:
+            hi = lo + max(abs(lo) * 1e-3, 1e-6)
+        return (self.upper_value - self.lower_value) / (hi - lo)
 
     def to_json(self) -> dict:
         if self.kind == "linear":
