@@ -64,6 +64,9 @@ class TrainConfig:
     normalisation: str = "percentile"   # "percentile" (any encoding, segment/intensity.py) or "linear" (grey / 255)
     augmentation: str = "domain"        # "paper" (noise + flips) or "domain" (MONAI intensity + spatial, data.py)
     structure_weight: float = 2.0       # cross-entropy weight of the internal-structure class (network.out_channels 3)
+    loss: str = "ce"                    # "ce" (the paper's cross-entropy) or "dice_ce" (MONAI's DiceCELoss: the
+                                        # weighted cross-entropy plus a soft Dice over the foreground classes)
+    dice_weight: float = 1.0            # the Dice term's weight in "dice_ce"
     network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
 
     LIMITS = {"patch_size": between(8, 512), "batch_size": between(1, 4096), "learning_rate": Limit(0.0, 10.0, True),
@@ -74,7 +77,7 @@ class TrainConfig:
               "log_every": between(1, 10**9), "checkpoint_every": between(1, 10**9), "seed": NON_NEGATIVE,
               "spacing_mm": POSITIVE, "max_frames_per_sequence": between(1, 10**9),
               "normalisation": one_of("percentile", "linear"), "augmentation": one_of("domain", "paper"),
-              "structure_weight": POSITIVE}
+              "structure_weight": POSITIVE, "loss": one_of("ce", "dice_ce"), "dice_weight": NON_NEGATIVE}
 
 
 # ---------------------------------------------------------------- checkpoints (no pickle)
@@ -178,6 +181,29 @@ def evaluate_frames(net, frames, normalisation: Normalisation, device, size_mult
             "frames": len(dices), "empty_frames": len(empty_fg),
             "empty_foreground_fraction": float(np.mean(empty_fg)) if empty_fg else 0.0,
             "structure_dice_mean": float(np.mean(structure_dices)) if structure_dices else None}
+
+
+def make_loss(config: TrainConfig, device):
+    """The training loss over (B, K, Z, Y, X) logits and (B, Z, Y, X) int64 class labels.
+
+    ``ce``: cross-entropy, the internal structures' class weighted by ``structure_weight`` (they
+    are a few percent of the target). A class weight moves the network's decision towards that
+    class: its masks grow (at weight 10, precision 0.15-0.23 against recall 0.53-0.71 on held-out
+    frames). ``dice_ce``: MONAI's ``DiceCELoss``, the same weighted cross-entropy plus
+    ``dice_weight`` times a soft Dice of the softmax over the foreground classes, summed over the
+    batch (``batch=True``: a patch without structures does not count as a perfect or a failed
+    one); the Dice term penalises false and missed voxels alike, whatever the class's size."""
+    import torch
+
+    weights = ([1.0, 1.0] + [config.structure_weight] * (config.network.out_channels - 2))[:config.network.out_channels]
+    weight = torch.tensor(weights, dtype=torch.float32, device=device)
+    if config.loss == "ce":
+        return torch.nn.CrossEntropyLoss(weight=weight)
+    from monai.losses import DiceCELoss
+
+    dice_ce = DiceCELoss(include_background=False, to_onehot_y=True, softmax=True, batch=True, weight=weight,
+                         lambda_dice=config.dice_weight, lambda_ce=1.0)
+    return lambda logits, labels: dice_ce(logits, labels[:, None])
 
 
 def validation_score(val: dict) -> float:
@@ -387,10 +413,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                            patch_size=config.patch_size, normalisation=normalisation, noise_std=config.noise_std,
                            flip_prob=config.flip_prob, pos=config.pos, neg=config.neg,
                            augmentation=config.augmentation)
-    # the internal structures are a few percent of the target: their class counts more
-    class_weights = [1.0, 1.0] + [config.structure_weight] * (config.network.out_channels - 2)
-    loss_fn = torch.nn.CrossEntropyLoss(weight=torch.tensor(class_weights[:config.network.out_channels],
-                                                             dtype=torch.float32, device=device))
+    loss_fn = make_loss(config, device)
     info_training = {
         "data": Path(data).resolve().name, "labels": config.labels,
         "train_sequences": [e.name for e in train_entries], "val_sequences": [e.name for e in val_entries],

@@ -283,3 +283,36 @@ def test_the_structure_class_trains_from_two_class_weights_and_segments(tmp_path
     with pytest.raises(InputError, match="structure_label"):        # a 3-class network needs them
         train(write_synthetic_dataset(tmp_path / "plain", sequences=3, frames=3), tmp_path / "x", grown,
               progress=False)
+
+
+def test_dice_ce_loss_penalises_oversized_structures_that_weighted_cross_entropy_favours():
+    """The known answer behind ``loss = "dice_ce"``: with the structures' class weighted 10 in the
+    cross-entropy, calling a thin structure's whole neighbourhood "structure" (4x its size) costs
+    less than missing half of it; the soft Dice term of MONAI's DiceCELoss reverses that order, and a
+    perfect prediction has (nearly) no Dice term."""
+    from echofusion.segment.network import NetworkConfig
+    from echofusion.segment.train import make_loss
+
+    labels = torch.zeros(1, 16, 16, 16, dtype=torch.long)
+    labels[:, 2:14, 2:14, 2:14] = 1                      # the target
+    labels[:, 7:9, 4:12, 4:12] = 2                       # a thin structure inside it: 128 voxels
+
+    def logits_for(classes):
+        return 20.0 * torch.nn.functional.one_hot(classes, 3).permute(0, 4, 1, 2, 3).float() - 10.0
+
+    oversized = labels.clone()
+    oversized[:, 5:11, 3:13, 3:13] = 2                   # 4.7x the structure, all of it covered
+    half = labels.clone()
+    half[:, 8:9, 4:12, 4:12] = 1                         # half of it missed
+    config = dict(structure_weight=10.0, network=NetworkConfig(out_channels=3))
+    ce = make_loss(TrainConfig(loss="ce", **config), "cpu")
+    dice_ce = make_loss(TrainConfig(loss="dice_ce", **config), "cpu")
+    assert ce(logits_for(oversized), labels) < ce(logits_for(half), labels)
+    assert dice_ce(logits_for(oversized), labels) > dice_ce(logits_for(half), labels)
+    perfect = dice_ce(logits_for(labels), labels)
+    assert perfect < 0.01 and perfect < ce(logits_for(half), labels)
+    from echofusion.config import check
+    from echofusion.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="loss: must be one of"):
+        check(TrainConfig(loss="focal"))
