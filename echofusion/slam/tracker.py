@@ -217,8 +217,9 @@ class Tracker:
         return (T_mv @ self.T_volume_from_camera if ok else None), check
 
     def _best_structures(self, starts: list[np.ndarray]) -> tuple[np.ndarray | None, VolumetricCheck | None]:
-        """:meth:`_align_structures` from each start; the passing pose with the smallest median
-        residual (else None, and the last check). A start within ``SAME_START_MM`` / ``_DEG`` of a
+        """:meth:`_align_structures` from each start; the passing pose that ranks first
+        (:meth:`VolumetricCheck.beats`: the most points on the model within the inlier distance),
+        else None and the last check. A start within ``SAME_START_MM`` / ``_DEG`` of a
         pose already found is skipped: it lies in that pose's basin and would end there."""
         best, best_check, last = None, None, None
         found = []
@@ -229,7 +230,7 @@ class Tracker:
             if T is not None:
                 found.append(T)
             last = check
-            if T is not None and (best_check is None or check.median_abs_mm < best_check.median_abs_mm):
+            if T is not None and check.beats(best_check):
                 best, best_check = T, check
         return best, (best_check if best is not None else last)
 
@@ -275,24 +276,19 @@ class Tracker:
     def _relocalise_label(self) -> tuple[np.ndarray | None, VolumetricCheck | None, bool]:
         """Search the pose of this frame's label in the fragment's label model from the candidates
         of :func:`~echofusion.slam.relocalise.candidate_poses`, each refined by the internal
-        structures when there are any; the passing one with the smallest median residual (the
-        structures' when one passes their gate, else the outline's), else None; and whether the
-        structures decided."""
+        structures when there are any (:meth:`_best_structures`); the passing one that ranks first
+        (:meth:`VolumetricCheck.beats`; the structures' when one passes their gate, else the
+        outline's), else None; and whether the structures decided."""
         good = self.good_poses()
         centre = se3.apply(self._model_from_volume(good[-1]), self._label.points_volume_mm).mean(axis=0)
         starts = [self._predicted()] + candidate_poses(good, centre, self.config.relocalise)
-        best_structures, best_structures_check = None, None
-        for T0 in starts:
-            T_structures, scheck = self._align_structures(T0)
-            if T_structures is not None and (best_structures_check is None
-                                             or scheck.median_abs_mm < best_structures_check.median_abs_mm):
-                best_structures, best_structures_check = T_structures, scheck
+        best_structures, best_structures_check = self._best_structures(starts)
         if best_structures is not None:       # the structures decide: the outline alone is not searched
             return best_structures, best_structures_check, True
         best, best_check = None, None
         for T0 in starts:
             T, check, ok, _ = self._align_label(T0)
-            if ok and (best_check is None or check.median_abs_mm < best_check.median_abs_mm):
+            if ok and check.beats(best_check):
                 best, best_check = T, check
         return best, best_check, False
 

@@ -46,6 +46,22 @@ class VolumetricCheck:
     median_abs_mm: float
     rms_mm: float
 
+    @property
+    def consensus(self) -> float:
+        """The fraction of all the observation's points that land where the model has a distance
+        and lie within ``inlier_mm`` of its surface (``overlap * inlier_ratio``): the score that
+        ranks alignments from different starts. The median residual alone would prefer a pose
+        that keeps only a well-fitting part of the points on the model (it is taken over the
+        overlap only)."""
+        return self.overlap * self.inlier_ratio
+
+    def beats(self, other: "VolumetricCheck | None") -> bool:
+        """Whether this alignment ranks above ``other`` (None: any does): the larger
+        :attr:`consensus`, the smaller median residual on a tie."""
+        if other is None:
+            return True
+        return (self.consensus, -self.median_abs_mm) > (other.consensus, -other.median_abs_mm)
+
 
 class SDFModel:
     """Fused truncated signed distance of the target on an axis-aligned grid in the model frame.

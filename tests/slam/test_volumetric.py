@@ -125,3 +125,18 @@ def test_profile_alone_gives_the_distance_on_a_2mm_grid():
     far = obs.valid & (np.abs(true) >= 3.0) & (np.abs(true) < 7.0)
     assert far.sum() > 4000 and np.max(np.abs(err[far])) < 0.6 * 2.0
     assert obs.valid[np.abs(true) < 7.0].all()
+
+
+def test_alignments_rank_by_points_on_the_model_not_by_the_median_alone():
+    """The ranking of alignments from several starts (relocalisation). The checks are those measured
+    at frame 4 of held-out seed 9401 (network labels; the head had turned 5 deg while the probe
+    looked away): the true basin (2-3 deg from the truth) against a pose 25.8 deg off that keeps
+    only 39% of the points on the model and has the lower median there."""
+    true_basin = VolumetricCheck(1608, 0.64, 0.60, 0.830, 1.0)
+    wrong = VolumetricCheck(1608, 0.39, 0.65, 0.782, 1.0)
+    assert wrong.median_abs_mm < true_basin.median_abs_mm           # the former rule took this one
+    assert true_basin.consensus == pytest.approx(0.64 * 0.60)
+    assert true_basin.beats(wrong) and not wrong.beats(true_basin)
+    assert wrong.beats(None)
+    tie = VolumetricCheck(1608, 0.64, 0.60, 0.700, 1.0)              # equal consensus: the smaller median
+    assert tie.beats(true_basin) and not true_basin.beats(tie)
