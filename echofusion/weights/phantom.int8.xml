@@ -13,7 +13,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1" name="Constant_6022" type="Const" version="opset1">
+		<layer id="1" name="Constant_6064" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1, 1, 1" offset="0" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -74,11 +74,11 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_99729" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 1, 3, 3, 3" offset="12" size="432" />
+		<layer id="7" name="Constant_99851" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 1, 3, 3, 3" offset="12" size="324" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -86,11 +86,11 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Convert_99730" type="Convert" version="opset1">
+		<layer id="8" name="Convert_99852" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -99,7 +99,7 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -107,11 +107,11 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="9" name="Constant_99731" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="444" size="64" />
+		<layer id="9" name="Constant_99853" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="336" size="48" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -119,18 +119,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="10" name="Multiply_5807/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="10" name="Multiply_5847/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -139,7 +139,7 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -147,7 +147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="11" name="Multiply_5807" type="Convolution" version="opset1">
+		<layer id="11" name="Multiply_5847" type="Convolution" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -158,7 +158,7 @@
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -168,19 +168,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="12" name="Constant_5812" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="508" size="64" />
+		<layer id="12" name="Constant_5852" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="384" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -192,23 +192,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="65,input.3">
+				<port id="2" precision="FP32" names="78,input.3">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -219,16 +219,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="67,input.7">
+				<port id="1" precision="FP32" names="80,input.7">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -242,7 +242,7 @@
 			</output>
 		</layer>
 		<layer id="16" name="__module.net.model.0.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="572" size="4" />
+			<data element_type="f32" shape="" offset="432" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -254,7 +254,7 @@
 			</output>
 		</layer>
 		<layer id="18" name="__module.net.model.0.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="572" size="4" />
+			<data element_type="f32" shape="" offset="432" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -264,7 +264,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -277,31 +277,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_99733" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="576" size="6912" />
+		<layer id="20" name="Constant_99855" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="436" size="3888" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Convert_99734" type="Convert" version="opset1">
+		<layer id="21" name="Convert_99856" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -309,19 +309,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_99735" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="7488" size="64" />
+		<layer id="22" name="Constant_99857" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="4324" size="48" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -329,18 +329,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="Multiply_5817/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="23" name="Multiply_5857/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -349,27 +349,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Multiply_5817" type="Convolution" version="opset1">
+		<layer id="24" name="Multiply_5857" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -378,19 +378,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="Constant_5822" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="7552" size="64" />
+		<layer id="25" name="Constant_5862" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="4372" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -402,23 +402,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="84,input.11">
+				<port id="2" precision="FP32" names="97,input.11">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -429,16 +429,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="86,cx.1">
+				<port id="1" precision="FP32" names="99,cx.1">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -452,7 +452,7 @@
 			</output>
 		</layer>
 		<layer id="29" name="__module.net.model.0.conv.unit1.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="7616" size="4" />
+			<data element_type="f32" shape="" offset="4420" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -464,7 +464,7 @@
 			</output>
 		</layer>
 		<layer id="31" name="__module.net.model.0.conv.unit1.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="7616" size="4" />
+			<data element_type="f32" shape="" offset="4420" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -474,7 +474,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -487,18 +487,18 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="Constant_99737" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 1, 3, 3, 3" offset="7620" size="432" />
+		<layer id="33" name="Constant_99859" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 1, 3, 3, 3" offset="4424" size="324" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -506,11 +506,11 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="Convert_99738" type="Convert" version="opset1">
+		<layer id="34" name="Convert_99860" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -519,7 +519,7 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -527,11 +527,11 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="Constant_99739" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="8052" size="64" />
+		<layer id="35" name="Constant_99861" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="4748" size="48" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -543,14 +543,14 @@
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -559,7 +559,7 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -578,7 +578,7 @@
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -588,7 +588,7 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -596,11 +596,11 @@
 			</output>
 		</layer>
 		<layer id="38" name="__module.net.model.0.residual/aten::_convolution/Reshape" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="8116" size="64" />
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="4796" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -612,23 +612,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="46,res.1">
+				<port id="2" precision="FP32" names="59,res.1">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -636,25 +636,25 @@
 			</output>
 		</layer>
 		<layer id="40" name="__module.net.model.0.residual/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8180" size="4" />
+			<data element_type="f32" shape="" offset="4844" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="41" name="__module.net.model.0.residual/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8184" size="4" />
+			<data element_type="f32" shape="" offset="4848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="42" name="__module.net.model.0.residual/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8180" size="4" />
+			<data element_type="f32" shape="" offset="4844" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="43" name="__module.net.model.0.residual/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8184" size="4" />
+			<data element_type="f32" shape="" offset="4848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -664,7 +664,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -677,7 +677,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -689,23 +689,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="87,input.15">
+				<port id="2" precision="FP32" names="100,input.15">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -713,25 +713,25 @@
 			</output>
 		</layer>
 		<layer id="46" name="__module.net.model.0/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8188" size="4" />
+			<data element_type="f32" shape="" offset="4852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="47" name="__module.net.model.0/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8192" size="4" />
+			<data element_type="f32" shape="" offset="4856" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="48" name="__module.net.model.0/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8188" size="4" />
+			<data element_type="f32" shape="" offset="4852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="49" name="__module.net.model.0/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8192" size="4" />
+			<data element_type="f32" shape="" offset="4856" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -741,7 +741,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -754,31 +754,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Constant_99741" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="8196" size="13824" />
+		<layer id="51" name="Constant_99863" type="Const" version="opset1">
+			<data element_type="i8" shape="24, 12, 3, 3, 3" offset="4860" size="7776" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Convert_99742" type="Convert" version="opset1">
+		<layer id="52" name="Convert_99864" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -786,19 +786,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Constant_99743" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="22020" size="128" />
+		<layer id="53" name="Constant_99865" type="Const" version="opset1">
+			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="12636" size="96" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -806,18 +806,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Multiply_5827/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="54" name="Multiply_5867/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -826,27 +826,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="55" name="Multiply_5827" type="Convolution" version="opset1">
+		<layer id="55" name="Multiply_5867" type="Convolution" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -855,19 +855,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="56" name="Constant_5832" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="22148" size="128" />
+		<layer id="56" name="Constant_5872" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="12732" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -879,23 +879,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="119,input.19">
+				<port id="2" precision="FP32" names="132,input.19">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -906,16 +906,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="121,input.23">
+				<port id="1" precision="FP32" names="134,input.23">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -929,7 +929,7 @@
 			</output>
 		</layer>
 		<layer id="60" name="__module.net.model.1.submodule.0.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="22276" size="4" />
+			<data element_type="f32" shape="" offset="12828" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -941,7 +941,7 @@
 			</output>
 		</layer>
 		<layer id="62" name="__module.net.model.1.submodule.0.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="22276" size="4" />
+			<data element_type="f32" shape="" offset="12828" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -951,7 +951,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -964,31 +964,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_99745" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="22280" size="27648" />
+		<layer id="64" name="Constant_99867" type="Const" version="opset1">
+			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="12832" size="15552" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Convert_99746" type="Convert" version="opset1">
+		<layer id="65" name="Convert_99868" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -996,19 +996,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Constant_99747" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="49928" size="128" />
+		<layer id="66" name="Constant_99869" type="Const" version="opset1">
+			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="28384" size="96" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1016,18 +1016,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="Multiply_5837/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="67" name="Multiply_5877/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1036,27 +1036,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Multiply_5837" type="Convolution" version="opset1">
+		<layer id="68" name="Multiply_5877" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1065,19 +1065,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Constant_5842" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="50056" size="128" />
+		<layer id="69" name="Constant_5882" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="28480" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1089,23 +1089,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="138,input.27">
+				<port id="2" precision="FP32" names="151,input.27">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1116,16 +1116,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="140,cx.3">
+				<port id="1" precision="FP32" names="153,cx.3">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1139,7 +1139,7 @@
 			</output>
 		</layer>
 		<layer id="73" name="__module.net.model.1.submodule.0.conv.unit1.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="50184" size="4" />
+			<data element_type="f32" shape="" offset="28576" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1151,7 +1151,7 @@
 			</output>
 		</layer>
 		<layer id="75" name="__module.net.model.1.submodule.0.conv.unit1.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="50184" size="4" />
+			<data element_type="f32" shape="" offset="28576" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1161,7 +1161,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1174,31 +1174,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="Constant_99749" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="50188" size="13824" />
+		<layer id="77" name="Constant_99871" type="Const" version="opset1">
+			<data element_type="i8" shape="24, 12, 3, 3, 3" offset="28580" size="7776" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Convert_99750" type="Convert" version="opset1">
+		<layer id="78" name="Convert_99872" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1206,19 +1206,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_99751" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="64012" size="128" />
+		<layer id="79" name="Constant_99873" type="Const" version="opset1">
+			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="36356" size="96" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1230,14 +1230,14 @@
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1246,8 +1246,8 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1259,14 +1259,14 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>16</dim>
+					<dim>24</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1275,7 +1275,7 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1283,11 +1283,11 @@
 			</output>
 		</layer>
 		<layer id="82" name="__module.net.model.1.submodule.0.residual/aten::_convolution/Reshape" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="64140" size="128" />
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="36452" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1299,23 +1299,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="100,res.3">
+				<port id="2" precision="FP32" names="113,res.3">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1323,25 +1323,25 @@
 			</output>
 		</layer>
 		<layer id="84" name="__module.net.model.1.submodule.0.residual/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64268" size="4" />
+			<data element_type="f32" shape="" offset="36548" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="85" name="__module.net.model.1.submodule.0.residual/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64272" size="4" />
+			<data element_type="f32" shape="" offset="36552" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="86" name="__module.net.model.1.submodule.0.residual/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64268" size="4" />
+			<data element_type="f32" shape="" offset="36548" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="87" name="__module.net.model.1.submodule.0.residual/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64272" size="4" />
+			<data element_type="f32" shape="" offset="36552" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1351,7 +1351,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1364,7 +1364,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1376,23 +1376,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="141,input.31">
+				<port id="2" precision="FP32" names="154,input.31">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1400,25 +1400,25 @@
 			</output>
 		</layer>
 		<layer id="90" name="__module.net.model.1.submodule.0/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64276" size="4" />
+			<data element_type="f32" shape="" offset="36556" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="91" name="__module.net.model.1.submodule.0/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64280" size="4" />
+			<data element_type="f32" shape="" offset="36560" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="92" name="__module.net.model.1.submodule.0/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64276" size="4" />
+			<data element_type="f32" shape="" offset="36556" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="93" name="__module.net.model.1.submodule.0/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64280" size="4" />
+			<data element_type="f32" shape="" offset="36560" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1428,7 +1428,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1441,31 +1441,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Constant_99753" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 3, 3, 3" offset="64284" size="55296" />
+		<layer id="95" name="Constant_99875" type="Const" version="opset1">
+			<data element_type="i8" shape="48, 24, 3, 3, 3" offset="36564" size="31104" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Convert_99754" type="Convert" version="opset1">
+		<layer id="96" name="Convert_99876" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1473,19 +1473,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="Constant_99755" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1, 1" offset="119580" size="256" />
+		<layer id="97" name="Constant_99877" type="Const" version="opset1">
+			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="67668" size="192" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1493,18 +1493,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="Multiply_5847/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="98" name="Multiply_5887/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1513,27 +1513,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="Multiply_5847" type="Convolution" version="opset1">
+		<layer id="99" name="Multiply_5887" type="Convolution" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1542,19 +1542,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Constant_5852" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1, 1" offset="119836" size="256" />
+		<layer id="100" name="Constant_5892" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="67860" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1566,23 +1566,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="173,input.35">
+				<port id="2" precision="FP32" names="186,input.35">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1593,16 +1593,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="175,input.39">
+				<port id="1" precision="FP32" names="188,input.39">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1616,7 +1616,7 @@
 			</output>
 		</layer>
 		<layer id="104" name="__module.net.model.1.submodule.1.submodule.0.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120092" size="4" />
+			<data element_type="f32" shape="" offset="68052" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1628,7 +1628,7 @@
 			</output>
 		</layer>
 		<layer id="106" name="__module.net.model.1.submodule.1.submodule.0.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120092" size="4" />
+			<data element_type="f32" shape="" offset="68052" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1638,7 +1638,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1651,31 +1651,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_99757" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3, 3" offset="120096" size="110592" />
+		<layer id="108" name="Constant_99879" type="Const" version="opset1">
+			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="68056" size="62208" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>64</dim>
-					<dim>64</dim>
+					<dim>48</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Convert_99758" type="Convert" version="opset1">
+		<layer id="109" name="Convert_99880" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>64</dim>
-					<dim>64</dim>
+					<dim>48</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1683,19 +1683,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
-					<dim>64</dim>
+					<dim>48</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Constant_99759" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1, 1" offset="230688" size="256" />
+		<layer id="110" name="Constant_99881" type="Const" version="opset1">
+			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="130264" size="192" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1703,18 +1703,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Multiply_5857/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="111" name="Multiply_5897/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>64</dim>
-					<dim>64</dim>
+					<dim>48</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1723,27 +1723,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>64</dim>
-					<dim>64</dim>
+					<dim>48</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="112" name="Multiply_5857" type="Convolution" version="opset1">
+		<layer id="112" name="Multiply_5897" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
-					<dim>64</dim>
+					<dim>48</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1752,19 +1752,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="113" name="Constant_5862" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1, 1" offset="230944" size="256" />
+		<layer id="113" name="Constant_5902" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="130456" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1776,23 +1776,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="192,input.43">
+				<port id="2" precision="FP32" names="205,input.43">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1803,16 +1803,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="194,cx.5">
+				<port id="1" precision="FP32" names="207,cx.5">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1826,7 +1826,7 @@
 			</output>
 		</layer>
 		<layer id="117" name="__module.net.model.1.submodule.1.submodule.0.conv.unit1.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="231200" size="4" />
+			<data element_type="f32" shape="" offset="130648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1838,7 +1838,7 @@
 			</output>
 		</layer>
 		<layer id="119" name="__module.net.model.1.submodule.1.submodule.0.conv.unit1.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="231200" size="4" />
+			<data element_type="f32" shape="" offset="130648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1848,7 +1848,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1861,31 +1861,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_99761" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 3, 3, 3" offset="231204" size="55296" />
+		<layer id="121" name="Constant_99883" type="Const" version="opset1">
+			<data element_type="i8" shape="48, 24, 3, 3, 3" offset="130652" size="31104" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Convert_99762" type="Convert" version="opset1">
+		<layer id="122" name="Convert_99884" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1893,19 +1893,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Constant_99763" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1, 1" offset="286500" size="256" />
+		<layer id="123" name="Constant_99885" type="Const" version="opset1">
+			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="161756" size="192" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1917,14 +1917,14 @@
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1933,8 +1933,8 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1946,14 +1946,14 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
-					<dim>32</dim>
+					<dim>48</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -1962,7 +1962,7 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -1970,11 +1970,11 @@
 			</output>
 		</layer>
 		<layer id="126" name="__module.net.model.1.submodule.1.submodule.0.residual/aten::_convolution/Reshape" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1, 1" offset="286756" size="256" />
+			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="161948" size="192" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -1986,23 +1986,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="154,res.5">
+				<port id="2" precision="FP32" names="167,res.5">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2010,25 +2010,25 @@
 			</output>
 		</layer>
 		<layer id="128" name="__module.net.model.1.submodule.1.submodule.0.residual/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287012" size="4" />
+			<data element_type="f32" shape="" offset="162140" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="129" name="__module.net.model.1.submodule.1.submodule.0.residual/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287016" size="4" />
+			<data element_type="f32" shape="" offset="162144" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="130" name="__module.net.model.1.submodule.1.submodule.0.residual/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287012" size="4" />
+			<data element_type="f32" shape="" offset="162140" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="131" name="__module.net.model.1.submodule.1.submodule.0.residual/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287016" size="4" />
+			<data element_type="f32" shape="" offset="162144" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2038,7 +2038,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2051,7 +2051,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2063,23 +2063,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="195,input.47">
+				<port id="2" precision="FP32" names="208,input.47">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2087,25 +2087,25 @@
 			</output>
 		</layer>
 		<layer id="134" name="__module.net.model.1.submodule.1.submodule.0/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287020" size="4" />
+			<data element_type="f32" shape="" offset="162148" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="135" name="__module.net.model.1.submodule.1.submodule.0/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287024" size="4" />
+			<data element_type="f32" shape="" offset="162152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="136" name="__module.net.model.1.submodule.1.submodule.0/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287020" size="4" />
+			<data element_type="f32" shape="" offset="162148" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="137" name="__module.net.model.1.submodule.1.submodule.0/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287024" size="4" />
+			<data element_type="f32" shape="" offset="162152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2115,7 +2115,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2128,31 +2128,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Constant_99765" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 3, 3, 3" offset="287028" size="221184" />
+		<layer id="139" name="Constant_99887" type="Const" version="opset1">
+			<data element_type="i8" shape="96, 48, 3, 3, 3" offset="162156" size="124416" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Convert_99766" type="Convert" version="opset1">
+		<layer id="140" name="Convert_99888" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -2160,19 +2160,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="Constant_99767" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1, 1" offset="508212" size="512" />
+		<layer id="141" name="Constant_99889" type="Const" version="opset1">
+			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="286572" size="384" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2180,18 +2180,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="Multiply_5867/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="142" name="Multiply_5907/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2200,27 +2200,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="143" name="Multiply_5867" type="Convolution" version="opset1">
+		<layer id="143" name="Multiply_5907" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -2229,19 +2229,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="Constant_5872" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1, 1" offset="508724" size="512" />
+		<layer id="144" name="Constant_5912" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 96, 1, 1, 1" offset="286956" size="384" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2253,23 +2253,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="224,input.51">
+				<port id="2" precision="FP32" names="237,input.51">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2280,16 +2280,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="226,input.55">
+				<port id="1" precision="FP32" names="239,input.55">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2303,7 +2303,7 @@
 			</output>
 		</layer>
 		<layer id="148" name="__module.net.model.1.submodule.1.submodule.1.submodule.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="509236" size="4" />
+			<data element_type="f32" shape="" offset="287340" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2315,7 +2315,7 @@
 			</output>
 		</layer>
 		<layer id="150" name="__module.net.model.1.submodule.1.submodule.1.submodule.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="509236" size="4" />
+			<data element_type="f32" shape="" offset="287340" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2325,7 +2325,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2338,31 +2338,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Constant_99769" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 3, 3, 3" offset="509240" size="442368" />
+		<layer id="152" name="Constant_99891" type="Const" version="opset1">
+			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="287344" size="248832" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>128</dim>
-					<dim>128</dim>
+					<dim>96</dim>
+					<dim>96</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Convert_99770" type="Convert" version="opset1">
+		<layer id="153" name="Convert_99892" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>128</dim>
-					<dim>128</dim>
+					<dim>96</dim>
+					<dim>96</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -2370,19 +2370,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
-					<dim>128</dim>
+					<dim>96</dim>
+					<dim>96</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="154" name="Constant_99771" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1, 1" offset="951608" size="512" />
+		<layer id="154" name="Constant_99893" type="Const" version="opset1">
+			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="536176" size="384" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2390,18 +2390,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="155" name="Multiply_5877/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="155" name="Multiply_5917/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>128</dim>
-					<dim>128</dim>
+					<dim>96</dim>
+					<dim>96</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2410,27 +2410,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>128</dim>
-					<dim>128</dim>
+					<dim>96</dim>
+					<dim>96</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="156" name="Multiply_5877" type="Convolution" version="opset1">
+		<layer id="156" name="Multiply_5917" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
-					<dim>128</dim>
+					<dim>96</dim>
+					<dim>96</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -2439,19 +2439,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="157" name="Constant_5882" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1, 1" offset="952120" size="512" />
+		<layer id="157" name="Constant_5922" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 96, 1, 1, 1" offset="536560" size="384" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2463,23 +2463,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="243,input.59">
+				<port id="2" precision="FP32" names="256,input.59">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2490,16 +2490,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="245,cx.7">
+				<port id="1" precision="FP32" names="258,cx.7">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2513,7 +2513,7 @@
 			</output>
 		</layer>
 		<layer id="161" name="__module.net.model.1.submodule.1.submodule.1.submodule.conv.unit1.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="952632" size="4" />
+			<data element_type="f32" shape="" offset="536944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2525,7 +2525,7 @@
 			</output>
 		</layer>
 		<layer id="163" name="__module.net.model.1.submodule.1.submodule.1.submodule.conv.unit1.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="952632" size="4" />
+			<data element_type="f32" shape="" offset="536944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2535,7 +2535,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2548,31 +2548,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Constant_99773" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1, 1" offset="952636" size="8192" />
+		<layer id="165" name="Constant_99895" type="Const" version="opset1">
+			<data element_type="i8" shape="96, 48, 1, 1, 1" offset="536948" size="4608" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Convert_99774" type="Convert" version="opset1">
+		<layer id="166" name="Convert_99896" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2580,19 +2580,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Constant_99775" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1, 1" offset="960828" size="512" />
+		<layer id="167" name="Constant_99897" type="Const" version="opset1">
+			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="541556" size="384" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2604,14 +2604,14 @@
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2620,8 +2620,8 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2633,14 +2633,14 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>128</dim>
-					<dim>64</dim>
+					<dim>96</dim>
+					<dim>48</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2649,7 +2649,7 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2657,11 +2657,11 @@
 			</output>
 		</layer>
 		<layer id="170" name="__module.net.model.1.submodule.1.submodule.1.submodule.residual/aten::_convolution/Reshape" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1, 1" offset="961340" size="512" />
+			<data element_type="f32" shape="1, 96, 1, 1, 1" offset="541940" size="384" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2673,23 +2673,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="205,res">
+				<port id="2" precision="FP32" names="218,res">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2697,25 +2697,25 @@
 			</output>
 		</layer>
 		<layer id="172" name="__module.net.model.1.submodule.1.submodule.1.submodule.residual/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="961852" size="4" />
+			<data element_type="f32" shape="" offset="542324" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="173" name="__module.net.model.1.submodule.1.submodule.1.submodule.residual/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="961856" size="4" />
+			<data element_type="f32" shape="" offset="542328" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="174" name="__module.net.model.1.submodule.1.submodule.1.submodule.residual/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="961852" size="4" />
+			<data element_type="f32" shape="" offset="542324" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="175" name="__module.net.model.1.submodule.1.submodule.1.submodule.residual/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="961856" size="4" />
+			<data element_type="f32" shape="" offset="542328" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2725,7 +2725,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2738,7 +2738,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2750,23 +2750,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="246,y.1">
+				<port id="2" precision="FP32" names="259,y.1">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2774,25 +2774,25 @@
 			</output>
 		</layer>
 		<layer id="178" name="__module.net.model.1.submodule.1.submodule.1.submodule/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287020" size="4" />
+			<data element_type="f32" shape="" offset="162148" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="179" name="__module.net.model.1.submodule.1.submodule.1.submodule/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287024" size="4" />
+			<data element_type="f32" shape="" offset="162152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="180" name="__module.net.model.1.submodule.1.submodule.1.submodule/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287020" size="4" />
+			<data element_type="f32" shape="" offset="162148" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="181" name="__module.net.model.1.submodule.1.submodule.1.submodule/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="287024" size="4" />
+			<data element_type="f32" shape="" offset="162152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2802,7 +2802,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2815,7 +2815,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2827,47 +2827,47 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>128</dim>
+					<dim>96</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="248,input.63">
+				<port id="2" precision="FP32" names="261,input.63">
 					<dim>1</dim>
-					<dim>192</dim>
+					<dim>144</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="Constant_99777" type="Const" version="opset1">
-			<data element_type="i8" shape="192, 32, 3, 3, 3" offset="961860" size="165888" />
+		<layer id="184" name="Constant_99899" type="Const" version="opset1">
+			<data element_type="i8" shape="144, 24, 3, 3, 3" offset="542332" size="93312" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>192</dim>
-					<dim>32</dim>
+					<dim>144</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="185" name="Convert_99778" type="Convert" version="opset1">
+		<layer id="185" name="Convert_99900" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>192</dim>
-					<dim>32</dim>
+					<dim>144</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -2875,39 +2875,39 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>192</dim>
-					<dim>32</dim>
+					<dim>144</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="Constant_99779" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="1127748" size="128" />
+		<layer id="186" name="Constant_99901" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="635644" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="Multiply_5887/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="187" name="Multiply_5927/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>192</dim>
-					<dim>32</dim>
+					<dim>144</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2915,27 +2915,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>192</dim>
-					<dim>32</dim>
+					<dim>144</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="Multiply_5887" type="ConvolutionBackpropData" version="opset1">
+		<layer id="188" name="Multiply_5927" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" output_padding="1, 1, 1" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>192</dim>
+					<dim>144</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>192</dim>
-					<dim>32</dim>
+					<dim>144</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -2944,19 +2944,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="Constant_5892" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="1127876" size="128" />
+		<layer id="189" name="Constant_5932" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="635740" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -2968,23 +2968,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="267,input.67">
+				<port id="2" precision="FP32" names="280,input.67">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -2995,16 +2995,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="269,input.71">
+				<port id="1" precision="FP32" names="282,input.71">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3018,7 +3018,7 @@
 			</output>
 		</layer>
 		<layer id="193" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1128004" size="4" />
+			<data element_type="f32" shape="" offset="635836" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3030,7 +3030,7 @@
 			</output>
 		</layer>
 		<layer id="195" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1128004" size="4" />
+			<data element_type="f32" shape="" offset="635836" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3040,7 +3040,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3053,31 +3053,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="197" name="Constant_99781" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1128008" size="27648" />
+		<layer id="197" name="Constant_99903" type="Const" version="opset1">
+			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="635840" size="15552" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="198" name="Convert_99782" type="Convert" version="opset1">
+		<layer id="198" name="Convert_99904" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -3085,19 +3085,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="199" name="Constant_99783" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1155656" size="128" />
+		<layer id="199" name="Constant_99905" type="Const" version="opset1">
+			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="651392" size="96" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3105,18 +3105,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="200" name="Multiply_5897/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="200" name="Multiply_5937/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3125,27 +3125,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Multiply_5897" type="Convolution" version="opset1">
+		<layer id="201" name="Multiply_5937" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>32</dim>
+					<dim>24</dim>
+					<dim>24</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -3154,19 +3154,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="Constant_5902" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="1155784" size="128" />
+		<layer id="202" name="Constant_5942" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="651488" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3178,23 +3178,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="289,input.75">
+				<port id="2" precision="FP32" names="302,input.75">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3205,16 +3205,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="291,cx.9">
+				<port id="1" precision="FP32" names="304,cx.9">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3228,7 +3228,7 @@
 			</output>
 		</layer>
 		<layer id="206" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1155912" size="4" />
+			<data element_type="f32" shape="" offset="651584" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3240,7 +3240,7 @@
 			</output>
 		</layer>
 		<layer id="208" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1155912" size="4" />
+			<data element_type="f32" shape="" offset="651584" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3250,7 +3250,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3263,7 +3263,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3275,23 +3275,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="292,y.3">
+				<port id="2" precision="FP32" names="305,y.3">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3299,25 +3299,25 @@
 			</output>
 		</layer>
 		<layer id="211" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64276" size="4" />
+			<data element_type="f32" shape="" offset="36556" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="212" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64280" size="4" />
+			<data element_type="f32" shape="" offset="36560" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="213" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64276" size="4" />
+			<data element_type="f32" shape="" offset="36556" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="214" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64280" size="4" />
+			<data element_type="f32" shape="" offset="36560" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3327,7 +3327,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3340,7 +3340,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3352,47 +3352,47 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="294,input.79">
+				<port id="2" precision="FP32" names="307,input.79">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="Constant_99785" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 16, 3, 3, 3" offset="1155916" size="27648" />
+		<layer id="217" name="Constant_99907" type="Const" version="opset1">
+			<data element_type="i8" shape="48, 12, 3, 3, 3" offset="651588" size="15552" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>64</dim>
-					<dim>16</dim>
+					<dim>48</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Convert_99786" type="Convert" version="opset1">
+		<layer id="218" name="Convert_99908" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>64</dim>
-					<dim>16</dim>
+					<dim>48</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -3400,39 +3400,39 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
-					<dim>16</dim>
+					<dim>48</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="Constant_99787" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="1183564" size="64" />
+		<layer id="219" name="Constant_99909" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="667140" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="220" name="Multiply_5907/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="220" name="Multiply_5947/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>64</dim>
-					<dim>16</dim>
+					<dim>48</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3440,27 +3440,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>64</dim>
-					<dim>16</dim>
+					<dim>48</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Multiply_5907" type="ConvolutionBackpropData" version="opset1">
+		<layer id="221" name="Multiply_5947" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" output_padding="1, 1, 1" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>64</dim>
+					<dim>48</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>64</dim>
-					<dim>16</dim>
+					<dim>48</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -3469,19 +3469,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Constant_5912" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="1183628" size="64" />
+		<layer id="222" name="Constant_5952" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="667188" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3493,23 +3493,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="313,input.83">
+				<port id="2" precision="FP32" names="326,input.83">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3520,16 +3520,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="315,input.87">
+				<port id="1" precision="FP32" names="328,input.87">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3543,7 +3543,7 @@
 			</output>
 		</layer>
 		<layer id="226" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1183692" size="4" />
+			<data element_type="f32" shape="" offset="667236" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3555,7 +3555,7 @@
 			</output>
 		</layer>
 		<layer id="228" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1183692" size="4" />
+			<data element_type="f32" shape="" offset="667236" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3565,7 +3565,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3578,31 +3578,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="230" name="Constant_99789" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1183696" size="6912" />
+		<layer id="230" name="Constant_99911" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="667240" size="3888" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="231" name="Convert_99790" type="Convert" version="opset1">
+		<layer id="231" name="Convert_99912" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -3610,19 +3610,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="232" name="Constant_99791" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1190608" size="64" />
+		<layer id="232" name="Constant_99913" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="671128" size="48" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3630,18 +3630,18 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="233" name="Multiply_5917/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="233" name="Multiply_5957/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3650,27 +3650,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Multiply_5917" type="Convolution" version="opset1">
+		<layer id="234" name="Multiply_5957" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>16</dim>
-					<dim>16</dim>
+					<dim>12</dim>
+					<dim>12</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -3679,19 +3679,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Constant_5922" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="1190672" size="64" />
+		<layer id="235" name="Constant_5962" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="671176" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3703,23 +3703,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="335,input.91">
+				<port id="2" precision="FP32" names="348,input.91">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3730,16 +3730,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="337,cx.11">
+				<port id="1" precision="FP32" names="350,cx.11">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3753,7 +3753,7 @@
 			</output>
 		</layer>
 		<layer id="239" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1190736" size="4" />
+			<data element_type="f32" shape="" offset="671224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3765,7 +3765,7 @@
 			</output>
 		</layer>
 		<layer id="241" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1190736" size="4" />
+			<data element_type="f32" shape="" offset="671224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3775,7 +3775,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3788,7 +3788,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3800,23 +3800,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="338,y">
+				<port id="2" precision="FP32" names="351,y">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3824,25 +3824,25 @@
 			</output>
 		</layer>
 		<layer id="244" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8188" size="4" />
+			<data element_type="f32" shape="" offset="4852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="245" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8192" size="4" />
+			<data element_type="f32" shape="" offset="4856" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="246" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8188" size="4" />
+			<data element_type="f32" shape="" offset="4852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="247" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8192" size="4" />
+			<data element_type="f32" shape="" offset="4856" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3852,7 +3852,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3865,7 +3865,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -3877,47 +3877,47 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>16</dim>
+					<dim>12</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="340,input.95">
+				<port id="2" precision="FP32" names="353,input.95">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="250" name="Constant_99793" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 2, 3, 3, 3" offset="1190740" size="1728" />
+		<layer id="250" name="Constant_99915" type="Const" version="opset1">
+			<data element_type="i8" shape="24, 3, 3, 3, 3" offset="671228" size="1944" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>2</dim>
+					<dim>24</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Convert_99794" type="Convert" version="opset1">
+		<layer id="251" name="Convert_99916" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>32</dim>
-					<dim>2</dim>
+					<dim>24</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -3925,39 +3925,39 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>2</dim>
+					<dim>24</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="252" name="Constant_99795" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 2, 1, 1, 1" offset="1192468" size="8" />
+		<layer id="252" name="Constant_99917" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="673172" size="12" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="253" name="Multiply_5927/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="253" name="Multiply_5967/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>32</dim>
-					<dim>2</dim>
+					<dim>24</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -3965,27 +3965,27 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>32</dim>
-					<dim>2</dim>
+					<dim>24</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="254" name="Multiply_5927" type="ConvolutionBackpropData" version="opset1">
+		<layer id="254" name="Multiply_5967" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" output_padding="1, 1, 1" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>32</dim>
+					<dim>24</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>32</dim>
-					<dim>2</dim>
+					<dim>24</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -3994,19 +3994,19 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="255" name="Constant_5932" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 2, 1, 1, 1" offset="1192476" size="8" />
+		<layer id="255" name="Constant_5972" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="673184" size="12" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -4018,23 +4018,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="359,input.99">
+				<port id="2" precision="FP32" names="372,input.99">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4045,16 +4045,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="361,input">
+				<port id="1" precision="FP32" names="374,input">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4068,7 +4068,7 @@
 			</output>
 		</layer>
 		<layer id="259" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1192484" size="4" />
+			<data element_type="f32" shape="" offset="673196" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4080,7 +4080,7 @@
 			</output>
 		</layer>
 		<layer id="261" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1192484" size="4" />
+			<data element_type="f32" shape="" offset="673196" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4090,7 +4090,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4103,31 +4103,31 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Constant_99797" type="Const" version="opset1">
-			<data element_type="i8" shape="2, 2, 3, 3, 3" offset="1192488" size="108" />
+		<layer id="263" name="Constant_99919" type="Const" version="opset1">
+			<data element_type="i8" shape="3, 3, 3, 3, 3" offset="673200" size="243" />
 			<output>
 				<port id="0" precision="I8">
-					<dim>2</dim>
-					<dim>2</dim>
+					<dim>3</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Convert_99798" type="Convert" version="opset1">
+		<layer id="264" name="Convert_99920" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
-					<dim>2</dim>
-					<dim>2</dim>
+					<dim>3</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -4135,19 +4135,19 @@
 			</input>
 			<output>
 				<port id="1" precision="FP32">
-					<dim>2</dim>
-					<dim>2</dim>
+					<dim>3</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="265" name="Constant_99799" type="Const" version="opset1">
-			<data element_type="f32" shape="2, 1, 1, 1, 1" offset="1192596" size="8" />
+		<layer id="265" name="Constant_99921" type="Const" version="opset1">
+			<data element_type="f32" shape="3, 1, 1, 1, 1" offset="673444" size="12" />
 			<output>
 				<port id="0" precision="FP32">
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -4159,14 +4159,14 @@
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>2</dim>
-					<dim>2</dim>
+					<dim>3</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -4175,8 +4175,8 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>2</dim>
-					<dim>2</dim>
+					<dim>3</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -4188,14 +4188,14 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
-					<dim>2</dim>
-					<dim>2</dim>
+					<dim>3</dim>
+					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -4204,7 +4204,7 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4212,11 +4212,11 @@
 			</output>
 		</layer>
 		<layer id="268" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Reshape" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 2, 1, 1, 1" offset="1192604" size="8" />
+			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="673456" size="12" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -4228,23 +4228,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="372,cx">
+				<port id="2" precision="FP32" names="385,cx">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4252,25 +4252,25 @@
 			</output>
 		</layer>
 		<layer id="270" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1192612" size="4" />
+			<data element_type="f32" shape="" offset="673468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="271" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1192616" size="4" />
+			<data element_type="f32" shape="" offset="673472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="272" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1192612" size="4" />
+			<data element_type="f32" shape="" offset="673468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="273" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1192616" size="4" />
+			<data element_type="f32" shape="" offset="673472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4280,7 +4280,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4293,7 +4293,7 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4305,23 +4305,23 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="373,8">
+				<port id="2" precision="FP32" names="386,8">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4333,16 +4333,16 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="11,16,p">
+				<port id="1" precision="FP32" names="11,16,29,p">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4350,7 +4350,7 @@
 			</output>
 		</layer>
 		<layer id="277" name="Constant_1532" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="1192624" size="8" />
+			<data element_type="i64" shape="1" offset="673480" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -4358,7 +4358,7 @@
 			</output>
 		</layer>
 		<layer id="278" name="Constant_1534" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="1192632" size="8" />
+			<data element_type="i64" shape="1" offset="673488" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -4366,7 +4366,7 @@
 			</output>
 		</layer>
 		<layer id="279" name="Constant_1536" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="1192632" size="8" />
+			<data element_type="i64" shape="1" offset="673488" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -4374,7 +4374,7 @@
 			</output>
 		</layer>
 		<layer id="280" name="Constant_1530" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="1192632" size="8" />
+			<data element_type="i64" shape="1" offset="673488" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -4385,7 +4385,7 @@
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
-					<dim>2</dim>
+					<dim>3</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4432,7 +4432,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32">
+				<port id="2" precision="FP32" names="24,target">
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -4441,11 +4441,103 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="283" name="Result_1548" type="Result" version="opset1">
+		<layer id="283" name="Constant_1570" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="673496" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="284" name="Constant_1572" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="673504" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="285" name="Constant_1574" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="673488" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="286" name="Constant_1568" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="673488" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="287" name="aten::slice/Slice_3" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="34">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="288" name="aten::cat/Concat" type="Concat" version="opset1">
+			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="289" name="Result_1580" type="Result" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>2</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
@@ -4551,8 +4643,8 @@
 		<edge from-layer="91" from-port="0" to-layer="94" to-port="2" />
 		<edge from-layer="92" from-port="0" to-layer="94" to-port="3" />
 		<edge from-layer="93" from-port="0" to-layer="94" to-port="4" />
-		<edge from-layer="94" from-port="5" to-layer="216" to-port="0" />
 		<edge from-layer="94" from-port="5" to-layer="125" to-port="0" />
+		<edge from-layer="94" from-port="5" to-layer="216" to-port="0" />
 		<edge from-layer="94" from-port="5" to-layer="99" to-port="0" />
 		<edge from-layer="95" from-port="0" to-layer="96" to-port="0" />
 		<edge from-layer="96" from-port="1" to-layer="98" to-port="0" />
@@ -4597,9 +4689,9 @@
 		<edge from-layer="135" from-port="0" to-layer="138" to-port="2" />
 		<edge from-layer="136" from-port="0" to-layer="138" to-port="3" />
 		<edge from-layer="137" from-port="0" to-layer="138" to-port="4" />
-		<edge from-layer="138" from-port="5" to-layer="143" to-port="0" />
 		<edge from-layer="138" from-port="5" to-layer="183" to-port="0" />
 		<edge from-layer="138" from-port="5" to-layer="169" to-port="0" />
+		<edge from-layer="138" from-port="5" to-layer="143" to-port="0" />
 		<edge from-layer="139" from-port="0" to-layer="140" to-port="0" />
 		<edge from-layer="140" from-port="1" to-layer="142" to-port="0" />
 		<edge from-layer="141" from-port="0" to-layer="142" to-port="1" />
@@ -4657,8 +4749,8 @@
 		<edge from-layer="193" from-port="0" to-layer="196" to-port="2" />
 		<edge from-layer="194" from-port="0" to-layer="196" to-port="3" />
 		<edge from-layer="195" from-port="0" to-layer="196" to-port="4" />
-		<edge from-layer="196" from-port="5" to-layer="210" to-port="1" />
 		<edge from-layer="196" from-port="5" to-layer="201" to-port="0" />
+		<edge from-layer="196" from-port="5" to-layer="210" to-port="1" />
 		<edge from-layer="197" from-port="0" to-layer="198" to-port="0" />
 		<edge from-layer="198" from-port="1" to-layer="200" to-port="0" />
 		<edge from-layer="199" from-port="0" to-layer="200" to-port="1" />
@@ -4691,8 +4783,8 @@
 		<edge from-layer="226" from-port="0" to-layer="229" to-port="2" />
 		<edge from-layer="227" from-port="0" to-layer="229" to-port="3" />
 		<edge from-layer="228" from-port="0" to-layer="229" to-port="4" />
-		<edge from-layer="229" from-port="5" to-layer="243" to-port="1" />
 		<edge from-layer="229" from-port="5" to-layer="234" to-port="0" />
+		<edge from-layer="229" from-port="5" to-layer="243" to-port="1" />
 		<edge from-layer="230" from-port="0" to-layer="231" to-port="0" />
 		<edge from-layer="231" from-port="1" to-layer="233" to-port="0" />
 		<edge from-layer="232" from-port="0" to-layer="233" to-port="1" />
@@ -4741,12 +4833,19 @@
 		<edge from-layer="274" from-port="5" to-layer="275" to-port="0" />
 		<edge from-layer="275" from-port="2" to-layer="276" to-port="0" />
 		<edge from-layer="276" from-port="1" to-layer="281" to-port="0" />
+		<edge from-layer="276" from-port="1" to-layer="287" to-port="0" />
 		<edge from-layer="277" from-port="0" to-layer="281" to-port="1" />
 		<edge from-layer="278" from-port="0" to-layer="281" to-port="2" />
 		<edge from-layer="279" from-port="0" to-layer="281" to-port="3" />
 		<edge from-layer="280" from-port="0" to-layer="281" to-port="4" />
 		<edge from-layer="281" from-port="5" to-layer="282" to-port="1" />
-		<edge from-layer="282" from-port="2" to-layer="283" to-port="0" />
+		<edge from-layer="282" from-port="2" to-layer="288" to-port="0" />
+		<edge from-layer="283" from-port="0" to-layer="287" to-port="1" />
+		<edge from-layer="284" from-port="0" to-layer="287" to-port="2" />
+		<edge from-layer="285" from-port="0" to-layer="287" to-port="3" />
+		<edge from-layer="286" from-port="0" to-layer="287" to-port="4" />
+		<edge from-layer="287" from-port="5" to-layer="288" to-port="1" />
+		<edge from-layer="288" from-port="2" to-layer="289" to-port="0" />
 	</edges>
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
