@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 import torch
 
-from echofusion.errors import InputError
+from echofusion.config import check
+from echofusion.errors import ConfigError, InputError
 from echofusion.segment.data import (PatchSampler, SequenceEntry, find_sequences, load_frames, patch_transforms,
                                      split_by_sequence)
-from echofusion.segment.train import (TrainConfig, checkpoint_model_tensors, optimizer_from_tensors,
+from echofusion.segment.train import (TrainConfig, checkpoint_model_tensors, make_loss, optimizer_from_tensors,
                                       optimizer_to_tensors, train)
 
 from segment_synthetic import write_synthetic_dataset
@@ -291,7 +292,6 @@ def test_dice_ce_loss_penalises_oversized_structures_that_weighted_cross_entropy
     less than missing half of it; the soft Dice term of MONAI's DiceCELoss reverses that order, and a
     perfect prediction has (nearly) no Dice term."""
     from echofusion.segment.network import NetworkConfig
-    from echofusion.segment.train import make_loss
 
     labels = torch.zeros(1, 16, 16, 16, dtype=torch.long)
     labels[:, 2:14, 2:14, 2:14] = 1                      # the target
@@ -311,8 +311,5 @@ def test_dice_ce_loss_penalises_oversized_structures_that_weighted_cross_entropy
     assert dice_ce(logits_for(oversized), labels) > dice_ce(logits_for(half), labels)
     perfect = dice_ce(logits_for(labels), labels)
     assert perfect < 0.01 and perfect < ce(logits_for(half), labels)
-    from echofusion.config import check
-    from echofusion.errors import ConfigError
-
     with pytest.raises(ConfigError, match="loss: must be one of"):
         check(TrainConfig(loss="focal"))
