@@ -16,9 +16,10 @@ Test sets are simulated on held-out seeds (never used in training) in each image
   float32 in [0, 1] and in [0, 255]) of the in-style frames: Dice against the truth and the lowest
   Dice against the uint8 labels;
 * end to end: ``echofusion run`` (the pipeline) with the network, and with the oracle labels beside
-  it: ATE (mm / deg, Umeyama-aligned as evo), losses per 100 frames where the head is in view (a
-  loss at a frame without the head, the probe turned away, is not counted),
-  longest run.
+  it: ATE (mm / deg, Umeyama-aligned as evo, and aligned at the first frame as evo's
+  ``--align_origin``, in which a constant offset taken half way cannot hide), losses per 100
+  frames where the head is in view (a loss at a frame without the head, the probe turned away, is
+  not counted), longest run.
 
     .venv/bin/python benchmarks/generalisation.py                         # 10 x 40 frames per style
     .venv/bin/python benchmarks/generalisation.py --sequences 2 --frames 12 --no-oracle   # quick
@@ -192,6 +193,7 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network") -
         ev = evaluate_run(seq, out)
         visible = max(len(visible_indices(seq)), 1)
         rows.append({"sequence": Path(path).name, "ate_mm": ev["ate_rmse_mm"], "ate_deg": ev["ate_rmse_deg"],
+                     "ate_origin_mm": ev["ate_origin_rmse_mm"], "ate_origin_deg": ev["ate_origin_rmse_deg"],
                      "losses": ev["tracking_losses_in_view"],
                      "losses_per_100": ev["losses_in_view_per_100_visible_frames"],
                      "longest_run": ev["longest_tracked_run"], "visible_frames": visible,
@@ -199,7 +201,8 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network") -
     def mean(key):
         v = [r[key] for r in rows if r[key] is not None]
         return float(np.mean(v)) if v else None
-    return {"ate_mm": mean("ate_mm"), "ate_deg": mean("ate_deg"), "ate_deg_worst":
+    return {"ate_mm": mean("ate_mm"), "ate_deg": mean("ate_deg"), "ate_origin_mm": mean("ate_origin_mm"),
+            "ate_origin_deg": mean("ate_origin_deg"), "ate_deg_worst":
             max((r["ate_deg"] for r in rows if r["ate_deg"] is not None), default=None),
             "losses_per_100": mean("losses_per_100"), "longest_run": mean("longest_run"),
             "visible_frames": mean("visible_frames"), "surface_mm": mean("surface_mm"), "per_sequence": rows}
@@ -211,7 +214,7 @@ def _fmt(x, spec=".2f"):
 
 def print_table(rows: list[dict]) -> None:
     head = ("| row | Dice | structures Dice | probe-facing med / p90 mm | flanks med / p90 mm | far side med / p90 mm | "
-            "fg without head | ATE mm / deg | losses / 100 | longest run |")
+            "fg without head | ATE mm / deg | ATE at first frame mm / deg | losses / 100 | longest run |")
     print(head)
     print("|---" * (head.count("|") - 1) + "|")
     for r in rows:
@@ -220,8 +223,9 @@ def print_table(rows: list[dict]) -> None:
                            for k in ("probe_facing", "flanks", "far_side")) if s else "- | - | -"
         fg = "-" if s.get("absent_foreground_mean") is None else f"{100 * s['absent_foreground_mean']:.2f}%"
         run = f"{_fmt(e.get('ate_mm'))} / {_fmt(e.get('ate_deg'))}" if e else "-"
+        origin = f"{_fmt(e.get('ate_origin_mm'))} / {_fmt(e.get('ate_origin_deg'))}" if e else "-"
         print(f"| {r['row']} | {_fmt(s.get('dice_mean'), '.3f')} | {_fmt(s.get('structure_dice_mean'), '.3f')} | "
-              f"{sides} | {fg} | {run} | "
+              f"{sides} | {fg} | {run} | {origin} | "
               f"{_fmt(e.get('losses_per_100'), '.1f')} | {_fmt(e.get('longest_run'), '.1f')} |")
 
 

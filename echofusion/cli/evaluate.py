@@ -13,7 +13,8 @@ DESCRIPTION = (
     "A run that was not made from SEQ (another frame count or other frame indices) is refused.")
 
 SUMMARY_KEYS = ("frames", "tracking_losses", "longest_tracked_run", "fraction_localised_in_main_model",
-                "ate_rmse_mm", "ate_rmse_deg", "rpe_trans_mm", "rpe_rot_deg", "surface_error_mm",
+                "ate_rmse_mm", "ate_rmse_deg", "ate_origin_rmse_mm", "ate_origin_rmse_deg", "rpe_trans_mm",
+                "rpe_rot_deg", "surface_error_mm",
                 "surface_error_p95_mm", "compounding_coverage", "dice_mean")
 
 

@@ -98,7 +98,9 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path | RunFolder) -> dict:
     truncated run is refused) against the sequence's ground truth (writes nothing).
 
     Keys: the robustness quantities (:func:`echofusion.evaluate.robustness.robustness`),
-    ``ate_rmse_mm``, ``ate_rmse_deg`` and ``ate_per_frame``, ``rpe_trans_mm``, ``rpe_rot_deg``
+    ``ate_rmse_mm``, ``ate_rmse_deg`` and ``ate_per_frame``, ``ate_origin_rmse_mm`` and
+    ``ate_origin_rmse_deg`` (aligned at the first matched frame instead of by least squares: an
+    offset taken half way is not shared out), ``rpe_trans_mm``, ``rpe_rot_deg``
     and ``rpe_per_frame`` (main fragment's ``trajectory.tum`` vs ``groundtruth.tum``),
     ``T_target_from_model`` (the Umeyama alignment), ``ate_per_fragment`` (each fragment's
     trajectory against the ground truth with its own alignment), ``surface_error_mm`` (median),
@@ -119,15 +121,18 @@ def evaluate_run(sequence: Sequence, run_dir: str | Path | RunFolder) -> dict:
 
     times_est, T_est = read_tum(run.trajectory)
     T_target_from_model = None
-    out.update({"ate_rmse_mm": None, "ate_rmse_deg": None, "ate_per_frame": None, "rpe_trans_mm": None,
+    out.update({"ate_rmse_mm": None, "ate_rmse_deg": None, "ate_per_frame": None, "ate_origin_rmse_mm": None,
+                "ate_origin_rmse_deg": None, "rpe_trans_mm": None,
                 "rpe_rot_deg": None, "rpe_per_frame": None, "T_target_from_model": None})
     if sequence.groundtruth and len(times_est):
         times_ref, T_ref = sequence.groundtruth_trajectory()
         a = ate(T_ref, T_est, times_ref, times_est)
+        origin = ate(T_ref, T_est, times_ref, times_est, align_origin=True)
         r = rpe(T_ref, T_est, times_ref, times_est)
         T_target_from_model = np.array(a["T_ref_from_est"])
         out.update({"ate_rmse_mm": a["rmse_mm"], "ate_rmse_deg": a["rmse_deg"], "ate_matched_frames": a["matched"],
                     "ate_per_frame": {"times_s": a["times_s"], "trans_mm": a["trans_mm"], "rot_deg": a["rot_deg"]},
+                    "ate_origin_rmse_mm": origin["rmse_mm"], "ate_origin_rmse_deg": origin["rmse_deg"],
                     "rpe_trans_mm": r["rmse_mm"], "rpe_rot_deg": r["rmse_deg"],
                     "rpe_per_frame": {"times_s": r["times_s"], "trans_mm": r["trans_mm"], "rot_deg": r["rot_deg"]},
                     "T_target_from_model": T_target_from_model.tolist()})

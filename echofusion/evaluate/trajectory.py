@@ -3,7 +3,10 @@
 * Association: nearest timestamps within ``max_diff_s``, driven by the trajectory with fewer poses
   (evo's ``sync.associate_trajectories``).
 * Alignment: Umeyama's least-squares rigid fit (no scale) of the estimated positions onto the
-  reference positions, applied to the estimated poses on the left (evo's ``--align``).
+  reference positions, applied to the estimated poses on the left (evo's ``--align``); or the
+  first associated pose of the estimate placed on the reference's (evo's ``--align_origin``),
+  which shows what a least-squares fit hides: a constant offset the tracker took on half way
+  (a wrong relocalisation) is shared out over the whole trajectory by Umeyama, not by this.
 * ATE: RMSE over frames of the translation error (mm) and of the rotation angle (degrees) of
   ``inv(T_ref) @ T_est_aligned``.
 * RPE: for consecutive associated pairs (delta 1 frame), ``E = inv(inv(Q_i) Q_j) @ inv(P_i) P_j``;
@@ -101,8 +104,9 @@ def _pairs(P_ref, P_est, times_ref_s, times_est_s, max_diff_s: float):
 
 
 def ate(T_ref, T_est, times_ref_s=None, times_est_s=None, align: bool = True,
-        max_diff_s: float = DEFAULT_MAX_DIFF_S) -> dict:
-    """Absolute trajectory error after rigid alignment (``evo_ape tum REF EST --align``).
+        max_diff_s: float = DEFAULT_MAX_DIFF_S, align_origin: bool = False) -> dict:
+    """Absolute trajectory error after rigid alignment (``evo_ape tum REF EST --align``; with
+    ``align_origin``, ``--align_origin``: the first associated poses made equal, ``align`` unused).
 
     T_ref: (N, 4, 4) reference poses (e.g. ``T_target_from_volume``); T_est: (M, 4, 4) estimates
     (``T_model_from_volume``); times_ref_s (N,) / times_est_s (M,): their timestamps, used to
@@ -116,7 +120,10 @@ def ate(T_ref, T_est, times_ref_s=None, times_est_s=None, align: bool = True,
     if len(i_ref) == 0:
         raise InputError("no pose of the estimate matches a reference timestamp")
     ref, est = P_ref[i_ref], P_est[i_est]
-    A = umeyama_rigid(est[:, :3, 3], ref[:, :3, 3]) if align else np.eye(4)
+    if align_origin:
+        A = ref[0] @ se3.invert(est[0])
+    else:
+        A = umeyama_rigid(est[:, :3, 3], ref[:, :3, 3]) if align else np.eye(4)
     aligned = A[None] @ est
     E = np.linalg.inv(ref) @ aligned
     trans = np.linalg.norm(E[:, :3, 3], axis=1)

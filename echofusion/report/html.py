@@ -31,6 +31,8 @@ METRIC_ROWS = (("frames", "frames"), ("tracked_frames", "tracked frames"), ("tra
                ("longest_tracked_run", "longest tracked run (frames)"), ("relocalisations", "relocalisations"),
                ("peak_memory_mb", "peak memory (MB)"))
 EVALUATION_ROWS = (("ate_rmse_mm", "ATE RMSE (mm)"), ("ate_rmse_deg", "ATE RMSE (deg)"),
+                   ("ate_origin_rmse_mm", "ATE RMSE aligned at the first frame (mm)"),
+                   ("ate_origin_rmse_deg", "ATE RMSE aligned at the first frame (deg)"),
                    ("rpe_trans_mm", "RPE translation RMSE (mm)"), ("rpe_rot_deg", "RPE rotation RMSE (deg)"),
                    ("tracking_losses", "tracking losses"), ("losses_per_100_frames", "losses per 100 frames"),
                    ("longest_tracked_run", "longest tracked run (frames)"),

@@ -93,6 +93,7 @@ def test_evaluate_run_known_answers(seq_and_run):
     seq_dir, run_dir = seq_and_run
     r = evaluate_run(read_sequence(seq_dir), run_dir)
     assert r["ate_rmse_mm"] < 1e-4 and r["ate_rmse_deg"] < 1e-3
+    assert r["ate_origin_rmse_mm"] < 1e-4 and r["ate_origin_rmse_deg"] < 1e-3   # the same offset at every frame
     assert r["rpe_trans_mm"] < 1e-4 and r["rpe_rot_deg"] < 1e-3
     np.testing.assert_allclose(np.array(r["T_target_from_model"]), se3.invert(T_MODEL_FROM_TARGET), atol=1e-5)
     assert r["surface_error_mm"] == pytest.approx(0.5, abs=0.05)

@@ -25,11 +25,13 @@ def sweep(n=40, seed=0):
     return t, np.stack(poses)
 
 
-def evo_numbers(ref_path, est_path, align=True):
+def evo_numbers(ref_path, est_path, align=True, align_origin=False):
     ref = file_interface.read_tum_trajectory_file(str(ref_path))
     est = file_interface.read_tum_trajectory_file(str(est_path))
     ref, est = evo_sync.associate_trajectories(ref, est, max_diff=0.01)
-    if align:
+    if align_origin:
+        est.align_origin(ref)
+    elif align:
         est.align(ref, correct_scale=False)
     out = {}
     for name, relation in (("mm", metrics.PoseRelation.translation_part), ("deg", metrics.PoseRelation.rotation_angle_deg)):
@@ -80,6 +82,27 @@ def test_known_rigid_offset_gives_zero_ate_after_alignment():
     assert r["rmse_mm"] < 1e-6 and r["rmse_deg"] < 1e-5
     unaligned = ate(gt, est, align=False)
     assert unaligned["rmse_mm"] > 50
+
+
+def test_origin_alignment_shows_an_offset_taken_half_way_as_evo_does(tmp_path):
+    """The estimate follows the truth for the first 20 frames, then keeps a 10 deg turn about the
+    target's centre (a wrong relocalisation): aligned at the origin, the first half's error is 0
+    and the second half's exactly 10 deg, as ``evo_ape --align_origin`` says; the least-squares
+    fit spreads the offset over the whole trajectory and reports less."""
+    t, gt = sweep()
+    turn = se3.from_rotvec_deg([0, 0, 10.0])
+    offset = np.stack([gt[0] @ se3.invert(gt[0])] * 20 + [turn] * 20)
+    est = np.stack([se3.invert(o) @ T for o, T in zip(offset, gt)])   # T_model_from_volume, model = target
+    write_tum(tmp_path / "gt.tum", t, gt)
+    write_tum(tmp_path / "est.tum", t, est)
+    origin = ate(gt, est, t, t, align_origin=True)
+    np.testing.assert_allclose(origin["rot_deg"][:20], 0.0, atol=1e-5)
+    np.testing.assert_allclose(origin["rot_deg"][20:], 10.0, atol=1e-5)
+    assert origin["rmse_deg"] == pytest.approx(10.0 * np.sqrt(0.5), abs=1e-5)
+    theirs = evo_numbers(tmp_path / "gt.tum", tmp_path / "est.tum", align_origin=True)
+    assert origin["rmse_mm"] == pytest.approx(theirs["ate_mm"], rel=1e-6)
+    assert origin["rmse_deg"] == pytest.approx(theirs["ate_deg"], rel=1e-6)
+    assert ate(gt, est, t, t)["rmse_mm"] < origin["rmse_mm"]
 
 
 def test_known_rotation_noise_gives_known_rmse():
