@@ -74,9 +74,11 @@ class RelocaliseConfig:
     history: int = 5                     # last good poses tried as candidates
     screen_downsample: int = 4           # candidates are screened on images this many times smaller
     keep_best: int = 3                   # candidates refined at full resolution
+    rotation_prior_per_rad: float = 0.1  # label alignments from several starts rank by consensus less this
+                                         # times their rotation (rad) from the last good pose: a motion prior
 
     LIMITS = {"rotation_steps_deg": between(0, 180), "history": between(1, 1000), "screen_downsample": between(1, 64),
-              "keep_best": between(1, 1000)}
+              "keep_best": between(1, 1000), "rotation_prior_per_rad": NON_NEGATIVE}
 
 
 @dataclasses.dataclass

@@ -216,22 +216,32 @@ class Tracker:
         ok, _ = volumetric_ok(check, self.config.structures)
         return (T_mv @ self.T_volume_from_camera if ok else None), check
 
+    def _rank(self, T_model_from_camera: np.ndarray, check: VolumetricCheck) -> tuple[float, float]:
+        """The rank of an alignment among those from other starts (:meth:`VolumetricCheck.rank`):
+        its consensus less the motion prior, ``rotation_prior_per_rad`` times its rotation (rad)
+        from the last good pose (a fetus turns little between volumes; a near-sphere's outline and
+        a few structures can fit about as well far away)."""
+        D = se3.invert(self.good_poses()[-1]) @ T_model_from_camera
+        return check.rank(self.config.relocalise.rotation_prior_per_rad * np.radians(se3.rotation_angle_deg(D)))
+
     def _best_structures(self, starts: list[np.ndarray]) -> tuple[np.ndarray | None, VolumetricCheck | None]:
         """:meth:`_align_structures` from each start; the passing pose that ranks first
-        (:meth:`VolumetricCheck.beats`: the most points on the model within the inlier distance),
-        else None and the last check. A start within ``SAME_START_MM`` / ``_DEG`` of a
+        (:meth:`_rank`: the most points on the model within the inlier distance, less the motion
+        prior), else None and the last check. A start within ``SAME_START_MM`` / ``_DEG`` of a
         pose already found is skipped: it lies in that pose's basin and would end there."""
-        best, best_check, last = None, None, None
+        best, best_check, best_rank, last = None, None, None, None
         found = []
         for T0 in starts:
             if any(_close(T0, T) for T in found):
                 continue
             T, check = self._align_structures(T0)
-            if T is not None:
-                found.append(T)
             last = check
-            if T is not None and check.beats(best_check):
-                best, best_check = T, check
+            if T is None:
+                continue
+            found.append(T)
+            rank = self._rank(T, check)
+            if best_rank is None or rank > best_rank:
+                best, best_check, best_rank = T, check, rank
         return best, (best_check if best is not None else last)
 
     def _predicted(self) -> np.ndarray:
@@ -277,7 +287,7 @@ class Tracker:
         """Search the pose of this frame's label in the fragment's label model from the candidates
         of :func:`~echofusion.slam.relocalise.candidate_poses`, each refined by the internal
         structures when there are any (:meth:`_best_structures`); the passing one that ranks first
-        (:meth:`VolumetricCheck.beats`; the structures' when one passes their gate, else the
+        (:meth:`_rank`; the structures' when one passes their gate, else the
         outline's), else None; and whether the structures decided."""
         good = self.good_poses()
         centre = se3.apply(self._model_from_volume(good[-1]), self._label.points_volume_mm).mean(axis=0)
@@ -285,11 +295,11 @@ class Tracker:
         best_structures, best_structures_check = self._best_structures(starts)
         if best_structures is not None:       # the structures decide: the outline alone is not searched
             return best_structures, best_structures_check, True
-        best, best_check = None, None
+        best, best_check, best_rank = None, None, None
         for T0 in starts:
             T, check, ok, _ = self._align_label(T0)
-            if ok and check.beats(best_check):
-                best, best_check = T, check
+            if ok and (best_rank is None or self._rank(T, check) > best_rank):
+                best, best_check, best_rank = T, check, self._rank(T, check)
         return best, best_check, False
 
     def _start_fragment(self, index: int, depth: np.ndarray, status: str) -> FrameRecord:

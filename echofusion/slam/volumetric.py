@@ -55,12 +55,15 @@ class VolumetricCheck:
         overlap only)."""
         return self.overlap * self.inlier_ratio
 
+    def rank(self, penalty: float = 0.0) -> tuple[float, float]:
+        """The key that orders alignments (larger first): :attr:`consensus` less ``penalty`` (a
+        motion prior's cost of the pose, in consensus units), then the smaller median residual."""
+        return self.consensus - penalty, -self.median_abs_mm
+
     def beats(self, other: "VolumetricCheck | None") -> bool:
-        """Whether this alignment ranks above ``other`` (None: any does): the larger
+        """Whether this alignment ranks above ``other`` (None: any does) without a prior: the larger
         :attr:`consensus`, the smaller median residual on a tie."""
-        if other is None:
-            return True
-        return (self.consensus, -self.median_abs_mm) > (other.consensus, -other.median_abs_mm)
+        return other is None or self.rank() > other.rank()
 
 
 class SDFModel:

@@ -231,3 +231,26 @@ def test_internal_structures_pin_a_rotation_the_outline_cannot_show(with_structu
     else:
         assert tracker.structure_sdf is None
         assert deg > 8.0, deg
+
+
+@pytest.mark.parametrize("prior_per_rad, chosen", [(0.0, "far"), (0.1, "near")])
+def test_the_motion_prior_prefers_a_near_basin_to_a_far_one_that_fits_a_little_better(prior_per_rad, chosen):
+    """The relocalisation of held-out seed 9406's frame 30: one basin 14.8 deg from the last good
+    pose (consensus 0.46), one 93.8 deg away that fits a little better (0.52). Ranked by consensus
+    alone the far one wins; with the prior (0.1 per rad: 0.026 against 0.164) the near one."""
+    from echofusion.slam.volumetric import VolumetricCheck
+
+    last = orbit_pose(0.0, 0.0)
+    centre = se3.make_pose(None, [0.0, 0.0, 0.0])
+    near = last @ se3.from_rotvec_deg([0, 14.8, 0]) @ centre
+    far = last @ se3.from_rotvec_deg([93.8, 0, 0]) @ centre
+    answers = {id(near): VolumetricCheck(378, 0.80, 0.575, 0.60, 0.9),     # consensus 0.46
+               id(far): VolumetricCheck(378, 0.80, 0.65, 0.54, 0.8)}       # consensus 0.52
+    config = TrackingConfig()
+    config.relocalise.rotation_prior_per_rad = prior_per_rad
+    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=last)
+    tracker.track(render_depth(head_mesh(), K, W, W, last))
+    tracker._align_structures = lambda T0: (T0, answers[id(T0)])       # each start is its own basin
+    best, check = tracker._best_structures([far, near])
+    assert best is {"near": near, "far": far}[chosen]
+    assert check is answers[id(best)]
