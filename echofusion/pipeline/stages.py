@@ -116,7 +116,7 @@ def label(frame: Frame, geometry: Geometry) -> None:
     that of the internal structures when the segmenter gives them."""
     with timed(frame.seconds, "label"):
         if geometry.labels is not None and frame.seen:
-            frame.label = geometry.labels(frame.segmentation.mask, frame.volume)
+            frame.label = geometry.labels(frame.segmentation.mask, frame.volume, frame.segmentation.probability)
             inner = frame.segmentation.structures
             if geometry.structures is not None and inner is not None:
                 frame.structures = geometry.structures(inner, frame.volume)
@@ -159,7 +159,7 @@ class LabelObserver:
         self._edge = None
         self._grid = None
 
-    def __call__(self, mask: np.ndarray, volume: Volume):
+    def __call__(self, mask: np.ndarray, volume: Volume, probability: np.ndarray | None = None):
         from echofusion.slam.label_observation import observation_edge_mm, observe_label
 
         grid = (volume.shape, volume.spacing_zyx_mm, tuple(volume.origin_xyz_mm), volume.direction.tobytes())
@@ -168,4 +168,4 @@ class LabelObserver:
                                              volume.spacing_zyx_mm, self.config)
             self._grid = grid
         return observe_label(np.asarray(mask) > 0, self._edge, volume.T_volume_from_index(), volume.spacing_zyx_mm,
-                             self.config)
+                             self.config, probability)

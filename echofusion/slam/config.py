@@ -110,6 +110,12 @@ class VolumetricConfig:
     max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
     sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
     joint_weight: float = 1.0            # weight of this alignment's equations when aligned jointly with another
+    confidence: bool = False             # with the segmenter's probability: a boundary point weighs
+                                         # (c - confidence_low) / (1 - confidence_low) in [0, 1], c the
+                                         # probability's drop across +-confidence_mm of it (a network's
+                                         # blurred boundary is less exact); off: all weigh 1
+    confidence_low: float = 0.8
+    confidence_mm: float = 2.0
 
     LIMITS = {"spacing_mm": POSITIVE, "label_spacing_mm": NON_NEGATIVE, "truncation_mm": POSITIVE,
               "smoothing_vox": NON_NEGATIVE, "near_field": one_of("profile", "plane"), "near_band_mm": POSITIVE,
@@ -118,7 +124,7 @@ class VolumetricConfig:
               "huber_mm": POSITIVE, "min_points": NON_NEGATIVE, "inlier_mm": POSITIVE, "min_overlap": FRACTION,
               "min_inlier_ratio": FRACTION, "max_median_mm": POSITIVE, "icp_downsample": between(1, 64),
               "max_weight": POSITIVE, "sdf_sigma_mm": POSITIVE,
-              "joint_weight": POSITIVE}
+              "joint_weight": POSITIVE, "confidence_low": between(0.0, 0.99), "confidence_mm": POSITIVE}
 
 
 def structure_defaults() -> VolumetricConfig:

@@ -29,12 +29,14 @@ from echofusion.slam.config import VolumetricConfig
 class LabelObservation:
     """What one frame's label gives the aligner: boundary points (N, 3) mm in the volume frame and
     the signed distance (Z, Y, X) float32 mm (negative inside) with its validity mask, on the grid
-    ``T_volume_from_index``."""
+    ``T_volume_from_index``; ``weights`` (N,) in [0, 1]: each point's confidence in the alignment
+    (None: all 1; :func:`boundary_confidence`)."""
 
     points_volume_mm: np.ndarray
     sdf_mm: np.ndarray
     valid: np.ndarray
     T_volume_from_index: np.ndarray
+    weights: np.ndarray | None = None
 
     @property
     def empty(self) -> bool:
@@ -73,11 +75,42 @@ def observation_edge_mm(contains, T_volume_from_index: np.ndarray, shape_zyx, sp
     return edge
 
 
+def boundary_confidence(probability: np.ndarray, T_volume_from_index: np.ndarray, points_volume_mm: np.ndarray,
+                        config: VolumetricConfig) -> np.ndarray:
+    """(N,) weights in [0, 1] of boundary points (N, 3) x, y, z mm in the volume frame from the
+    segmenter's probability (Z, Y, X) float32 on the grid ``T_volume_from_index``: the probability's
+    drop ``c`` across the point, ``confidence_mm`` each way along the probability's gradient (its
+    direction from central differences along the volume's axes), gives ``(c - confidence_low) /
+    (1 - confidence_low)`` clipped to [0, 1]. A network is less exact where its boundary is
+    blurred: on the stage-6 network's labels of tuning seed 9601 the fifth of the boundary points
+    with the smallest drop (0.11-0.92) lay 1.5 mm (median) / 3.4 mm (90th percentile) off the true
+    surface, the fifth with the largest (0.99-1.00) 0.6 / 1.3 mm."""
+    points = np.asarray(points_volume_mm, float)
+    if len(points) == 0:
+        return np.zeros(0)
+    h = float(config.confidence_mm)
+    T_index_from_volume = np.linalg.inv(np.asarray(T_volume_from_index, float))
+    p = np.asarray(probability, np.float32)
+
+    def at(q):
+        xyz = se3.apply(T_index_from_volume, q)
+        return ndimage.map_coordinates(p, xyz[:, ::-1].T, order=1, mode="nearest")
+
+    gradient = np.stack([at(points + h * e) - at(points - h * e) for e in np.eye(3)], axis=1)
+    inward = gradient / np.maximum(np.linalg.norm(gradient, axis=1, keepdims=True), 1e-9)
+    contrast = np.clip(at(points + h * inward) - at(points - h * inward), 0.0, 1.0)
+    low = float(config.confidence_low)
+    return np.clip((contrast - low) / (1.0 - low), 0.0, 1.0)
+
+
 def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np.ndarray, spacing_zyx_mm,
-                  config: VolumetricConfig) -> LabelObservation:
+                  config: VolumetricConfig, probability: np.ndarray | None = None) -> LabelObservation:
     """Boundary points and truncated signed distance of a (Z, Y, X) label ``mask`` (bool, inside the
     sector); ``edge_mm`` from :func:`sector_edge_distance_mm` on the same grid, or already on the
-    coarse grid when ``label_spacing_mm`` coarsens it (:func:`observation_edge_mm`, once per sequence)."""
+    coarse grid when ``label_spacing_mm`` coarsens it (:func:`observation_edge_mm`, once per sequence).
+    ``probability``: the segmenter's (Z, Y, X) on the mask's grid, which weighs the points
+    (:func:`boundary_confidence`) when ``confidence`` is on."""
+    fine_T_volume_from_index = np.asarray(T_volume_from_index, float)
     mask = np.asarray(mask, bool)
     spacing = np.asarray(spacing_zyx_mm, float)
     T_volume_from_index = np.asarray(T_volume_from_index, float)
@@ -104,8 +137,11 @@ def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np
     sdf = np.zeros(mask.shape, np.float32)
     valid = np.zeros(mask.shape, bool)
     sdf[box], valid[box] = sdf_box, valid_box
-    points = verts_zyx[:, ::-1] + lo[::-1]
-    return LabelObservation(se3.apply(T_volume_from_index, points), sdf, valid, T_volume_from_index)
+    points = se3.apply(T_volume_from_index, verts_zyx[:, ::-1] + lo[::-1])
+    weights = None
+    if probability is not None and config.confidence:
+        weights = boundary_confidence(probability, fine_T_volume_from_index, points, config)
+    return LabelObservation(points, sdf, valid, T_volume_from_index, weights)
 
 
 def _subvoxel_sdf(mask: np.ndarray, edge_mm: np.ndarray, spacing: np.ndarray, config: VolumetricConfig,

@@ -190,17 +190,20 @@ class SDFModel:
         return VolumetricCheck(n, float(known.mean()), float(np.mean(a < self.config.inlier_mm)),
                                float(np.median(a)), float(np.sqrt(np.mean(a ** 2))))
 
-    def _normal_equations(self, q: np.ndarray, d: np.ndarray, g: np.ndarray,
-                          centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _normal_equations(self, q: np.ndarray, d: np.ndarray, g: np.ndarray, centre: np.ndarray,
+                          weights: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(H, b) of the point-to-SDF residuals ``d`` (N,) with gradients ``g`` (N, 3) at model
-        points ``q`` (N, 3), scaled by ``sdf_sigma_mm``, Huber-weighted, averaged; rotation about
-        ``centre`` (d(d)/d(omega) = (q - centre) x g)."""
+        points ``q`` (N, 3), scaled by ``sdf_sigma_mm``, Huber-weighted and weighted by the points'
+        ``weights`` (N,) when given, averaged; rotation about ``centre`` (d(d)/d(omega) = (q - centre) x g)."""
         cfg = self.config
         J = np.concatenate([np.cross(q - centre, g), g], axis=1) / cfg.sdf_sigma_mm
         e = d / cfg.sdf_sigma_mm
         a = np.abs(e)
         huber = cfg.huber_mm / cfg.sdf_sigma_mm
-        w = np.where(a <= huber, 1.0, huber / np.maximum(a, 1e-12)) / len(q)
+        w = np.where(a <= huber, 1.0, huber / np.maximum(a, 1e-12))
+        if weights is not None:
+            w = w * weights
+        w = w / max(float(weights.sum()) if weights is not None else float(len(q)), 1e-12)
         Jw = J * w[:, None]
         return Jw.T @ J, Jw.T @ e
 
@@ -222,18 +225,20 @@ def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_v
     centroid; iterations and convergence from the first pair's config. Returns the pose and each
     pair's :class:`VolumetricCheck`."""
     cfg = pairs[0][0].config
-    points = [_even_subsample(np.asarray(obs.points_volume_mm, float), model.config.max_points) for model, obs in pairs]
+    chosen = [_even_subsample(len(obs.points_volume_mm), model.config.max_points) for model, obs in pairs]
+    points = [np.asarray(obs.points_volume_mm, float)[k] for (_, obs), k in zip(pairs, chosen)]
+    weights = [None if obs.weights is None else np.asarray(obs.weights, float)[k] for (_, obs), k in zip(pairs, chosen)]
     T = np.asarray(T_model_from_volume_init, float).copy()
     for _ in range(cfg.iterations if iterations is None else iterations):
         H, b, centre = np.zeros((6, 6)), np.zeros(6), None
-        for (model, _), pts in zip(pairs, points):
+        for (model, _), pts, wts in zip(pairs, points, weights):
             q = se3.apply(T, pts)
             d, known, g = model.sample(q)
-            if known.sum() < 6:
+            if known.sum() < 6 or (wts is not None and wts[known].sum() < 6.0):    # too few (weighed) points
                 continue
             q, d, g = q[known], d[known], g[known]
             centre = q.mean(axis=0) if centre is None else centre
-            H_k, b_k = model._normal_equations(q, d, g, centre)
+            H_k, b_k = model._normal_equations(q, d, g, centre, None if wts is None else wts[known])
             H, b = H + model.config.joint_weight * H_k, b + model.config.joint_weight * b_k
         if centre is None:
             break
@@ -255,7 +260,8 @@ def volumetric_ok(check: VolumetricCheck, config: VolumetricConfig) -> tuple[boo
                           config.min_inlier_ratio, config.max_median_mm, what="label ")
 
 
-def _even_subsample(points: np.ndarray, n: int) -> np.ndarray:
-    if len(points) <= n:
-        return points
-    return points[np.linspace(0, len(points) - 1, n).round().astype(int)]
+def _even_subsample(count: int, n: int) -> np.ndarray:
+    """Indices of at most ``n`` of ``count`` points, evenly spread over their order."""
+    if count <= n:
+        return np.arange(count)
+    return np.linspace(0, count - 1, n).round().astype(int)

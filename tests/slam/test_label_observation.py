@@ -6,7 +6,8 @@ import pytest
 from echofusion.geometry import se3
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.slam.config import VolumetricConfig
-from echofusion.slam.label_observation import coarse_edge, observation_edge_mm, sector_edge_distance_mm
+from echofusion.slam.label_observation import (boundary_confidence, coarse_edge, observation_edge_mm, observe_label,
+                                               sector_edge_distance_mm)
 
 SECTOR = SectorGeometry(apex_mm=(32.0, -10.0, 32.0), azimuth_fov_deg=70.0, elevation_fov_deg=60.0,
                         radius_min_mm=15.0, radius_max_mm=72.0)
@@ -31,3 +32,42 @@ def test_observation_edge_on_the_coarse_grid_matches_the_blocks_minimum(spacing_
     assert coarse.shape == fine.shape == (n // 2,) * 3
     assert (fine > 0).sum() > 2000
     assert np.max(np.abs(coarse - fine)) < bound_mm and abs(float(np.median(coarse - fine))) < 0.5
+
+
+def _logistic_ball(n=64, radius_mm=20.0, width_mm=0.2):
+    """A ball's probability (Z, Y, X) on a 1 mm grid: 1 / (1 + exp((r - R) / w)), the boundary's
+    blur ``width_mm`` (a sharp network's is a fraction of a voxel, a blurred one's millimetres)."""
+    k, j, i = np.meshgrid(*(np.arange(n, dtype=float),) * 3, indexing="ij")
+    r = np.sqrt((i - n / 2) ** 2 + (j - n / 2) ** 2 + (k - n / 2) ** 2)
+    return (1.0 / (1.0 + np.exp((r - radius_mm) / width_mm))).astype(np.float32)
+
+
+@pytest.mark.parametrize("width_mm, low, expected", [
+    (0.2, 0.8, 1.0),                                     # drop tanh(2 / 0.4) = 0.9999: full weight
+    (2.0, 0.3, (np.tanh(0.5) - 0.3) / 0.7),              # drop tanh(2 / 4) = 0.462
+    (2.0, 0.8, 0.0),                                     # below the floor: no weight
+])
+def test_boundary_confidence_is_the_probability_drop_across_the_boundary(width_mm, low, expected):
+    """Across a logistic boundary of width w the probability drops by tanh(h / 2w) over +-h mm;
+    the weight ramps from ``confidence_low`` to 1."""
+    n, radius = 64, 20.0
+    p = _logistic_ball(n, radius, width_mm)
+    rng = np.random.default_rng(0)
+    directions = rng.normal(size=(200, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    points = n / 2 + radius * directions                  # on the 0.5 level, x, y, z mm (index = mm)
+    config = VolumetricConfig(confidence=True, confidence_low=low, confidence_mm=2.0)
+    w = boundary_confidence(p, np.eye(4), points, config)
+    assert w.shape == (200,)
+    np.testing.assert_allclose(w, expected, atol=0.03)
+
+
+def test_observed_label_points_weigh_by_the_probability_only_when_asked():
+    p = _logistic_ball(width_mm=0.2)
+    mask = p > 0.5
+    edge = sector_edge_distance_mm(np.ones(mask.shape, bool), (1.0, 1.0, 1.0))
+    on = observe_label(mask, edge, np.eye(4), (1.0, 1.0, 1.0), VolumetricConfig(confidence=True), p)
+    off = observe_label(mask, edge, np.eye(4), (1.0, 1.0, 1.0), VolumetricConfig(), p)
+    assert off.weights is None
+    assert on.weights.shape == (len(on.points_volume_mm),) and len(on.points_volume_mm) > 200
+    assert np.all(on.weights > 0.9)                        # a sharp boundary: full confidence

@@ -140,3 +140,27 @@ def test_alignments_rank_by_points_on_the_model_not_by_the_median_alone():
     assert wrong.beats(None)
     tie = VolumetricCheck(1608, 0.64, 0.60, 0.700, 1.0)              # equal consensus: the smaller median
     assert tie.beats(true_basin) and not true_basin.beats(tie)
+
+
+@pytest.mark.parametrize("weighted", [False, True])
+def test_points_of_no_confidence_do_not_pull_the_alignment(model, edge, weighted):
+    """A label whose far third is wrong (grown outwards by 6 mm, as a blurred far side is): with
+    every point weighing 1 the alignment is pulled off the truth; with the wrong points' weights
+    at 0 it lands where the right ones say."""
+    import dataclasses
+
+    T_true = se3.make_pose(None, CENTRE) @ se3.from_rotvec_deg((3.0, -2.0, 4.0), (2.0, -1.0, 1.5)) @ se3.make_pose(None, -CENTRE)
+    obs = observe_label(head_label(T_true), edge, T_INDEX, (SPACING,) * 3, model.config)
+    points = obs.points_volume_mm.copy()
+    far = points[:, 1] > np.quantile(points[:, 1], 2 / 3)             # the far third along y
+    centre = points.mean(axis=0)
+    outward = (points[far] - centre) / np.linalg.norm(points[far] - centre, axis=1, keepdims=True)
+    points[far] += 6.0 * outward
+    weights = np.where(far, 0.0, 1.0) if weighted else None
+    wrong = dataclasses.replace(obs, points_volume_mm=points, weights=weights)
+    T, _ = model.align(wrong, np.eye(4))
+    deg, mm = _err(T, T_true)
+    if weighted:
+        assert deg < 0.5 and mm < 0.5, (deg, mm)
+    else:
+        assert mm > 1.0, (deg, mm)
