@@ -119,7 +119,7 @@ def label(frame: Frame, geometry: Geometry) -> None:
             frame.label = geometry.labels(frame.segmentation.mask, frame.volume, frame.segmentation.probability)
             inner = frame.segmentation.structures
             if geometry.structures is not None and inner is not None:
-                frame.structures = geometry.structures(inner, frame.volume)
+                frame.structures = geometry.structures(inner, frame.volume, frame.segmentation.structure_probability)
 
 
 def prepare(frame: Frame, segmenter, geometry: Geometry, store=None) -> Frame:

@@ -15,11 +15,13 @@ class SegmentationResult:
     """Foreground probability (Z, Y, X) float32 in [0, 1] and the binary mask (Z, Y, X) uint8 (1 = target),
     on the grid of the input volume; ``structures`` (Z, Y, X) uint8, 1 = the target's internal
     structures inside the mask (falx, choroid plexus, ventricles, eyes: they pin the target's
-    orientation down), or None when the segmenter does not give them."""
+    orientation down), or None when the segmenter does not give them; ``structure_probability``
+    (Z, Y, X) float32 theirs, when the segmenter gives it."""
 
     probability: np.ndarray
     mask: np.ndarray
     structures: np.ndarray | None = None
+    structure_probability: np.ndarray | None = None
 
     @classmethod
     def from_mask(cls, mask: np.ndarray, structures: np.ndarray | None = None) -> "SegmentationResult":

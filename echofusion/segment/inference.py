@@ -212,7 +212,8 @@ class UNetSegmenter:
         structures = None
         if structure_prob is not None:
             structures = ((structure_prob >= 0.5) & (mask > 0)).astype(np.uint8)
-        return SegmentationResult(probability=prob, mask=mask, structures=structures)
+        return SegmentationResult(probability=prob, mask=mask, structures=structures,
+                                  structure_probability=structure_prob)
 
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",

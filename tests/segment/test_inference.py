@@ -93,6 +93,11 @@ def test_shipped_weights_load_and_both_backends_agree(target):
     a = load_segmenter(target=target, backend="torch").segment(vol)
     b = load_segmenter(target=target, backend="openvino", precision="f32").segment(vol)
     assert np.abs(a.probability - b.probability).max() < 1e-3
+    if info["network"].get("out_channels", 2) == 3:         # the structures' probability, their mask from it
+        assert a.structure_probability.shape == vol.shape
+        assert np.array_equal(a.structures, ((a.structure_probability >= 0.5) & (a.mask > 0)).astype(np.uint8))
+    else:
+        assert a.structure_probability is None and a.structures is None
     if a.mask.sum() + b.mask.sum() > 100:
         assert _dice(a.mask, b.mask) > 0.99
     else:
