@@ -20,9 +20,13 @@ Test sets are simulated on held-out seeds (never used in training) in each image
   ``--align_origin``, in which a constant offset taken half way cannot hide), losses per 100
   frames where the head is in view (a loss at a frame without the head, the probe turned away, is
   not counted), longest run.
+* the phantom (``--phantom-sequences``, held-out seeds from 9500, the beam style): the same
+  figures with the shipped phantom network, and its oracle row.
 
     .venv/bin/python benchmarks/generalisation.py                         # 10 x 40 frames per style
     .venv/bin/python benchmarks/generalisation.py --sequences 2 --frames 12 --no-oracle   # quick
+    .venv/bin/python benchmarks/generalisation.py --sequences 0 --out benchmarks/results/generalisation_phantom.json
+                                                                          # the phantom rows alone
 
 Prints one table and writes ``benchmarks/results/generalisation.json``.
 """
@@ -48,16 +52,17 @@ GOALS = {"dice_in_style": 0.95, "dice_cross_style": 0.93, "boundary_p90_mm": 1.0
 
 
 def test_set(folder: Path, style: str, appearance: str, sequences: int, frames: int, first_seed: int,
-             absent: int) -> list[Path]:
-    """The held-out sequences of one style (simulated once, then reused)."""
+             absent: int, preset: str = "fetal-head") -> list[Path]:
+    """The held-out sequences of one style and simulator preset (simulated once, then reused)."""
     from echofusion.simulate import SimulationConfig, simulate_sequence
 
     paths = []
     for k in range(sequences):
         seed = first_seed + k
-        out = folder / f"{style}_{appearance}_{seed}_{frames}"
-        cfg = SimulationConfig(frames=frames, seed=seed, style=style, appearance=appearance, absent_frames=absent,
-                               probe="curvilinear" if k % 3 == 2 else "pyramid")
+        name = f"{style}_{appearance}_{seed}_{frames}"
+        out = folder / (name if preset == "fetal-head" else f"{preset}_{name}")
+        cfg = SimulationConfig(preset=preset, frames=frames, seed=seed, style=style, appearance=appearance,
+                               absent_frames=absent, probe="curvilinear" if k % 3 == 2 else "pyramid")
         if not (out / "sequence.json").is_file():
             simulate_sequence(cfg, out, overwrite=True, progress=False)
         add_structure_labels(out, cfg)
@@ -243,6 +248,9 @@ def main() -> None:
     ap.add_argument("--compare-postprocess", nargs="*", default=["none", "clean"],
                     help="other post-processing modes scored on the in-style set (segmentation only)")
     ap.add_argument("--encoding-frames", type=int, default=8)
+    ap.add_argument("--phantom-sequences", type=int, default=3,
+                    help="held-out sequences of the phantom preset, tracked with the shipped phantom network (0: none)")
+    ap.add_argument("--phantom-first-seed", type=int, default=9500)
     ap.add_argument("--no-end-to-end", action="store_true")
     ap.add_argument("--no-oracle", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "generalisation.json"))
@@ -261,11 +269,17 @@ def main() -> None:
     t0 = time.perf_counter()
     rows = []
     sets = {}
-    for style in args.styles:
+    for style in (args.styles if args.sequences > 0 else []):     # --sequences 0: the phantom alone
         t = time.perf_counter()
         sets[style] = test_set(data, style, "randomised", args.sequences, args.frames, args.first_seed,
                                args.absent_frames)
         print(f"generalisation: {style} test set ready ({time.perf_counter() - t:.0f} s)", file=sys.stderr, flush=True)
+    phantom_set = []
+    if args.phantom_sequences:
+        t = time.perf_counter()
+        phantom_set = test_set(data, args.train_style, "randomised", args.phantom_sequences, args.frames,
+                               args.phantom_first_seed, args.absent_frames, preset="phantom")
+        print(f"generalisation: phantom test set ready ({time.perf_counter() - t:.0f} s)", file=sys.stderr, flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         for style, seqs in sets.items():
             kind = "in-style" if style == args.train_style else "cross-style"
@@ -281,18 +295,33 @@ def main() -> None:
             if not args.no_oracle and not args.no_end_to_end:
                 rows.append({"row": f"oracle labels, {style}", "style": style, "kind": "oracle",
                              "end_to_end": end_to_end(seqs, lambda p, s: OracleSegmenter(s), Path(tmp), "oracle")})
-        in_style = sets.get(args.train_style) or next(iter(sets.values()))
-        for mode in args.compare_postprocess:
+        if phantom_set:                        # the other target we ship weights for, with its own network
+            phantom = load_segmenter(None, target="phantom", postprocess=args.postprocess)
+            row = {"row": f"phantom: {args.train_style} -> {args.train_style} (in-style)", "style": args.train_style,
+                   "kind": "phantom", "target": "phantom"}
+            row["segmentation"], results = segmentation_figures(phantom, phantom_set)
+            if not args.no_end_to_end:
+                row["end_to_end"] = end_to_end(phantom_set, lambda p, s, r=results: CachedSegmenter(r[p]), Path(tmp),
+                                               "phantom")
+            rows.append(row)
+            results = None
+            if not args.no_oracle and not args.no_end_to_end:
+                rows.append({"row": "oracle labels, phantom", "style": args.train_style, "kind": "oracle",
+                             "target": "phantom", "end_to_end": end_to_end(phantom_set, lambda p, s: OracleSegmenter(s),
+                                                                          Path(tmp), "phantom_oracle")})
+        in_style = sets.get(args.train_style) or next(iter(sets.values()), None)
+        for mode in args.compare_postprocess if in_style else []:
             if mode == args.postprocess:
                 continue
             other = load_segmenter(args.weights, target="fetal-head", postprocess=mode)
             rows.append({"row": f"postprocess {mode}, {args.train_style}", "style": args.train_style,
                          "kind": "postprocess", "segmentation": segmentation_figures(other, in_style)[0]})
-        enc = encoding_figures(segmenter, in_style, args.encoding_frames)
+        enc = encoding_figures(segmenter, in_style, args.encoding_frames) if in_style else None
     print_table(rows)
-    print(f"\nencodings ({enc['frames']} frames): Dice vs truth " +
-          ", ".join(f"{k} {v:.3f}" for k, v in enc["dice_vs_truth"].items()) +
-          f"; lowest Dice between encodings {_fmt(enc['min_dice_between_encodings'], '.4f')}")
+    if enc is not None:
+        print(f"\nencodings ({enc['frames']} frames): Dice vs truth " +
+              ", ".join(f"{k} {v:.3f}" for k, v in enc["dice_vs_truth"].items()) +
+              f"; lowest Dice between encodings {_fmt(enc['min_dice_between_encodings'], '.4f')}")
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     doc = {"benchmark": "generalisation", "machine": f"{platform.processor() or platform.machine()}, "
            f"{__import__('os').cpu_count()} cores", "git_commit": commit, "args": vars(args),
