@@ -298,8 +298,9 @@ class Tracker:
         best, best_check, best_rank = None, None, None
         for T0 in starts:
             T, check, ok, _ = self._align_label(T0)
-            if ok and (best_rank is None or self._rank(T, check) > best_rank):
-                best, best_check, best_rank = T, check, self._rank(T, check)
+            rank = self._rank(T, check) if ok else None
+            if ok and (best_rank is None or rank > best_rank):
+                best, best_check, best_rank = T, check, rank
         return best, best_check, False
 
     def _start_fragment(self, index: int, depth: np.ndarray, status: str) -> FrameRecord:
