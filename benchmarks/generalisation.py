@@ -213,6 +213,30 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network") -
             "visible_frames": mean("visible_frames"), "surface_mm": mean("surface_mm"), "per_sequence": rows}
 
 
+def set_rows(segmenter, sequences, row: dict, oracle_row: str, folder: Path, args, name: str = "") -> list[dict]:
+    """``row`` (its name and kind) with the segmentation figures of ``segmenter`` on ``sequences``
+    and, unless ``--no-end-to-end``, the pipeline with its labels; then the oracle's row named
+    ``oracle_row`` (unless ``--no-oracle``). ``name`` keeps the run folders apart."""
+    from echofusion.segment.oracle import OracleSegmenter
+
+    label = row.get("target", row["style"])
+    row["segmentation"], results = segmentation_figures(segmenter, sequences)
+    print(f"generalisation: {label}: Dice {row['segmentation']['dice_mean']:.3f}", file=sys.stderr, flush=True)
+    rows = [row]
+    if args.no_end_to_end:
+        return rows
+    row["end_to_end"] = end_to_end(sequences, lambda p, s, r=results: CachedSegmenter(r[p]), folder, name or "network")
+    print(f"generalisation: {label}: ATE {row['end_to_end']['ate_mm']:.2f} mm / "
+          f"{row['end_to_end']['ate_deg']:.2f} deg", file=sys.stderr, flush=True)
+    results = None                             # the cached labels of a set hold a few GB
+    if not args.no_oracle:
+        rows.append({"row": oracle_row, "style": row["style"], "kind": "oracle",
+                     **({"target": row["target"]} if "target" in row else {}),
+                     "end_to_end": end_to_end(sequences, lambda p, s: OracleSegmenter(s), folder,
+                                              f"{name}_oracle" if name else "oracle")})
+    return rows
+
+
 def _fmt(x, spec=".2f"):
     return "-" if x is None else format(x, spec)
 
@@ -283,32 +307,13 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for style, seqs in sets.items():
             kind = "in-style" if style == args.train_style else "cross-style"
-            row = {"row": f"{args.train_style} -> {style} ({kind})", "style": style, "kind": kind}
-            row["segmentation"], results = segmentation_figures(segmenter, seqs)
-            print(f"generalisation: {style}: Dice {row['segmentation']['dice_mean']:.3f}", file=sys.stderr, flush=True)
-            if not args.no_end_to_end:
-                row["end_to_end"] = end_to_end(seqs, lambda p, s, r=results: CachedSegmenter(r[p]), Path(tmp))
-                print(f"generalisation: {style}: ATE {row['end_to_end']['ate_mm']:.2f} mm / "
-                      f"{row['end_to_end']['ate_deg']:.2f} deg", file=sys.stderr, flush=True)
-            rows.append(row)
-            results = None                     # the cached labels of a set hold a few GB
-            if not args.no_oracle and not args.no_end_to_end:
-                rows.append({"row": f"oracle labels, {style}", "style": style, "kind": "oracle",
-                             "end_to_end": end_to_end(seqs, lambda p, s: OracleSegmenter(s), Path(tmp), "oracle")})
+            rows += set_rows(segmenter, seqs, {"row": f"{args.train_style} -> {style} ({kind})", "style": style,
+                                               "kind": kind}, f"oracle labels, {style}", Path(tmp), args)
         if phantom_set:                        # the other target we ship weights for, with its own network
             phantom = load_segmenter(None, target="phantom", postprocess=args.postprocess)
-            row = {"row": f"phantom: {args.train_style} -> {args.train_style} (in-style)", "style": args.train_style,
-                   "kind": "phantom", "target": "phantom"}
-            row["segmentation"], results = segmentation_figures(phantom, phantom_set)
-            if not args.no_end_to_end:
-                row["end_to_end"] = end_to_end(phantom_set, lambda p, s, r=results: CachedSegmenter(r[p]), Path(tmp),
-                                               "phantom")
-            rows.append(row)
-            results = None
-            if not args.no_oracle and not args.no_end_to_end:
-                rows.append({"row": "oracle labels, phantom", "style": args.train_style, "kind": "oracle",
-                             "target": "phantom", "end_to_end": end_to_end(phantom_set, lambda p, s: OracleSegmenter(s),
-                                                                          Path(tmp), "phantom_oracle")})
+            rows += set_rows(phantom, phantom_set, {"row": f"phantom: {args.train_style} -> {args.train_style} (in-style)",
+                                                    "style": args.train_style, "kind": "phantom", "target": "phantom"},
+                             "oracle labels, phantom", Path(tmp), args, "phantom")
         in_style = sets.get(args.train_style) or next(iter(sets.values()), None)
         for mode in args.compare_postprocess if in_style else []:
             if mode == args.postprocess:

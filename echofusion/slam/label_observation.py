@@ -110,10 +110,9 @@ def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np
     coarse grid when ``label_spacing_mm`` coarsens it (:func:`observation_edge_mm`, once per sequence).
     ``probability``: the segmenter's (Z, Y, X) on the mask's grid, which weighs the points
     (:func:`boundary_confidence`) when ``confidence`` is on."""
-    fine_T_volume_from_index = np.asarray(T_volume_from_index, float)
     mask = np.asarray(mask, bool)
     spacing = np.asarray(spacing_zyx_mm, float)
-    T_volume_from_index = np.asarray(T_volume_from_index, float)
+    fine_T_volume_from_index = T_volume_from_index = np.asarray(T_volume_from_index, float)
     factor = label_factor(spacing, mask.shape, config)
     if factor > 1:
         # a coarser grid: the label's occupancy (block mean keeps sub-voxel information), the edge's minimum

@@ -201,9 +201,10 @@ class SDFModel:
         a = np.abs(e)
         huber = cfg.huber_mm / cfg.sdf_sigma_mm
         w = np.where(a <= huber, 1.0, huber / np.maximum(a, 1e-12))
-        if weights is not None:
-            w = w * weights
-        w = w / max(float(weights.sum()) if weights is not None else float(len(q)), 1e-12)
+        if weights is None:
+            w /= len(q)
+        else:
+            w *= weights / max(float(weights.sum()), 1e-12)
         Jw = J * w[:, None]
         return Jw.T @ J, Jw.T @ e
 
