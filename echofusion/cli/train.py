@@ -38,6 +38,9 @@ def add_arguments(p) -> None:
                         "(grey / 255, the first weights')")
     p.add_argument("--augmentation", choices=["domain", "paper"], default=None,
                    help="domain (MONAI intensity and spatial augmentations; default) or paper (noise and flips)")
+    p.add_argument("--snapshots", action="store_true",
+                   help="also write every validation's weights as OUT/snapshots/step_NNNNNN.safetensors (+ JSON), "
+                        "to choose the kept weights by another measure")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
@@ -53,7 +56,8 @@ def run(args) -> int:
              "lr_schedule": args.lr_schedule, "init_weights": args.init,
              "weight_decay": args.weight_decay, "val_every": args.val_every, "val_fraction": args.val_fraction,
              "spacing_mm": args.spacing, "device": args.device, "seed": args.seed,
-             "normalisation": args.normalisation, "augmentation": args.augmentation}
+             "normalisation": args.normalisation, "augmentation": args.augmentation,
+             "snapshots": args.snapshots or None}
     config = overlay(config, {k: v for k, v in flags.items() if v is not None}, where="command line")
     summary = train(args.data, args.out, config, resume=args.resume, progress=not args.quiet)
     print(json.dumps(summary))

@@ -6,7 +6,8 @@ Gaussian noise sigma 0.02 and random flips on each axis; train/validation split 
 labels for training, full labels for validation (Dice of whole-volume predictions).
 
 OUT receives ``model.safetensors`` + ``model.json`` (the weights with the best validation Dice, in
-the shipped format), ``checkpoint.safetensors`` + ``checkpoint.json`` (last state: model, optimizer,
+the shipped format; with ``snapshots=True`` also every validation's weights in ``OUT/snapshots/``),
+``checkpoint.safetensors`` + ``checkpoint.json`` (last state: model, optimizer,
 step; ``resume=True`` continues from it) and ``train_log.jsonl`` (one JSON record per log/validation).
 Runs on the CPU by default, CUDA when present (``device="auto"``), and data-parallel under
 ``torchrun`` when ``WORLD_SIZE`` > 1 (rank 0 validates and writes).
@@ -54,6 +55,8 @@ class TrainConfig:
     val_every: int = 250
     max_empty_foreground: float = 0.01  # a validation whose frames without the target show more predicted
                                         # foreground (fraction of the volume) is not kept as the best weights
+    snapshots: bool = False             # also write every validation's weights as OUT/snapshots/step_NNNNNN.*
+                                        # (to choose the kept weights by another measure, e.g. held-out tracking)
     log_every: int = 20
     checkpoint_every: int = 100
     seed: int = 0
@@ -115,6 +118,14 @@ def save_checkpoint(out: Path, net, optimizer, meta: dict) -> None:
     tensors.update(opt_tensors)
     save_tensors(out / "checkpoint.safetensors", tensors)
     write_text(out / "checkpoint.json", json.dumps({**meta, "optimizer": opt_rest}, indent=1))
+
+
+SNAPSHOTS = "snapshots"
+
+
+def snapshot_path(out: str | Path, step: int) -> Path:
+    """The weights file of the validation at ``step`` in training output ``out`` (``snapshots=True``)."""
+    return Path(out) / SNAPSHOTS / f"step_{step:06d}.safetensors"
 
 
 def checkpoint_model_tensors(tensors: dict) -> dict:
@@ -424,10 +435,10 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
         info_training["init_weights"] = Path(config.init_weights).name
     target = config.target or _sequence_target(train_entries[0].path)
 
-    def save_best(val: dict) -> None:
+    def save_best(val: dict, path: Path | None = None) -> None:
         info = WeightsInfo(network=config.network, spacing_mm=spacing, normalisation=normalisation, target=target,
                            training={**info_training, "step": step, "validation": val})
-        save_weights(out / "model.safetensors", net.state_dict(), info)
+        save_weights(path or out / "model.safetensors", net.state_dict(), info)
 
     def checkpoint() -> None:
         save_checkpoint(out, net, optimizer, {"step": step, "best_val_dice": best,
@@ -471,6 +482,9 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
             if improved:
                 best = score
                 save_best(val)
+            if config.snapshots:
+                (out / SNAPSHOTS).mkdir(exist_ok=True)
+                save_best(val, snapshot_path(out, step))
             _log({"event": "val", "step": step, "val_dice": val["dice_mean"], "val_dice_std": val["dice_std"],
                   "empty_fg": val["empty_foreground_fraction"], "best": best,
                   **({"structure_dice": val["structure_dice_mean"]} if val["structure_dice_mean"] is not None else {})},

@@ -212,6 +212,31 @@ def test_validation_with_foreground_on_empty_frames_is_not_kept_as_best(dataset,
     assert json.loads((tmp_path / "run" / "model.json").read_text())["training"]["step"] == 20
 
 
+def test_snapshots_hold_every_validations_weights(dataset, tmp_path):
+    """With snapshots, each validation's weights are written beside the log, loadable as shipped
+    weights, with that validation's figures; the last equals the final weights (no step between)."""
+    from echofusion.segment.train import snapshot_path
+    from echofusion.segment.weights import load_network, load_tensors
+
+    out = tmp_path / "run"
+    cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=20, log_every=10, val_every=10, checkpoint_every=20,
+                      val_fraction=0.34, device="cpu", max_empty_foreground=-1.0, snapshots=True)
+    train(dataset, out, cfg, progress=False)
+    vals = {r["step"]: r for r in map(json.loads, (out / "train_log.jsonl").read_text().splitlines())
+            if r["event"] == "val"}
+    assert sorted(vals) == [10, 20]
+    assert sorted(p.name for p in (out / "snapshots").iterdir()) == [
+        "step_000010.json", "step_000010.safetensors", "step_000020.json", "step_000020.safetensors"]
+    for step, record in vals.items():
+        _, info = load_network(snapshot_path(out, step))
+        assert info.training["step"] == step
+        assert info.training["validation"]["dice_mean"] == pytest.approx(record["val_dice"])
+    first, last, final = (load_tensors(p) for p in (snapshot_path(out, 10), snapshot_path(out, 20),
+                                                      out / "model.safetensors"))
+    assert all(torch.equal(last[k], final[k]) for k in final)
+    assert not all(torch.equal(first[k], last[k]) for k in final)
+
+
 def test_resumed_run_keeps_the_total_time_budget(dataset, tmp_path):
     cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=10, log_every=10, val_every=100, checkpoint_every=10,
                       val_fraction=0.34, device="cpu")
