@@ -38,11 +38,11 @@ def clean_mask(mask: np.ndarray, mode: str = "largest") -> np.ndarray:
     out = np.zeros_like(mask)
     box = _bounding_box(mask, margin=3)                 # the morphology runs on the mask's box only
     sub = mask[box]
-    opened = ndimage.binary_opening(sub, iterations=2)
+    opened = dilate_cross(erode_cross(sub, 2), 2)       # ndimage.binary_opening(sub, iterations=2)
     core = largest_component(opened if opened.any() else sub)
     # give back what the opening shaved off the kept component's surface (not the detached blobs)
-    grown = sub & ndimage.binary_dilation(core, iterations=2)
-    out[box] = ndimage.binary_fill_holes(largest_component(grown))
+    grown = sub & dilate_cross(core, 2)
+    out[box] = fill_holes(largest_component(grown))
     return out
 
 
@@ -61,6 +61,43 @@ def dilate_cross(mask: np.ndarray, iterations: int) -> np.ndarray:
             grown[tuple(hi)] |= out[tuple(lo)]
         out = grown
     return out
+
+
+def erode_cross(mask: np.ndarray, iterations: int) -> np.ndarray:
+    """(Z, Y, X) bool: ``mask`` eroded ``iterations`` times by the 6-neighbour cross, outside the
+    array counting as False (so the faces erode): ``ndimage.binary_erosion(mask, iterations=...)``'s
+    answer by shifted ANDs."""
+    out = np.asarray(mask, bool)
+    for _ in range(iterations):
+        shrunk = out.copy()
+        for axis in range(out.ndim):
+            lo = [slice(None)] * out.ndim
+            hi = [slice(None)] * out.ndim
+            lo[axis], hi[axis] = slice(1, None), slice(None, -1)
+            shrunk[tuple(lo)] &= out[tuple(hi)]
+            shrunk[tuple(hi)] &= out[tuple(lo)]
+            for face in (0, -1):
+                edge = [slice(None)] * out.ndim
+                edge[axis] = face
+                shrunk[tuple(edge)] = False
+        out = shrunk
+    return out
+
+
+def fill_holes(mask: np.ndarray) -> np.ndarray:
+    """(Z, Y, X) bool: ``mask`` with its holes filled (background not 6-connected to the array's
+    faces): ``ndimage.binary_fill_holes(mask)``'s answer from one labelling of the background
+    instead of SciPy's repeated dilation (about 2x faster on a head's box)."""
+    mask = np.asarray(mask, bool)
+    labels, n = ndimage.label(~mask)
+    if n == 0:
+        return mask
+    faces = np.zeros(n + 1, bool)
+    for axis in range(mask.ndim):
+        faces[np.take(labels, 0, axis=axis)] = True
+        faces[np.take(labels, -1, axis=axis)] = True
+    faces[0] = True                                     # label 0 is the mask itself
+    return mask | ~faces[labels]
 
 
 def _bounding_box(mask: np.ndarray, margin: int) -> tuple[slice, ...]:
