@@ -268,8 +268,8 @@ def main() -> None:
     ap.add_argument("--styles", nargs="+", default=["beam", "psf"])
     ap.add_argument("--train-style", default="beam", help="the style the weights were trained on (row names)")
     ap.add_argument("--weights", default=None, help="default: the shipped fetal-head weights")
-    ap.add_argument("--postprocess", default="largest", help="mask post-processing (none, largest, clean)")
-    ap.add_argument("--compare-postprocess", nargs="*", default=["none", "clean"],
+    ap.add_argument("--postprocess", default="clean", help="mask post-processing (none, largest, clean)")
+    ap.add_argument("--compare-postprocess", nargs="*", default=["none", "largest"],
                     help="other post-processing modes scored on the in-style set (segmentation only)")
     ap.add_argument("--encoding-frames", type=int, default=8)
     ap.add_argument("--phantom-sequences", type=int, default=3,

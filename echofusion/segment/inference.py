@@ -5,9 +5,9 @@ trained at (when it differs), zero-padded to a multiple of 8 on each axis, run t
 in one piece (:class:`~echofusion.segment.probability.ProbabilityNet`: the softmax inside the
 network), and the target's probability (and the structures') is cropped and resampled back to the
 input grid. The mask is ``probability >= threshold`` after the
-post-processing (``segment/postprocess.py``; by default its largest connected component: the
-target is one object, and small false detections near the probe would otherwise be the first
-surface the virtual camera sees); the probability is set to 0 outside the kept mask's 2-voxel
+post-processing (``segment/postprocess.py``; by default ``clean``: an opening, the largest connected
+component, holes filled: the target is one object, and small false detections near the probe would
+otherwise be the first surface the virtual camera sees); the probability is set to 0 outside the kept mask's 2-voxel
 neighbourhood, so a depth renderer thresholding the probability sees the same surface.
 
 Precision (OpenVINO only): ``f32``, or ``int8``, the quantized IR that ``echofusion quantize``
@@ -26,6 +26,7 @@ import numpy as np
 from echofusion.errors import InputError, MissingDependencyError, WeightsError
 from echofusion.io.volume import Volume
 from echofusion.segment.base import SegmentationResult
+from echofusion.segment.postprocess import DEFAULT as DEFAULT_POSTPROCESS
 from echofusion.segment.postprocess import MODES as POSTPROCESS_MODES
 from echofusion.segment.postprocess import restrict_probability
 from echofusion.segment.probability import STRUCTURE_CHANNEL, TARGET_CHANNEL, ProbabilityNet
@@ -173,7 +174,7 @@ class UNetSegmenter:
     runner: object
     info: WeightsInfo
     threshold: float = 0.5
-    postprocess: str = "largest"       # segment/postprocess.py: none, largest, clean
+    postprocess: str = DEFAULT_POSTPROCESS   # segment/postprocess.py: none, largest, clean
     is_oracle = False                  # a network's labels (not a dataclass field)
 
     @property
@@ -217,7 +218,7 @@ class UNetSegmenter:
 
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
-                   device: str = "cpu", threshold: float = 0.5, postprocess: str = "largest",
+                   device: str = "cpu", threshold: float = 0.5, postprocess: str = DEFAULT_POSTPROCESS,
                    threads: int | None = None, precision: str = "auto") -> UNetSegmenter:
     """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
     or a training output folder holding ``model.safetensors``); None = the weights shipped in

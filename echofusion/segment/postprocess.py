@@ -1,9 +1,10 @@
 """Post-processing of the network's mask: remove what cannot be the target.
 
-``largest``: the largest 26-connected component only (the target is one object). ``clean``: an
-opening with a 3x3x3 cross (2 iterations) first, so blobs of fluid or tissue joined to the head by a
-thin bridge come apart, then the largest component, then the holes filled. Measured in
-``benchmarks/generalisation.py`` (the ``postprocess`` rows).
+``clean`` (the default): an opening with a 3x3x3 cross (2 iterations) first, so blobs of fluid or
+tissue joined to the head by a thin bridge come apart, then the largest component, then the holes
+filled. ``largest``: the largest 26-connected component only (the target is one object). Measured in
+``benchmarks/generalisation.py`` (the ``postprocess`` rows: ``clean`` against ``largest`` takes the
+far side's 90th percentile from 5.1 to 3.4 mm and tracks as well on the tuning seeds).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from scipy import ndimage
 from echofusion.errors import InputError
 
 MODES = ("none", "largest", "clean")
+DEFAULT = "clean"
 
 
 def largest_component(mask: np.ndarray) -> np.ndarray:
@@ -26,7 +28,7 @@ def largest_component(mask: np.ndarray) -> np.ndarray:
     return labels == int(np.argmax(sizes))
 
 
-def clean_mask(mask: np.ndarray, mode: str = "largest") -> np.ndarray:
+def clean_mask(mask: np.ndarray, mode: str = DEFAULT) -> np.ndarray:
     """(Z, Y, X) bool ``mask`` after the post-processing ``mode`` (see the module docstring)."""
     if mode not in MODES:
         raise InputError(f"unknown post-processing {mode!r} (choose {', '.join(MODES)})")
@@ -110,10 +112,11 @@ def _bounding_box(mask: np.ndarray, margin: int) -> tuple[slice, ...]:
 
 
 def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
-                         mode: str = "largest") -> tuple[np.ndarray, np.ndarray]:
+                         mode: str = DEFAULT) -> tuple[np.ndarray, np.ndarray]:
     """(probability, mask): the mask ``probability >= threshold`` after :func:`clean_mask`, and the
-    probability zeroed farther than 2 voxels from it (so a depth renderer thresholding the
-    probability sees the same surface). The work runs on the bounding box of the raw mask (grown
+    probability zeroed farther than 2 voxels from it and held just below the threshold on removed
+    voxels nearer than that, so that ``mask == (probability >= threshold)`` and a depth renderer
+    thresholding the probability sees the same surface. The work runs on the bounding box of the raw mask (grown
     by the 2-voxel neighbourhood); outside it the mask is empty and the probability below the
     threshold is set to 0 as well: the same result as on the whole grid, at the box's cost."""
     raw = probability >= threshold
@@ -130,4 +133,6 @@ def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
     prob[box] = np.where(near, probability[box], 0.0)
     inner = prob[box]
     inner[keep_box] = np.maximum(inner[keep_box], np.float32(threshold))       # filled holes count as target
+    dropped = ~keep_box.astype(bool) & (inner >= threshold)                    # removed voxels next to the kept
+    inner[dropped] = np.nextafter(np.float32(threshold), np.float32(0))        # mask: just below the threshold
     return prob, keep

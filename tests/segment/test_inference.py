@@ -147,7 +147,7 @@ def test_largest_component_removes_small_false_detections():
     prob[10:25, 10:25, 10:25] = 0.9          # the target
     prob[2:4, 2:4, 2:4] = 0.8                # a small false blob near the probe
     prob[10:25, 10:25, 9] = 0.3              # sub-threshold rim of the target: kept
-    p, m = restrict_probability(prob)
+    p, m = restrict_probability(prob, mode="largest")
     assert m.sum() == 15 ** 3 and not m[2:4, 2:4, 2:4].any()
     assert p[2:4, 2:4, 2:4].max() == 0.0
     assert np.array_equal(p[8:27, 8:27, 8:27], prob[8:27, 8:27, 8:27])
@@ -251,7 +251,8 @@ def test_segment_cli_writes_a_slicer_segmentation(weights_file, tmp_path):
 @pytest.mark.parametrize("mode", ["largest", "clean"])
 def test_restrict_probability_on_the_box_equals_the_whole_grid(mode):
     """The post-processing runs on the raw mask's bounding box; the answer is the whole-grid one
-    (written out here: clean the full mask, dilate it by 2, zero the probability elsewhere)."""
+    (written out here: clean the full mask, dilate it by 2, zero the probability elsewhere, hold
+    removed voxels next to the kept mask just below the threshold)."""
     from scipy import ndimage
 
     from echofusion.segment.postprocess import clean_mask, restrict_probability
@@ -268,7 +269,9 @@ def test_restrict_probability_on_the_box_equals_the_whole_grid(mode):
     near = ndimage.binary_dilation(keep, iterations=2)
     expected = np.where(near, prob, 0.0).astype(np.float32)
     expected[keep] = np.maximum(expected[keep], np.float32(0.5))
+    expected[~keep & (expected >= 0.5)] = np.nextafter(np.float32(0.5), np.float32(0))
     got_prob, got_mask = restrict_probability(prob, 0.5, mode)
     np.testing.assert_array_equal(got_mask, keep.astype(np.uint8))
     np.testing.assert_array_equal(got_prob, expected)
+    np.testing.assert_array_equal(got_mask, got_prob >= 0.5)           # the depth image sees the mask
     assert got_mask[0, 0, 0] == 0 and got_mask[20, 22, 20] == 1
