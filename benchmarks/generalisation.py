@@ -182,8 +182,9 @@ def encoding_figures(segmenter, sequences, max_frames: int) -> dict:
             "min_dice_between_encodings": float(np.min(between)) if between else None}
 
 
-def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network") -> dict:
-    """The pipeline on every sequence; ATE, losses per 100 visible frames, longest run (means)."""
+def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network", config=None) -> dict:
+    """The pipeline on every sequence (``config``: a ``PipelineConfig``, default the defaults without
+    progress, report and segmentation files); ATE, losses per 100 visible frames, longest run (means)."""
     from echofusion.evaluate.run import evaluate_run, visible_indices
     from echofusion.io.sequence import read_sequence
     from echofusion.pipeline import PipelineConfig, run_pipeline
@@ -192,7 +193,7 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network") -
     for path in sequences:
         seq = read_sequence(path)
         out = folder / f"run_{name}_{Path(path).name}"      # the network's and the oracle's runs apart
-        cfg = PipelineConfig(progress=False, report=False, write_segmentations=False)
+        cfg = config or PipelineConfig(progress=False, report=False, write_segmentations=False)
         t = time.perf_counter()
         run_pipeline(seq, out, cfg, make_segmenter(path, seq))
         ev = evaluate_run(seq, out)

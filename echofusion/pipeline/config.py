@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 
 from echofusion.config import between
-from echofusion.slam.config import TrackingConfig
+from echofusion.slam.config import OUTLINE_GATED_TARGETS, TrackingConfig
 
 
 def _compound_config():
@@ -45,3 +45,15 @@ class PipelineConfig:
     # sector: auto, detect or a JSON file, checked by geometry.sector_detect.choose_sector
     LIMITS = {"image_size_px": between(16, 4096), "sector_frames": between(1, 100), "lookahead": between(0, 8),
               "keep_volumes_mb": between(0, 10**7)}
+
+
+def for_target(config: PipelineConfig, target: str | None) -> PipelineConfig:
+    """``config`` with its ``"auto"`` settings that depend on the target decided for ``target`` (the
+    segmenter's or the sequence's, e.g. ``"fetal-head"``, ``"phantom"``; None: left as they are):
+    ``tracking.relocalise.outline_gate`` is ``"on"`` for :data:`~echofusion.slam.config.OUTLINE_GATED_TARGETS`."""
+    relocalise = config.tracking.relocalise
+    if target is None or relocalise.outline_gate != "auto":
+        return config
+    gate = "on" if target in OUTLINE_GATED_TARGETS else "off"
+    tracking = dataclasses.replace(config.tracking, relocalise=dataclasses.replace(relocalise, outline_gate=gate))
+    return dataclasses.replace(config, tracking=tracking)

@@ -36,7 +36,7 @@ from echofusion.errors import InputError
 from echofusion.io.sequence import Sequence
 from echofusion.io.volume import Volume
 from echofusion.pipeline import stages
-from echofusion.pipeline.config import PipelineConfig
+from echofusion.pipeline.config import PipelineConfig, for_target
 from echofusion.pipeline.frames import FrameStore
 from echofusion.pipeline.progress import Progress
 from echofusion.pipeline.stages import Frame, timed
@@ -84,6 +84,11 @@ class Snapshot:
     compounded: Volume | None = None
 
 
+def segmenter_target(segmenter) -> str | None:
+    """The target a segmenter's weights were trained for (``info.target``), None when it does not say."""
+    return getattr(getattr(segmenter, "info", None), "target", None)
+
+
 def check_settings(config: PipelineConfig, segmenter) -> None:
     """Every setting of ``config`` checked (and the memory it needs), a segmenter given; raises
     :class:`~echofusion.errors.EchoFusionError` naming the first problem."""
@@ -107,7 +112,8 @@ class Pipeline:
 
     def __init__(self, config: PipelineConfig | None = None, segmenter=None, sector=None,
                  on_result: Callable[[FrameResult], None] | None = None, expected_frames: int | None = None):
-        self.config = config = config or PipelineConfig()
+        config = for_target(config or PipelineConfig(), segmenter_target(segmenter))
+        self.config = config
         check_settings(config, segmenter)
         self.segmenter = segmenter
         self.on_result = on_result
@@ -141,7 +147,7 @@ class Pipeline:
         from echofusion.geometry.sector import parse_beam_direction
         from echofusion.probe.sector_detect import choose_sector
 
-        config = config or PipelineConfig()
+        config = for_target(config or PipelineConfig(), segmenter_target(segmenter) or sequence.target)
         if len(sequence) == 0:
             raise InputError("the sequence has no frames")
         pipe = cls(config, segmenter, on_result=on_result, expected_frames=len(sequence))

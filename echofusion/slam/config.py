@@ -76,9 +76,21 @@ class RelocaliseConfig:
     keep_best: int = 3                   # candidates refined at full resolution
     rotation_prior_per_rad: float = 0.1  # label alignments from several starts rank by consensus less this
                                          # times their rotation (rad) from the last good pose: a motion prior
+    outline_gate: str = "auto"           # "on": a relocalisation the structures decide must also pass the
+                                         # outline's gate at its pose (tracking keeps the structures' pose
+                                         # regardless); "off"; "auto": on for OUTLINE_GATED_TARGETS (the
+                                         # pipeline resolves it from the target; a Tracker reads it as off)
 
     LIMITS = {"rotation_steps_deg": between(0, 180), "history": between(1, 1000), "screen_downsample": between(1, 64),
-              "keep_best": between(1, 1000), "rotation_prior_per_rad": NON_NEGATIVE}
+              "keep_best": between(1, 1000), "rotation_prior_per_rad": NON_NEGATIVE,
+              "outline_gate": one_of("auto", "on", "off")}
+
+
+# Targets whose outline fixes their pose on its own, so that a relocalisation by weak internal structures
+# must agree with it: the phantom (a whole fetal body; tuning seeds 9650-9653: 8.74 mm / 12.57 deg without
+# the gate, 2.89 / 4.31 with it). Not the fetal head: its near-spherical outline leaves the rotation free
+# and a network's outline fails its gate often (tuning seeds 9600-9605: 1.20 / 1.36 without, 1.38 / 1.56 with).
+OUTLINE_GATED_TARGETS = ("phantom",)
 
 
 @dataclasses.dataclass

@@ -205,15 +205,19 @@ class Tracker:
         ok, reason = volumetric_ok(check, self.config.volumetric)
         return T_mv @ self.T_volume_from_camera, check, ok, reason
 
-    def _align_structures(self, T_model_from_camera_init: np.ndarray) -> tuple[np.ndarray | None, VolumetricCheck | None]:
+    def _align_structures(self, T_model_from_camera_init: np.ndarray,
+                          outline_gate: bool = False) -> tuple[np.ndarray | None, VolumetricCheck | None]:
         """Refine a camera pose by aligning this frame's outline and internal structures together
         against their models (:func:`~echofusion.slam.volumetric.align_jointly`); the pose (None when
-        the structures fail their gate) and the structures' check (None without structures)."""
+        the structures fail their gate, or with ``outline_gate`` the outline its own) and the
+        structures' check (None without structures)."""
         if self._structures is None or self.structure_sdf is None:
             return None, None
-        T_mv, (_, check) = align_jointly([(self.sdf, self._label), (self.structure_sdf, self._structures)],
-                                         self._model_from_volume(T_model_from_camera_init))
+        T_mv, (outline, check) = align_jointly([(self.sdf, self._label), (self.structure_sdf, self._structures)],
+                                               self._model_from_volume(T_model_from_camera_init))
         ok, _ = volumetric_ok(check, self.config.structures)
+        if ok and outline_gate:
+            ok, _ = volumetric_ok(outline, self.config.volumetric)
         return (T_mv @ self.T_volume_from_camera if ok else None), check
 
     def _rank(self, T_model_from_camera: np.ndarray, check: VolumetricCheck) -> tuple[float, float]:
@@ -224,7 +228,8 @@ class Tracker:
         D = se3.invert(self.good_poses()[-1]) @ T_model_from_camera
         return check.rank(self.config.relocalise.rotation_prior_per_rad * np.radians(se3.rotation_angle_deg(D)))
 
-    def _best_structures(self, starts: list[np.ndarray]) -> tuple[np.ndarray | None, VolumetricCheck | None]:
+    def _best_structures(self, starts: list[np.ndarray],
+                         outline_gate: bool = False) -> tuple[np.ndarray | None, VolumetricCheck | None]:
         """:meth:`_align_structures` from each start; the passing pose that ranks first
         (:meth:`_rank`: the most points on the model within the inlier distance, less the motion
         prior), else None and the last check. A start within ``SAME_START_MM`` / ``_DEG`` of a
@@ -234,7 +239,7 @@ class Tracker:
         for T0 in starts:
             if any(_close(T0, T) for T in found):
                 continue
-            T, check = self._align_structures(T0)
+            T, check = self._align_structures(T0, outline_gate)
             last = check
             if T is None:
                 continue
@@ -292,7 +297,8 @@ class Tracker:
         good = self.good_poses()
         centre = se3.apply(self._model_from_volume(good[-1]), self._label.points_volume_mm).mean(axis=0)
         starts = [self._predicted()] + candidate_poses(good, centre, self.config.relocalise)
-        best_structures, best_structures_check = self._best_structures(starts)
+        best_structures, best_structures_check = self._best_structures(starts,
+                                                                       self.config.relocalise.outline_gate == "on")
         if best_structures is not None:       # the structures decide: the outline alone is not searched
             return best_structures, best_structures_check, True
         best, best_check, best_rank = None, None, None

@@ -250,7 +250,58 @@ def test_the_motion_prior_prefers_a_near_basin_to_a_far_one_that_fits_a_little_b
     config.relocalise.rotation_prior_per_rad = prior_per_rad
     tracker = Tracker(K, W, W, config, T_model_from_camera_initial=last)
     tracker.track(render_depth(head_mesh(), K, W, W, last))
-    tracker._align_structures = lambda T0: (T0, answers[id(T0)])       # each start is its own basin
+    tracker._align_structures = lambda T0, outline_gate=False: (T0, answers[id(T0)])       # each start is its own basin
     best, check = tracker._best_structures([far, near])
     assert best is {"near": near, "far": far}[chosen]
     assert check is answers[id(best)]
+
+
+def test_the_outline_gate_refuses_a_structures_pose_the_outline_contradicts():
+    """After 5 tracked frames of a sphere with internal structures, a frame whose structures are
+    right but whose outline is not the target's (a sphere 8 mm larger): the structures' alignment
+    passes its own gate, so without the outline gate its pose stands; with it (``"on"``, the
+    phantom's setting) it is refused, so the relocalisation must look elsewhere or fail."""
+    from echofusion.slam.label_observation import sector_edge_distance_mm
+    from echofusion.slam.volumetric import volumetric_ok
+    from tests.slam.analytic import sphere_mesh
+
+    sphere, wrong = sphere_mesh(40.0, resolution=100), sphere_mesh(48.0, resolution=100)
+    inner = _structures_mesh()
+    edge = sector_edge_distance_mm(np.ones((VOL_N,) * 3, bool), (VOL_SPACING,) * 3)
+    config = TrackingConfig()
+    poses = [orbit_pose(3.0 * i, 0.0) for i in range(5)]
+    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=poses[0], T_volume_from_camera=T_VOLUME_FROM_CAMERA)
+    for T in poses:
+        tracker.track(render_depth(sphere, K, W, W, T), _occupancy_observation([sphere], T, edge, config.volumetric),
+                      _occupancy_observation(list(inner), T, edge, config.structures))
+    assert all(r.localised for r in tracker.records)
+    T = poses[-1]
+    tracker._structures = _occupancy_observation(list(inner), T, edge, config.structures)
+    tracker._label = _occupancy_observation([sphere], T, edge, config.volumetric)
+    right, _ = tracker._best_structures([T], outline_gate=True)
+    assert right is not None and _errors(right, T)[0] < 1.0            # outline and structures agree: passes
+    tracker._label = _occupancy_observation([wrong], T, edge, config.volumetric)
+    ungated, scheck = tracker._best_structures([T], outline_gate=False)
+    assert ungated is not None and volumetric_ok(scheck, config.structures)[0]
+    outline = tracker.sdf.check(tracker._label.points_volume_mm, tracker._model_from_volume(ungated))
+    assert not volumetric_ok(outline, config.volumetric)[0]            # the outline contradicts it
+    gated, _ = tracker._best_structures([T], outline_gate=True)
+    assert gated is None
+
+
+def test_the_outline_gate_is_decided_by_the_target():
+    """``auto`` becomes ``on`` for the phantom and ``off`` for the fetal head; a setting given
+    stays; an unknown target leaves ``auto`` (read as off)."""
+    from echofusion.pipeline.config import PipelineConfig, for_target
+
+    def gate(config, target):
+        return for_target(config, target).tracking.relocalise.outline_gate
+
+    assert gate(PipelineConfig(), "phantom") == "on" and gate(PipelineConfig(), "fetal-head") == "off"
+    assert gate(PipelineConfig(), None) == "auto"
+    given = PipelineConfig()
+    given.tracking.relocalise.outline_gate = "off"
+    assert gate(given, "phantom") == "off"
+    config = PipelineConfig()
+    for_target(config, "phantom")
+    assert config.tracking.relocalise.outline_gate == "auto"            # for_target copies, never edits

@@ -1,0 +1,143 @@
+"""Tuning benchmark: the tracker with a network's labels on tuning seeds, one configuration against another.
+
+The network's labels of every frame are computed once per (weights, post-processing) and cached on
+disk, so each configuration costs only the tracking; configurations are overlays of the pipeline's
+config (``--set volumetric.confidence=true``, values as JSON, or a TOML/JSON file per ``--config``).
+Tracking is not bit-reproducible (Open3D's parallel sums) and chaotic on sequences with poor
+labels, so ``--repeats`` runs each configuration several times and the table gives the mean and
+the spread. The seeds default to the tuning set 9600-9605, apart from the held-out seeds of
+``benchmarks/generalisation.py`` (9400-9409), which stay untouched for the final figures.
+
+    .venv/bin/python benchmarks/tuning.py                                  # the defaults, seeds 9600-9605
+    .venv/bin/python benchmarks/tuning.py --set volumetric.confidence=true --repeats 2
+    .venv/bin/python benchmarks/tuning.py --target phantom --first-seed 9650 --sequences 4
+    .venv/bin/python benchmarks/tuning.py --weights runs/train/snapshots/step_003800.safetensors
+
+Prints one table (per sequence: ATE mm / deg of each repeat; the mean over sequences) and writes
+``benchmarks/results/tuning.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from generalisation import CachedSegmenter, end_to_end, test_set  # noqa: E402
+
+
+def parse_overlay(items: list[str]) -> dict:
+    """``["a.b=1", "c=true"]`` -> ``{"a": {"b": 1}, "c": True}`` (values as JSON, else strings)."""
+    out: dict = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise SystemExit(f"tuning: --set wants KEY=VALUE, got {item!r}")
+        try:
+            parsed = json.loads(value)
+        except ValueError:
+            parsed = value
+        node = out
+        parts = key.split(".")
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+        node[parts[-1]] = parsed
+    return out
+
+
+def cached_labels(segmenter, path: Path, cache: Path) -> dict:
+    """{frame: (probability float16, mask, structures)} of ``segmenter`` on the sequence ``path``,
+    read from ``cache`` (an .npz written once, then renamed) or computed and written."""
+    from echofusion.io.sequence import read_sequence
+
+    if cache.is_file():
+        z = np.load(cache, allow_pickle=False)
+        return {i: (z[f"p{i}"], z[f"m{i}"], z[f"s{i}"] if f"s{i}" in z else None) for i in range(int(z["n"]))}
+    seq = read_sequence(path)
+    results, arrays = {}, {"n": np.array(len(seq))}
+    for i in range(len(seq)):
+        r = segmenter.segment(seq.volume(i), frame_index=i)
+        results[i] = (r.probability.astype(np.float16), r.mask, r.structures)
+        arrays[f"p{i}"], arrays[f"m{i}"] = results[i][0], r.mask
+        if r.structures is not None:
+            arrays[f"s{i}"] = r.structures
+    cache.parent.mkdir(parents=True, exist_ok=True)
+    partial = cache.with_name(cache.name + ".partial.npz")
+    np.savez_compressed(partial, **arrays)
+    partial.rename(cache)
+    return results
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--data", default=str(ROOT / "runs" / "tuning"), help="where the tuning sets live")
+    ap.add_argument("--target", default="fetal-head", choices=["fetal-head", "phantom"])
+    ap.add_argument("--sequences", type=int, default=6)
+    ap.add_argument("--first-seed", type=int, default=9600)
+    ap.add_argument("--frames", type=int, default=40)
+    ap.add_argument("--absent-frames", type=int, default=2)
+    ap.add_argument("--style", default="beam")
+    ap.add_argument("--weights", default=None, help="default: the shipped weights for --target")
+    ap.add_argument("--postprocess", default=None, help="mask post-processing (default: the segmenter's)")
+    ap.add_argument("--config", action="append", default=[], help="TOML/JSON overlay of the pipeline config")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="one config value (JSON)")
+    ap.add_argument("--repeats", type=int, default=1, help="runs of each sequence (tracking is not bit-reproducible)")
+    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "tuning.json"))
+    args = ap.parse_args()
+
+    import open3d as o3d
+
+    from echofusion.config import load_config, overlay
+    from echofusion.pipeline import PipelineConfig
+    from echofusion.segment.inference import load_segmenter
+    from echofusion.segment.weights import weights_file
+
+    o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
+    config = PipelineConfig(progress=False, report=False, write_segmentations=False)
+    for path in args.config:
+        config = load_config(config, path)
+    config = overlay(config, parse_overlay(args.set), where="--set")
+    extra = {} if args.postprocess is None else {"postprocess": args.postprocess}
+    segmenter = load_segmenter(args.weights, target=args.target, **extra)
+    weights = weights_file(args.weights, args.target)
+    key = hashlib.sha256(weights.read_bytes()).hexdigest()[:12] + f"_{segmenter.postprocess}_{segmenter.backend}"
+    data = Path(args.data)
+    sequences = test_set(data, args.style, "randomised", args.sequences, args.frames, args.first_seed,
+                         args.absent_frames, preset=args.target)
+    t0 = time.perf_counter()
+    labels = {p: cached_labels(segmenter, p, data / "labels" / key / f"{p.name}.npz") for p in sequences}
+    print(f"tuning: labels of {len(sequences)} sequences ready ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
+    runs = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for k in range(args.repeats):
+            runs.append(end_to_end(sequences, lambda p, s: CachedSegmenter(labels[p]), Path(tmp), f"repeat{k}",
+                                   config=config))
+            print(f"tuning: repeat {k + 1}/{args.repeats}: ATE {runs[-1]['ate_mm']:.2f} mm / "
+                  f"{runs[-1]['ate_deg']:.2f} deg", file=sys.stderr, flush=True)
+    print("| sequence | " + " | ".join(f"run {k + 1} mm / deg" for k in range(args.repeats)) + " |")
+    print("|---" * (args.repeats + 1) + "|")
+    for i, path in enumerate(sequences):
+        cells = [f"{r['per_sequence'][i]['ate_mm']:.2f} / {r['per_sequence'][i]['ate_deg']:.2f}" for r in runs]
+        print(f"| {path.name} | " + " | ".join(cells) + " |")
+    means = np.array([[r["ate_mm"], r["ate_deg"]] for r in runs])
+    print(f"| mean | " + " | ".join(f"{m:.2f} / {d:.2f}" for m, d in means) + " |")
+    print(f"\nmean over repeats {means[:, 0].mean():.2f} mm / {means[:, 1].mean():.2f} deg, "
+          f"spread {np.ptp(means[:, 0]):.2f} mm / {np.ptp(means[:, 1]):.2f} deg")
+    doc = {"benchmark": "tuning", "args": vars(args), "weights": str(weights), "labels_key": key,
+           "overlay": parse_overlay(args.set), "runs": runs, "seconds": time.perf_counter() - t0}
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(doc, indent=1))
+
+
+if __name__ == "__main__":
+    main()
