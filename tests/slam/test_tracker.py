@@ -204,24 +204,31 @@ def _occupancy_observation(meshes, T_world_from_camera, edge, config):
     return observe_label(inside.reshape((VOL_N,) * 3), edge, T_index, (VOL_SPACING,) * 3, config)
 
 
-@pytest.mark.parametrize("with_structures", [False, True])
-def test_internal_structures_pin_a_rotation_the_outline_cannot_show(with_structures):
-    """A sphere turning about its centre: its depth image and label do not change, so outline and
-    depth leave the rotation free (the tracker stays put: 12 deg off after 4 steps of 3 deg); the
-    internal structures' alignment recovers it (measured 0.1-0.2 deg)."""
+def _track_turning_sphere(with_structures: bool):
+    """A 40 mm sphere (with :func:`_structures_mesh` inside) turning about its centre in 5 steps of
+    3 deg, tracked with its outline (and its structures); returns (tracker, poses, observe) where
+    ``observe(meshes, T, config)`` is the label observation of ``meshes`` at camera pose ``T``."""
     from echofusion.slam.label_observation import sector_edge_distance_mm
     from tests.slam.analytic import sphere_mesh
 
     sphere = sphere_mesh(40.0, resolution=100)
-    inner = _structures_mesh()
     edge = sector_edge_distance_mm(np.ones((VOL_N,) * 3, bool), (VOL_SPACING,) * 3)
     config = TrackingConfig()
     poses = [orbit_pose(3.0 * i, 0.0) for i in range(5)]
     tracker = Tracker(K, W, W, config, T_model_from_camera_initial=poses[0], T_volume_from_camera=T_VOLUME_FROM_CAMERA)
     for T in poses:
         outline = _occupancy_observation([sphere], T, edge, config.volumetric)
-        structures = _occupancy_observation(list(inner), T, edge, config.structures) if with_structures else None
+        structures = _occupancy_observation(list(_structures_mesh()), T, edge, config.structures) if with_structures else None
         tracker.track(render_depth(sphere, K, W, W, T), outline, structures)
+    return tracker, poses, lambda meshes, T, cfg: _occupancy_observation(meshes, T, edge, cfg)
+
+
+@pytest.mark.parametrize("with_structures", [False, True])
+def test_internal_structures_pin_a_rotation_the_outline_cannot_show(with_structures):
+    """A sphere turning about its centre: its depth image and label do not change, so outline and
+    depth leave the rotation free (the tracker stays put: 12 deg off after 4 steps of 3 deg); the
+    internal structures' alignment recovers it (measured 0.1-0.2 deg)."""
+    tracker, poses, _ = _track_turning_sphere(with_structures)
     assert all(r.localised for r in tracker.records)
     deg, _ = _errors(tracker.records[-1].T_model_from_camera, poses[-1])
     if with_structures:
@@ -261,26 +268,18 @@ def test_the_outline_gate_refuses_a_structures_pose_the_outline_contradicts():
     right but whose outline is not the target's (a sphere 8 mm larger): the structures' alignment
     passes its own gate, so without the outline gate its pose stands; with it (``"on"``, the
     phantom's setting) it is refused, so the relocalisation must look elsewhere or fail."""
-    from echofusion.slam.label_observation import sector_edge_distance_mm
     from echofusion.slam.volumetric import volumetric_ok
     from tests.slam.analytic import sphere_mesh
 
-    sphere, wrong = sphere_mesh(40.0, resolution=100), sphere_mesh(48.0, resolution=100)
-    inner = _structures_mesh()
-    edge = sector_edge_distance_mm(np.ones((VOL_N,) * 3, bool), (VOL_SPACING,) * 3)
-    config = TrackingConfig()
-    poses = [orbit_pose(3.0 * i, 0.0) for i in range(5)]
-    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=poses[0], T_volume_from_camera=T_VOLUME_FROM_CAMERA)
-    for T in poses:
-        tracker.track(render_depth(sphere, K, W, W, T), _occupancy_observation([sphere], T, edge, config.volumetric),
-                      _occupancy_observation(list(inner), T, edge, config.structures))
+    tracker, poses, observe = _track_turning_sphere(True)
+    config = tracker.config
     assert all(r.localised for r in tracker.records)
     T = poses[-1]
-    tracker._structures = _occupancy_observation(list(inner), T, edge, config.structures)
-    tracker._label = _occupancy_observation([sphere], T, edge, config.volumetric)
+    tracker._structures = observe(list(_structures_mesh()), T, config.structures)
+    tracker._label = observe([sphere_mesh(40.0, resolution=100)], T, config.volumetric)
     right, _ = tracker._best_structures([T], outline_gate=True)
     assert right is not None and _errors(right, T)[0] < 1.0            # outline and structures agree: passes
-    tracker._label = _occupancy_observation([wrong], T, edge, config.volumetric)
+    tracker._label = observe([sphere_mesh(48.0, resolution=100)], T, config.volumetric)
     ungated, scheck = tracker._best_structures([T], outline_gate=False)
     assert ungated is not None and volumetric_ok(scheck, config.structures)[0]
     outline = tracker.sdf.check(tracker._label.points_volume_mm, tracker._model_from_volume(ungated))
