@@ -499,10 +499,10 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
             first_loss = last_loss if first_loss is None else first_loss
         val = (evaluate_frames(net, val_frames, normalisation, device, config.network.size_multiple)
                if val_frames else None)
-        keep = val is not None and val["dice_mean"] > best and \
+        keep = val is not None and validation_score(val) > best and \
             val["empty_foreground_fraction"] <= config.max_empty_foreground
         if val is None or keep or not (out / "model.safetensors").exists():
-            best = val["dice_mean"] if val else best
+            best = validation_score(val) if val else best
             save_best(val or {})
         checkpoint()
         _log({"event": "end", "step": step, "val_dice": val["dice_mean"] if val else float("nan"), "best": best},

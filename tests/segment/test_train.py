@@ -237,6 +237,26 @@ def test_snapshots_hold_every_validations_weights(dataset, tmp_path):
     assert not all(torch.equal(first[k], last[k]) for k in final)
 
 
+def test_the_end_of_a_run_keeps_its_weights_only_if_they_score_higher(dataset, tmp_path, monkeypatch):
+    """The kept weights maximise ``validation_score`` (with structures: the mean of the target's and
+    the structures' Dice), at the run's end too: a last validation with a higher target Dice but a
+    lower score does not replace the best (it once compared the Dice with the score)."""
+    import echofusion.segment.train as train_module
+
+    scripted = iter([{"dice_mean": 0.90, "structure_dice_mean": 0.50},     # step 10: score 0.70
+                     {"dice_mean": 0.80, "structure_dice_mean": 0.40},     # step 20: score 0.60
+                     {"dice_mean": 0.95, "structure_dice_mean": 0.10}])    # the end: score 0.525
+    monkeypatch.setattr(train_module, "evaluate_frames", lambda *a, **k: {
+        **next(scripted), "dice_std": 0.0, "empty_foreground_fraction": 0.0})
+    cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=20, log_every=10, val_every=10, checkpoint_every=20,
+                      val_fraction=0.34, device="cpu")
+    train(dataset, tmp_path / "run", cfg, progress=False)
+    kept = json.loads((tmp_path / "run" / "model.json").read_text())["training"]
+    assert kept["step"] == 10 and kept["validation"]["dice_mean"] == 0.90
+    end = [json.loads(line) for line in (tmp_path / "run" / "train_log.jsonl").read_text().splitlines()][-1]
+    assert end["event"] == "end" and end["best"] == pytest.approx(0.70)
+
+
 def test_resumed_run_keeps_the_total_time_budget(dataset, tmp_path):
     cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=10, log_every=10, val_every=100, checkpoint_every=10,
                       val_fraction=0.34, device="cpu")
