@@ -288,6 +288,8 @@ def main() -> None:
 
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 
+    # the code that runs is the code at the start (a commit made during the run is not in it)
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     data = Path(args.data)
     data.mkdir(parents=True, exist_ok=True)
     segmenter = load_segmenter(args.weights, target="fetal-head", postprocess=args.postprocess)
@@ -328,7 +330,6 @@ def main() -> None:
         print(f"\nencodings ({enc['frames']} frames): Dice vs truth " +
               ", ".join(f"{k} {v:.3f}" for k, v in enc["dice_vs_truth"].items()) +
               f"; lowest Dice between encodings {_fmt(enc['min_dice_between_encodings'], '.4f')}")
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     doc = {"benchmark": "generalisation", "machine": f"{platform.processor() or platform.machine()}, "
            f"{__import__('os').cpu_count()} cores", "git_commit": commit, "args": vars(args),
            "weights": segmenter.info.training.get("data"), "goals": GOALS, "rows": rows, "encodings": enc,
