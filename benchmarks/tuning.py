@@ -20,7 +20,6 @@ Prints one table (per sequence: ATE mm / deg of each repeat; the mean over seque
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import sys
 import tempfile
@@ -100,17 +99,18 @@ def main() -> None:
     from echofusion.config import load_config, overlay
     from echofusion.pipeline import PipelineConfig
     from echofusion.segment.inference import load_segmenter
-    from echofusion.segment.weights import weights_file
+    from echofusion.segment.weights import file_sha256, weights_file
 
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
     config = PipelineConfig(progress=False, report=False, write_segmentations=False)
     for path in args.config:
         config = load_config(config, path)
-    config = overlay(config, parse_overlay(args.set), where="--set")
+    values = parse_overlay(args.set)
+    config = overlay(config, values, where="--set")
     extra = {} if args.postprocess is None else {"postprocess": args.postprocess}
     segmenter = load_segmenter(args.weights, target=args.target, **extra)
     weights = weights_file(args.weights, args.target)
-    key = hashlib.sha256(weights.read_bytes()).hexdigest()[:12] + f"_{segmenter.postprocess}_{segmenter.backend}"
+    key = file_sha256(weights)[:12] + f"_{segmenter.postprocess}_{segmenter.backend}"
     data = Path(args.data)
     sequences = test_set(data, args.style, "randomised", args.sequences, args.frames, args.first_seed,
                          args.absent_frames, preset=args.target)
@@ -134,7 +134,7 @@ def main() -> None:
     print(f"\nmean over repeats {means[:, 0].mean():.2f} mm / {means[:, 1].mean():.2f} deg, "
           f"spread {np.ptp(means[:, 0]):.2f} mm / {np.ptp(means[:, 1]):.2f} deg")
     doc = {"benchmark": "tuning", "args": vars(args), "weights": str(weights), "labels_key": key,
-           "overlay": parse_overlay(args.set), "runs": runs, "seconds": time.perf_counter() - t0}
+           "overlay": values, "runs": runs, "seconds": time.perf_counter() - t0}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=1))
 

@@ -55,12 +55,9 @@ def dilate_cross(mask: np.ndarray, iterations: int) -> np.ndarray:
     out = np.asarray(mask, bool)
     for _ in range(iterations):
         grown = out.copy()
-        for axis in range(out.ndim):
-            lo = [slice(None)] * out.ndim
-            hi = [slice(None)] * out.ndim
-            lo[axis], hi[axis] = slice(1, None), slice(None, -1)
-            grown[tuple(lo)] |= out[tuple(hi)]
-            grown[tuple(hi)] |= out[tuple(lo)]
+        for lo, hi, _ in _cross_neighbours(out.ndim):
+            grown[lo] |= out[hi]
+            grown[hi] |= out[lo]
         out = grown
     return out
 
@@ -72,18 +69,29 @@ def erode_cross(mask: np.ndarray, iterations: int) -> np.ndarray:
     out = np.asarray(mask, bool)
     for _ in range(iterations):
         shrunk = out.copy()
-        for axis in range(out.ndim):
-            lo = [slice(None)] * out.ndim
-            hi = [slice(None)] * out.ndim
-            lo[axis], hi[axis] = slice(1, None), slice(None, -1)
-            shrunk[tuple(lo)] &= out[tuple(hi)]
-            shrunk[tuple(hi)] &= out[tuple(lo)]
-            for face in (0, -1):
-                edge = [slice(None)] * out.ndim
-                edge[axis] = face
-                shrunk[tuple(edge)] = False
+        for lo, hi, faces in _cross_neighbours(out.ndim):
+            shrunk[lo] &= out[hi]
+            shrunk[hi] &= out[lo]
+            for face in faces:
+                shrunk[face] = False
         out = shrunk
     return out
+
+
+def _cross_neighbours(ndim: int) -> list[tuple[tuple, tuple, tuple]]:
+    """Per axis: the index tuples (``lo``, ``hi``) that pair each voxel with its neighbour along the
+    axis (``a[lo]`` and ``a[hi]`` are the two sides of every neighbour pair), and the axis's two faces."""
+    pairs = []
+    for axis in range(ndim):
+        lo, hi = [slice(None)] * ndim, [slice(None)] * ndim
+        lo[axis], hi[axis] = slice(1, None), slice(None, -1)
+        faces = []
+        for face in (0, -1):
+            edge = [slice(None)] * ndim
+            edge[axis] = face
+            faces.append(tuple(edge))
+        pairs.append((tuple(lo), tuple(hi), tuple(faces)))
+    return pairs
 
 
 def fill_holes(mask: np.ndarray) -> np.ndarray:
@@ -133,6 +141,6 @@ def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
     prob[box] = np.where(near, probability[box], 0.0)
     inner = prob[box]
     inner[keep_box] = np.maximum(inner[keep_box], np.float32(threshold))       # filled holes count as target
-    dropped = ~keep_box.astype(bool) & (inner >= threshold)                    # removed voxels next to the kept
+    dropped = ~keep_box & (inner >= threshold)                    # removed voxels next to the kept
     inner[dropped] = np.nextafter(np.float32(threshold), np.float32(0))        # mask: just below the threshold
     return prob, keep
