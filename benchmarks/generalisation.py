@@ -264,7 +264,7 @@ def main() -> None:
     ap.add_argument("--data", default=str(ROOT / "runs" / "generalisation"), help="where the test sets live")
     ap.add_argument("--sequences", type=int, default=10)
     ap.add_argument("--frames", type=int, default=40)
-    ap.add_argument("--first-seed", type=int, default=9400, help="held-out seeds start here (training uses < 2000)")
+    ap.add_argument("--first-seed", type=int, default=9400, help="held-out seeds start here (training uses seeds below 3000, tuning 9600-9699)")
     ap.add_argument("--absent-frames", type=int, default=2)
     ap.add_argument("--styles", nargs="+", default=["beam", "psf"])
     ap.add_argument("--train-style", default="beam", help="the style the weights were trained on (row names)")
@@ -272,6 +272,7 @@ def main() -> None:
     ap.add_argument("--postprocess", default="clean", help="mask post-processing (none, largest, clean)")
     ap.add_argument("--compare-postprocess", nargs="*", default=["none", "largest"],
                     help="other post-processing modes scored on the in-style set (segmentation only)")
+    ap.add_argument("--flips", type=int, default=None, help="test-time flips of both networks (default: the shipped setting)")
     ap.add_argument("--encoding-frames", type=int, default=8)
     ap.add_argument("--phantom-sequences", type=int, default=3,
                     help="held-out sequences of the phantom preset, tracked with the shipped phantom network (0: none)")
@@ -292,7 +293,8 @@ def main() -> None:
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     data = Path(args.data)
     data.mkdir(parents=True, exist_ok=True)
-    segmenter = load_segmenter(args.weights, target="fetal-head", postprocess=args.postprocess)
+    flips = {} if args.flips is None else {"flips": args.flips}
+    segmenter = load_segmenter(args.weights, target="fetal-head", postprocess=args.postprocess, **flips)
     t0 = time.perf_counter()
     rows = []
     sets = {}
@@ -313,7 +315,7 @@ def main() -> None:
             rows += set_rows(segmenter, seqs, {"row": f"{args.train_style} -> {style} ({kind})", "style": style,
                                                "kind": kind}, f"oracle labels, {style}", Path(tmp), args)
         if phantom_set:                        # the other target we ship weights for, with its own network
-            phantom = load_segmenter(None, target="phantom", postprocess=args.postprocess)
+            phantom = load_segmenter(None, target="phantom", postprocess=args.postprocess, **flips)
             rows += set_rows(phantom, phantom_set, {"row": f"phantom: {args.train_style} -> {args.train_style} (in-style)",
                                                     "style": args.train_style, "kind": "phantom", "target": "phantom"},
                              "oracle labels, phantom", Path(tmp), args, "phantom")
@@ -321,7 +323,7 @@ def main() -> None:
         for mode in args.compare_postprocess if in_style else []:
             if mode == args.postprocess:
                 continue
-            other = load_segmenter(args.weights, target="fetal-head", postprocess=mode)
+            other = load_segmenter(args.weights, target="fetal-head", postprocess=mode, **flips)
             rows.append({"row": f"postprocess {mode}, {args.train_style}", "style": args.train_style,
                          "kind": "postprocess", "segmentation": segmentation_figures(other, in_style)[0]})
         enc = encoding_figures(segmenter, in_style, args.encoding_frames) if in_style else None
@@ -332,7 +334,7 @@ def main() -> None:
               f"; lowest Dice between encodings {_fmt(enc['min_dice_between_encodings'], '.4f')}")
     doc = {"benchmark": "generalisation", "machine": f"{platform.processor() or platform.machine()}, "
            f"{__import__('os').cpu_count()} cores", "git_commit": commit, "args": vars(args),
-           "weights": segmenter.info.training.get("data"), "goals": GOALS, "rows": rows, "encodings": enc,
+           "weights": segmenter.info.training.get("data"), "flips": segmenter.flips, "goals": GOALS, "rows": rows, "encodings": enc,
            "seconds": time.perf_counter() - t0}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=1))

@@ -12,6 +12,10 @@ frames of a held-out simulated sequence (SEQ; default runs/generalisation/beam_r
 simulated into a temporary folder from seed 9400 when absent): ms per volume (median over the
 frames and repeats) and the Dice of the INT8 masks against the f32 masks (the head; and the
 internal structures, for a network that has them), every 5th frame showing the head.
+
+Last, the test-time flips (``--flips`` of ``run`` and ``segment``, 0-3: 1, 2, 4 or 8 forward
+passes) with the default precision on the same frames: ms per ``segment()`` and the Dice of the
+head and of the structures against the sequence's true labels.
 """
 
 from __future__ import annotations
@@ -29,7 +33,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from echofusion.evaluate.segmentation import dice  # noqa: E402
 from echofusion.io.volume import Volume  # noqa: E402
-from echofusion.segment.inference import load_segmenter, prepare_input  # noqa: E402
+from echofusion.segment.inference import TTA_LEVELS, load_segmenter, prepare_input  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "segment.json"
 
@@ -50,9 +54,10 @@ def time_call(call, argument, repeats: int) -> dict:
     return {"median_ms": float(np.median(times)), "min_ms": float(np.min(times))}
 
 
-def heldout_frames(path: Path | None, every: int = 5) -> list:
+def heldout_frames(path: Path | None, every: int = 5, truth: bool = False) -> list:
     """Every ``every``-th frame showing the head of the held-out sequence ``path`` (simulated from
-    seed 9400, beam style, randomised appearance, when absent)."""
+    seed 9400, beam style, randomised appearance, when absent); with ``truth``, (volume, label,
+    structure label or None) triples of (Z, Y, X) arrays but the volume."""
     import tempfile
 
     from echofusion.io.sequence import read_sequence
@@ -63,7 +68,12 @@ def heldout_frames(path: Path | None, every: int = 5) -> list:
         simulate_sequence(SimulationConfig(frames=40, seed=9400, style="beam", appearance="randomised"), path,
                           progress=False)
     seq = read_sequence(path)
-    return [seq.volume(i) for i, f in enumerate(seq.frames) if i % every == 0 and f.extra.get("target_visible", True)]
+    chosen = [i for i, f in enumerate(seq.frames) if i % every == 0 and f.extra.get("target_visible", True)]
+    if not truth:
+        return [seq.volume(i) for i in chosen]
+    structures = [seq.extra_volume(i, "structure_label") for i in chosen]
+    return [(seq.volume(i), seq.label(i).array > 0, None if s is None else s.array > 0)
+            for i, s in zip(chosen, structures)]
 
 
 def precision_rows(weights, frames: list, repeats: int) -> list[dict]:
@@ -92,6 +102,25 @@ def precision_rows(weights, frames: list, repeats: int) -> list[dict]:
                 row["dice_structures_vs_f32"] = [round(float(np.min(structures)), 4),
                                                  round(float(np.mean(structures)), 4)]
         rows.append(row)
+    return rows
+
+
+def flip_rows(weights, frames: list, repeats: int) -> list[dict]:
+    """Each test-time flip level on ``frames`` ((volume, label, structures) triples): median ms of
+    ``segment()`` and the mean Dice of the head and the structures against the truth."""
+    rows = []
+    for level in TTA_LEVELS:
+        seg = load_segmenter(weights, flips=level)
+        ms, head, structures = [], [], []
+        for volume, label, truth in frames:
+            ms.append(time_segmenter(seg, volume, repeats)["median_ms"])
+            result = seg.segment(volume)
+            head.append(dice(result.mask > 0, label))
+            if truth is not None and result.structures is not None:
+                structures.append(dice(result.structures > 0, truth))
+        rows.append({"flips": level, "forward_passes": 2 ** level, "backend": seg.backend, "frames": len(frames),
+                     "segment_ms": round(float(np.median(ms)), 1), "dice_head": round(float(np.mean(head)), 4),
+                     "dice_structures": round(float(np.mean(structures)), 4) if structures else None})
     return rows
 
 
@@ -136,8 +165,16 @@ def main(argv=None) -> int:
               f"{str(r.get('dice_head_vs_f32', '-')):>30} "
               f"{str(r.get('dice_structures_vs_f32', '-')):>24}")
     print(f"({len(frames)} held-out frames {frames[0].shape}; load average {meta['load_average_after']:.1f})")
+    flips = flip_rows(args.weights, heldout_frames(args.heldout, truth=True), args.repeats)
+    meta["load_average_after_flips"] = os.getloadavg()[0]
+    print(f"\n{'flips':>5} {'passes':>7} {'backend':>14} {'segment() ms':>13} {'Dice head':>10} {'Dice structures':>16}")
+    for r in flips:
+        print(f"{r['flips']:>5} {r['forward_passes']:>7} {r['backend']:>14} {r['segment_ms']:>13.1f} "
+              f"{r['dice_head']:>10.4f} {str(r['dice_structures'] if r['dice_structures'] is not None else '-'):>16}")
+    print(f"(the same frames against their true labels; load average {meta['load_average_after_flips']:.1f})")
     RESULTS.parent.mkdir(exist_ok=True)
-    RESULTS.write_text(json.dumps({"rows": rows, "precision_rows": precision, "meta": meta}, indent=1))
+    RESULTS.write_text(json.dumps({"rows": rows, "precision_rows": precision, "flip_rows": flips, "meta": meta},
+                                  indent=1))
     return 0
 
 

@@ -88,6 +88,7 @@ def main() -> None:
     ap.add_argument("--style", default="beam")
     ap.add_argument("--weights", default=None, help="default: the shipped weights for --target")
     ap.add_argument("--postprocess", default=None, help="mask post-processing (default: the segmenter's)")
+    ap.add_argument("--flips", type=int, default=None, help="test-time flips of the segmenter (0-3; default: its default)")
     ap.add_argument("--config", action="append", default=[], help="TOML/JSON overlay of the pipeline config")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="one config value (JSON)")
     ap.add_argument("--repeats", type=int, default=1, help="runs of each sequence (tracking is not bit-reproducible)")
@@ -108,9 +109,11 @@ def main() -> None:
     values = parse_overlay(args.set)
     config = overlay(config, values, where="--set")
     extra = {} if args.postprocess is None else {"postprocess": args.postprocess}
+    extra.update({} if args.flips is None else {"flips": args.flips})
     segmenter = load_segmenter(args.weights, target=args.target, **extra)
     weights = weights_file(args.weights, args.target)
     key = file_sha256(weights)[:12] + f"_{segmenter.postprocess}_{segmenter.backend}"
+    key += f"_flips{segmenter.flips}" if segmenter.flips else ""
     data = Path(args.data)
     sequences = test_set(data, args.style, "randomised", args.sequences, args.frames, args.first_seed,
                          args.absent_frames, preset=args.target)

@@ -150,3 +150,16 @@ def test_volumes_beyond_the_memory_budget_are_spilled_and_read_back(sequence, tm
     assert not list(tmp_path.iterdir())
 
 
+
+
+def test_the_run_records_the_segmenters_test_time_flips(sequence):
+    from echofusion.pipeline import make_segmenter
+    from echofusion.pipeline.outputs import _describe_segmenter
+
+    segmenter = make_segmenter("unet", sequence, flips=2)
+    assert segmenter.flips == 2
+    described = _describe_segmenter(segmenter)
+    assert described["flips"] == 2 and described["postprocess"] == "clean" and described["kind"] == "unet"
+    from echofusion.segment.inference import DEFAULT_FLIPS
+
+    assert _describe_segmenter(make_segmenter("unet", sequence))["flips"] == DEFAULT_FLIPS

@@ -37,7 +37,7 @@ def run(args) -> int:
 
     config = dataclasses.replace(config_from_args(args), progress=False)   # one progress: the cohort's
     options = TaskOptions(segmenter=args.segmenter, weights=args.weights, target=args.target,
-                          precision=args.precision, config=config)
+                          precision=args.precision, flips=args.flips, config=config)
     result = run_cohort(args.seqs, args.out, options, scheduler=args.scheduler, workers=args.workers,
                         progress=not args.quiet)
     print(format_table2(result.summary, result.complete))

@@ -54,7 +54,8 @@ def _segmenter(args):
         raise InputError("--labels is for --segmenter oracle")
     from echofusion.pipeline import make_segmenter
 
-    return make_segmenter("unet", None, args.weights, args.target, precision=args.precision), None
+    return make_segmenter("unet", None, args.weights, args.target, precision=args.precision,
+                          flips=args.flips), None
 
 
 def run_live_command(args) -> int:

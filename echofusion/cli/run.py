@@ -47,11 +47,15 @@ def add_pipeline_arguments(p) -> None:
 
 
 def add_precision_argument(p) -> None:
-    """``--precision`` of the network (shared by ``run``, ``cohort`` and ``segment``)."""
+    """``--precision`` and ``--flips`` of the network (shared by ``run``, ``cohort`` and ``segment``)."""
     p.add_argument("--precision", choices=("auto", "f32", "int8"), default="auto",
                    help="the network's OpenVINO precision: int8 = the quantized model beside the weights "
                         "(echofusion quantize), f32, or auto (default): int8 when that model was made from these "
                         "weights, else f32; env ECHOFUSION_PRECISION replaces auto")
+    p.add_argument("--flips", type=int, choices=(0, 1, 2, 3), default=None,
+                   help="test-time flips: the network also sees the volume mirrored in X (1), X and Y (2) or "
+                        "X, Y and Z (3), each mirrored back and averaged: 2, 4 or 8 forward passes "
+                        "(default: the shipped setting, see docs/segmentation.md, which measures what they buy)")
 
 
 def config_from_args(args):
@@ -95,7 +99,7 @@ def run(args) -> int:
     sequence = read_sequence(args.sequence, args.frame_interval_s)
     out = Path(args.out)
     metrics = run_pipeline(sequence, out, config, make_segmenter(args.segmenter, sequence, args.weights, args.target,
-                                                                precision=args.precision),
+                                                                precision=args.precision, flips=args.flips),
                            overwrite=args.overwrite)
     spf = metrics["seconds_per_frame"]
     print(f"{metrics['frames']} frames, {metrics['tracked_frames']} localised, {metrics['tracking_losses']} losses, "

@@ -30,7 +30,7 @@ FROM_EVALUATION = ("frames", "tracking_losses", "losses_per_100_frames", "longes
 @dataclasses.dataclass(frozen=True)
 class TaskOptions:
     """What every task of a cohort runs with: the segmenter (``unet`` or ``oracle``), weights and
-    target and the network's ``precision`` as ``echofusion run`` takes them, the pipeline settings,
+    target and the network's ``precision`` and test-time ``flips`` as ``echofusion run`` takes them, the pipeline settings,
     and ``threads``: the threads
     torch and OpenVINO may use in one task (None: the worker's ``OMP_NUM_THREADS``, which Dask's
     nanny sets to 1 unless told otherwise)."""
@@ -39,6 +39,7 @@ class TaskOptions:
     weights: str | None = None
     target: str | None = None
     precision: str = "auto"
+    flips: int | None = None            # None: the segmenter's default (segment.inference.DEFAULT_FLIPS)
     config: PipelineConfig = dataclasses.field(default_factory=PipelineConfig)
     threads: int | None = None
 
@@ -120,7 +121,7 @@ def run_sequence(name: str, sequence_path: str, run_dir: str, options: TaskOptio
         threads = limit_threads(options.threads)
         sequence = read_sequence(sequence_path)
         segmenter = make_segmenter(options.segmenter, sequence, options.weights, options.target, threads=threads,
-                                   precision=options.precision)
+                                   precision=options.precision, flips=options.flips)
         # not complete (else it would have been skipped): an earlier, unfinished attempt is replaced,
         # and only once this run is complete itself
         metrics = run_pipeline(sequence, run_dir, options.config, segmenter, overwrite=True)

@@ -29,12 +29,14 @@ from echofusion.segment.base import Segmenter
 
 
 def make_segmenter(kind: str, sequence, weights: str | Path | None = None,
-                   target: str | None = None, threads: int | None = None, precision: str = "auto") -> Segmenter:
+                   target: str | None = None, threads: int | None = None, precision: str = "auto",
+                   flips: int | None = None) -> Segmenter:
     """The segmenter a command asks for: ``"unet"`` (the network: ``weights``, or the weights shipped
     for ``target``, by default the sequence's own ``target`` when weights are shipped for it and the
     fetal head otherwise) or ``"oracle"`` (the sequence's own labels). ``threads``: the network's
     inference threads (None: the backend's default); ``precision``: ``auto``, ``f32`` or ``int8``
-    (:func:`~echofusion.segment.inference.make_runner`)."""
+    (:func:`~echofusion.segment.inference.make_runner`); ``flips``: test-time flips
+    (:func:`~echofusion.segment.inference.flip_sets`; None: the segmenter's default)."""
     if kind == "oracle":
         from echofusion.segment.oracle import OracleSegmenter
 
@@ -44,7 +46,8 @@ def make_segmenter(kind: str, sequence, weights: str | Path | None = None,
         from echofusion.segment.weights import choose_target
 
         return load_segmenter(weights, target=choose_target(target, sequence.target if sequence is not None else None, weights),
-                              threads=threads, precision=precision)
+                              threads=threads, precision=precision,
+                              **({} if flips is None else {"flips": flips}))
     raise InputError(f"unknown segmenter '{kind}' (unet or oracle)")
 
 
@@ -151,14 +154,15 @@ def _command_line() -> str:
 
 def _describe_segmenter(segmenter) -> dict:
     """Which segmentation a run used: the oracle, or the network's weights (target, training data,
-    commit and step from the weights' JSON) and backend."""
+    commit and step from the weights' JSON), backend, post-processing and test-time flips."""
     info = getattr(segmenter, "info", None)
     if info is None:
         return {"kind": type(segmenter).__name__.replace("Segmenter", "").lower() or "custom"}
     training = info.training or {}
     return {"kind": "unet", "target": info.target, "training_data": training.get("data"),
             "git_commit": training.get("git_commit"), "step": training.get("step"),
-            "backend": getattr(segmenter, "backend", None)}
+            "backend": getattr(segmenter, "backend", None), "postprocess": getattr(segmenter, "postprocess", None),
+            "flips": getattr(segmenter, "flips", 0)}
 
 
 def _fragments_doc(tracker, times: np.ndarray, policy: str, frame_index: list[int]) -> dict:

@@ -86,7 +86,8 @@ def _title_block(run_dir: Path, sequence: Sequence | None, metrics: dict | None)
     seg = metrics.get("segmenter") or {}
     if seg.get("kind") == "unet":
         weights = (f"U-Net for {seg.get('target')}, trained on {seg.get('training_data')} "
-                   f"(step {seg.get('step')}, commit {str(seg.get('git_commit'))[:10]}), backend {seg.get('backend')}")
+                   f"(step {seg.get('step')}, commit {str(seg.get('git_commit'))[:10]}), backend {seg.get('backend')}"
+                   + (f", {seg['flips']} test-time flips" if seg.get("flips") else ""))
     else:
         weights = seg.get("kind", "n/a")
     simulation = (sequence.meta.get("simulation") if sequence is not None else None) or {}

@@ -34,6 +34,36 @@ from echofusion.segment.weights import WeightsInfo, load_network, weights_file
 
 BACKENDS = ("auto", "torch", "openvino")
 PRECISIONS = ("auto", "f32", "int8")
+# Test-time flips: the network's outputs on mirrored inputs, mirrored back and averaged. Level n
+# mirrors every combination of the first n axes of (X, Y, Z): 2**n forward passes. The training
+# flips every axis (segment/data.py), so each mirrored input is one the network was trained on.
+TTA_AXES = (2, 1, 0)          # X, Y, Z as axes of (Z, Y, X)
+TTA_LEVELS = (0, 1, 2, 3)
+DEFAULT_FLIPS = 1             # docs/segmentation.md, test-time flips: what each level buys and costs
+
+
+def flip_sets(level: int) -> list[tuple[int, ...]]:
+    """The mirrorings of test-time augmentation ``level`` (0-3) as tuples of (Z, Y, X) axes; the
+    first is () (the input itself)."""
+    if level not in TTA_LEVELS:
+        raise InputError(f"test-time flips must be one of {TTA_LEVELS}, got {level!r}")
+    axes = TTA_AXES[:level]
+    return [tuple(a for bit, a in enumerate(axes) if mask >> bit & 1) for mask in range(2 ** level)]
+
+
+def flip_averaged(runner, x: np.ndarray, level: int) -> np.ndarray:
+    """The mean of ``runner``'s (K, Z, Y, X) outputs over the mirrorings of ``level`` of the input
+    x (1, 1, Z, Y, X), each mirrored back onto x's grid."""
+    total = None
+    sets = flip_sets(level)
+    for axes in sets:
+        if not axes:
+            out = np.asarray(runner(x), np.float32)
+        else:
+            xf = np.ascontiguousarray(np.flip(x, tuple(a + 2 for a in axes)))
+            out = np.flip(np.asarray(runner(xf), np.float32), tuple(a + 1 for a in axes))
+        total = out.copy() if total is None else np.add(total, out, out=total)
+    return total / len(sets) if len(sets) > 1 else total
 
 
 def pad_to_multiple(array: np.ndarray, multiple: int = 8) -> tuple[np.ndarray, tuple[slice, ...]]:
@@ -175,6 +205,7 @@ class UNetSegmenter:
     info: WeightsInfo
     threshold: float = 0.5
     postprocess: str = DEFAULT_POSTPROCESS   # segment/postprocess.py: none, largest, clean
+    flips: int = DEFAULT_FLIPS         # test-time flips (TTA_LEVELS): 2**flips forward passes
     is_oracle = False                  # a network's labels (not a dataclass field)
 
     @property
@@ -191,7 +222,7 @@ class UNetSegmenter:
         from echofusion.geometry.resample import resample_onto
 
         x, crop, work = prepare_input(volume, self.info)
-        out = self.runner(x)                             # ProbabilityNet: (K, Z, Y, X) probabilities
+        out = flip_averaged(self.runner, x, self.flips)  # ProbabilityNet: (K, Z, Y, X) probabilities
         probs = [np.ascontiguousarray(out[k][crop], np.float32) for k in range(len(out))]
         if work.array.shape != volume.array.shape or not np.allclose(work.spacing_zyx_mm, volume.spacing_zyx_mm):
             probs = [resample_onto(p, work, volume, "linear").astype(np.float32) for p in probs]
@@ -219,15 +250,17 @@ class UNetSegmenter:
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
                    device: str = "cpu", threshold: float = 0.5, postprocess: str = DEFAULT_POSTPROCESS,
-                   threads: int | None = None, precision: str = "auto") -> UNetSegmenter:
+                   threads: int | None = None, precision: str = "auto", flips: int = DEFAULT_FLIPS) -> UNetSegmenter:
     """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
     or a training output folder holding ``model.safetensors``); None = the weights shipped in
     ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``). ``postprocess``: one of
     ``POSTPROCESS_MODES`` (see the module docstring). ``threads``, ``precision``: see
-    :func:`make_runner`. ``ECHOFUSION_BACKEND`` and ``ECHOFUSION_PRECISION`` replace an ``auto``
+    :func:`make_runner`. ``flips``: test-time flips (:func:`flip_sets`; 0 = none, each level doubles
+    the forward passes; default ``DEFAULT_FLIPS``). ``ECHOFUSION_BACKEND`` and ``ECHOFUSION_PRECISION`` replace an ``auto``
     backend and precision."""
     if postprocess not in POSTPROCESS_MODES:
         raise InputError(f"unknown post-processing {postprocess!r} (choose {', '.join(POSTPROCESS_MODES)})")
+    flip_sets(flips)                                     # validates the level
     path = weights_file(weights, target)
     net, info = load_network(path)
     if os.environ.get("ECHOFUSION_BACKEND") and backend == "auto":
@@ -235,4 +268,4 @@ def load_segmenter(weights: str | Path | None = None, backend: str = "auto", tar
     if os.environ.get("ECHOFUSION_PRECISION") and precision == "auto":
         precision = os.environ["ECHOFUSION_PRECISION"]
     runner = make_runner(ProbabilityNet(net, info.network.out_channels), backend, device, threads, precision, path)
-    return UNetSegmenter(runner=runner, info=info, threshold=threshold, postprocess=postprocess)
+    return UNetSegmenter(runner=runner, info=info, threshold=threshold, postprocess=postprocess, flips=flips)

@@ -94,7 +94,7 @@ def test_report_answers_a_persons_questions(run_dir):
     metrics = json.loads((d / "metrics.json").read_text(encoding="utf-8"))
     metrics.update({"input": "/data/seq7", "command_line": "echofusion run /data/seq7 run --segmenter unet",
                     "segmenter": {"kind": "unet", "target": "fetal-head", "training_data": "fh_all2", "step": 2600,
-                                  "git_commit": "3417857045edcec", "backend": "torch"}})
+                                  "git_commit": "3417857045edcec", "backend": "torch", "flips": 2}})
     (d / "metrics.json").write_text(json.dumps(metrics))
     evaluation = json.loads((d / "evaluation.json").read_text(encoding="utf-8"))
     evaluation.update({"fraction_localised_in_main_model": 0.875, "compounding_coverage": 0.5,
@@ -105,7 +105,7 @@ def test_report_answers_a_persons_questions(run_dir):
     seq.meta["simulation"] = {"seed": 42}
     page = write_run_report(d, seq).read_text(encoding="utf-8")
     for text in ("/data/seq7", "echofusion run /data/seq7 run --segmenter unet", "fh_all2", "step 2600",
-                 "simulation seed", ">42<", "EchoFusion version", "report written"):
+                 "simulation seed", ">42<", "EchoFusion version", "report written", "2 test-time flips"):
         assert text in page, text
     assert "main model (%)" in page and ">87.5<" in page and ">50<" in page  # fractions as percentages
     assert "ICP residual 4.2 mm &gt; 2.0 mm" in page and "found again by the label search" in page

@@ -275,3 +275,40 @@ def test_restrict_probability_on_the_box_equals_the_whole_grid(mode):
     np.testing.assert_array_equal(got_prob, expected)
     np.testing.assert_array_equal(got_mask, got_prob >= 0.5)           # the depth image sees the mask
     assert got_mask[0, 0, 0] == 0 and got_mask[20, 22, 20] == 1
+
+
+def test_flip_sets_enumerate_the_mirrorings_of_the_first_axes():
+    from echofusion.errors import InputError
+    from echofusion.segment.inference import flip_sets
+
+    assert flip_sets(0) == [()]
+    assert flip_sets(1) == [(), (2,)]                       # X of (Z, Y, X)
+    assert sorted(flip_sets(2)) == sorted([(), (2,), (1,), (2, 1)])
+    sets = flip_sets(3)
+    assert len(sets) == 8 and len(set(sets)) == 8 and sets[0] == ()
+    with pytest.raises(InputError):
+        flip_sets(4)
+
+
+def test_flip_averaging_mirrors_each_output_back(weights_file):
+    """A runner that answers with each voxel's X index (a position the input's content cannot move)
+    averages, over the input and its X mirror, to the grid's centre everywhere; a runner that
+    answers with the input itself (equivariant) is unchanged by any level."""
+    from echofusion.segment.inference import flip_averaged
+
+    x = np.random.default_rng(0).random((1, 1, 6, 5, 7)).astype(np.float32)
+    ramp = np.broadcast_to(np.arange(7, dtype=np.float32), (2, 6, 5, 7))
+    assert np.allclose(flip_averaged(lambda _: ramp, x, 1), 3.0)
+    assert np.allclose(flip_averaged(lambda _: ramp, x, 0), ramp)
+    echo = lambda v: np.concatenate([v[0], 1 - v[0]])       # noqa: E731  (K=2, Z, Y, X)
+    for level in (1, 2, 3):
+        assert np.allclose(flip_averaged(echo, x, level), echo(x), atol=1e-6)
+    # in the segmenter: the probability with one flip is the mean of the net's on the volume and its mirror
+    seg = load_segmenter(weights_file, backend="torch", flips=0)
+    flipped = load_segmenter(weights_file, backend="torch", flips=1)
+    image, _ = ellipsoid_frame(np.random.default_rng(3), 40)
+    vol = Volume(image, spacing_zyx_mm=(1.0, 1.0, 1.0))
+    mirror = vol.with_array(np.ascontiguousarray(image[:, :, ::-1]))
+    expected = (seg.probability(vol) + seg.probability(mirror)[:, :, ::-1]) / 2
+    assert np.abs(flipped.probability(vol) - expected).max() < 1e-4
+    assert not np.allclose(seg.probability(vol), expected, atol=1e-3)   # the net is not mirror-symmetric
