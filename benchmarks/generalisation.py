@@ -204,6 +204,8 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network", c
                      "losses_per_100": ev["losses_in_view_per_100_visible_frames"],
                      "longest_run": ev["longest_tracked_run"], "visible_frames": visible,
                      "surface_mm": ev.get("surface_error_mm"), "seconds": time.perf_counter() - t})
+        print(f"generalisation: {name} {Path(path).name}: ATE {ev['ate_rmse_mm']:.2f} mm / {ev['ate_rmse_deg']:.2f} deg",
+              file=sys.stderr, flush=True)
     def mean(key):
         v = [r[key] for r in rows if r[key] is not None]
         return float(np.mean(v)) if v else None
@@ -298,6 +300,22 @@ def main() -> None:
     t0 = time.perf_counter()
     rows = []
     sets = {}
+    enc = None
+
+    def save(complete: bool) -> None:
+        """The document so far (``complete`` false until the end), written under a temporary name
+        and renamed: a run cut off leaves the rows it finished."""
+        doc = {"benchmark": "generalisation", "complete": complete,
+               "machine": f"{platform.processor() or platform.machine()}, {__import__('os').cpu_count()} cores",
+               "git_commit": commit, "args": vars(args), "weights": segmenter.info.training.get("data"),
+               "flips": segmenter.flips, "goals": GOALS, "rows": rows, "encodings": enc,
+               "seconds": time.perf_counter() - t0}
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        partial = out.with_name(out.name + ".partial")
+        partial.write_text(json.dumps(doc, indent=1))
+        partial.replace(out)
+
     for style in (args.styles if args.sequences > 0 else []):     # --sequences 0: the phantom alone
         t = time.perf_counter()
         sets[style] = test_set(data, style, "randomised", args.sequences, args.frames, args.first_seed,
@@ -314,11 +332,13 @@ def main() -> None:
             kind = "in-style" if style == args.train_style else "cross-style"
             rows += set_rows(segmenter, seqs, {"row": f"{args.train_style} -> {style} ({kind})", "style": style,
                                                "kind": kind}, f"oracle labels, {style}", Path(tmp), args)
+            save(False)
         if phantom_set:                        # the other target we ship weights for, with its own network
             phantom = load_segmenter(None, target="phantom", postprocess=args.postprocess, **flips)
             rows += set_rows(phantom, phantom_set, {"row": f"phantom: {args.train_style} -> {args.train_style} (in-style)",
                                                     "style": args.train_style, "kind": "phantom", "target": "phantom"},
                              "oracle labels, phantom", Path(tmp), args, "phantom")
+            save(False)
         in_style = sets.get(args.train_style) or next(iter(sets.values()), None)
         for mode in args.compare_postprocess if in_style else []:
             if mode == args.postprocess:
@@ -328,16 +348,11 @@ def main() -> None:
                          "kind": "postprocess", "segmentation": segmentation_figures(other, in_style)[0]})
         enc = encoding_figures(segmenter, in_style, args.encoding_frames) if in_style else None
     print_table(rows)
+    save(True)
     if enc is not None:
         print(f"\nencodings ({enc['frames']} frames): Dice vs truth " +
               ", ".join(f"{k} {v:.3f}" for k, v in enc["dice_vs_truth"].items()) +
               f"; lowest Dice between encodings {_fmt(enc['min_dice_between_encodings'], '.4f')}")
-    doc = {"benchmark": "generalisation", "machine": f"{platform.processor() or platform.machine()}, "
-           f"{__import__('os').cpu_count()} cores", "git_commit": commit, "args": vars(args),
-           "weights": segmenter.info.training.get("data"), "flips": segmenter.flips, "goals": GOALS, "rows": rows, "encodings": enc,
-           "seconds": time.perf_counter() - t0}
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.out).write_text(json.dumps(doc, indent=1))
 
 
 if __name__ == "__main__":

@@ -47,6 +47,18 @@ def is_pose(T: np.ndarray, atol: float = 1e-6) -> bool:
     return T.shape == (4, 4) and is_rotation(T[:3, :3], atol) and np.allclose(T[3], [0, 0, 0, 1], atol=atol)
 
 
+def orthonormalised(T: np.ndarray) -> np.ndarray:
+    """``T`` (4x4) with its rotation replaced by the nearest proper rotation (SVD, Frobenius norm)
+    and its last row by (0, 0, 0, 1). Poses composed from other poses lose orthonormality by
+    rounding, and ``invert`` (which transposes) amplifies that loss: a chain of constant-velocity
+    predictions grows it about 2.4x per frame."""
+    T = np.asarray(T, dtype=np.float64)
+    U, _, Vt = np.linalg.svd(T[:3, :3])
+    if np.linalg.det(U @ Vt) < 0:
+        U[:, -1] = -U[:, -1]
+    return make_pose(U @ Vt, T[:3, 3])
+
+
 def from_tum(translation_mm, quaternion_xyzw) -> np.ndarray:
     """Pose from a TUM translation (mm) and quaternion ``(qx, qy, qz, qw)``."""
     q = np.asarray(quaternion_xyzw, dtype=np.float64)

@@ -4,7 +4,8 @@ A volume is normalised (``segment/intensity.py``), resampled to the spacing the 
 trained at (when it differs), zero-padded to a multiple of 8 on each axis, run through the network
 in one piece (:class:`~echofusion.segment.probability.ProbabilityNet`: the softmax inside the
 network), and the target's probability (and the structures') is cropped and resampled back to the
-input grid. The mask is ``probability >= threshold`` after the
+input grid. With test-time flips (``flips``, default 1) the network also sees the input mirrored
+and its mirrored-back outputs are averaged (:func:`flip_averaged`). The mask is ``probability >= threshold`` after the
 post-processing (``segment/postprocess.py``; by default ``clean``: an opening, the largest connected
 component, holes filled: the target is one object, and small false detections near the probe would
 otherwise be the first surface the virtual camera sees); the probability is set to 0 outside the kept mask's 2-voxel

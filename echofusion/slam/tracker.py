@@ -184,6 +184,7 @@ class Tracker:
         The structures are fused only where their own alignment placed them (or in a new model)."""
         if structures is None and self.structure_sdf is not None:
             self._structures = None
+        T = se3.orthonormalised(T)         # rounding in composed poses would grow frame by frame
         self._integrate(depth, T)
         self.fragments[-1].poses[index] = T
         return FrameRecord(index, status, self.fragments[-1].id, T, reason, check, volumetric, structures)
@@ -254,7 +255,7 @@ class Tracker:
         poses = self.good_poses()
         if len(poses) < 2:
             return poses[-1]
-        return poses[-1] @ se3.invert(poses[-2]) @ poses[-1]
+        return se3.orthonormalised(poses[-1] @ se3.invert(poses[-2]) @ poses[-1])
 
     def _track_label(self, index: int, depth: np.ndarray, T_previous: np.ndarray, T_init: np.ndarray,
                      check: AlignmentCheck | None) -> FrameRecord:

@@ -110,3 +110,15 @@ def test_grid_beam_coordinates_match_the_pointwise_ones_on_an_oblique_grid():
     inside = sector.contains(points)
     assert 0.05 < inside.mean() < 0.95
     assert np.mean(sector.grid_contains(volume.T_volume_from_index(), volume.shape) != inside) < 1e-3
+
+
+def test_orthonormalised_projects_onto_the_nearest_rotation():
+    R = se3.from_rotvec_deg([10.0, -20.0, 5.0])[:3, :3]
+    T = se3.make_pose(R, [1.0, 2.0, 3.0])
+    bent = T.copy()
+    bent[:3, :3] += 1e-5 * np.array([[1.0, 2.0, 0.0], [0.0, -1.0, 3.0], [2.0, 0.0, 1.0]])
+    assert not se3.is_pose(bent, atol=1e-6)
+    fixed = se3.orthonormalised(bent)
+    assert se3.is_pose(fixed, atol=1e-12)
+    assert np.allclose(fixed[:3, :3], R, atol=1e-4) and np.array_equal(fixed[:3, 3], T[:3, 3])
+    assert np.allclose(se3.orthonormalised(T), T, atol=1e-14)      # a rotation is its own projection

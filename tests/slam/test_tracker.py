@@ -304,3 +304,19 @@ def test_the_outline_gate_is_decided_by_the_target():
     config = PipelineConfig()
     for_target(config, "phantom")
     assert config.tracking.relocalise.outline_gate == "auto"            # for_target copies, never edits
+
+
+def test_constant_velocity_predictions_stay_rigid_over_a_long_sequence():
+    """Tracked frames often start from the constant-velocity prediction ``P1 P0^-1 P1``, and
+    ``se3.invert`` transposes: without orthonormalising, the rounding error of the rotation grew
+    about 2.4x per frame (measured 2e-15 -> 2e-7 over 40 frames of an oracle run, over the
+    compounder's 1e-4 in a 40-frame benchmark run). 80 predictions of a 2 deg / 0.5 mm step
+    stay rigid and follow the motion."""
+    step = se3.from_rotvec_deg([0.0, 2.0, 1.0], [0.5, 0.0, -0.2])
+    tracker = Tracker(K, W, W, TrackingConfig())
+    tracker.fragments.append(type("F", (), {"poses": {0: np.eye(4), 1: step}})())
+    for k in range(2, 82):
+        tracker.fragments[-1].poses[k] = tracker._predicted()
+    last = tracker.fragments[-1].poses[81]
+    assert np.abs(last[:3, :3].T @ last[:3, :3] - np.eye(3)).max() < 1e-12
+    assert np.allclose(last, np.linalg.matrix_power(step, 81), atol=1e-6)
