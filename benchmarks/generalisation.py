@@ -295,8 +295,7 @@ def main() -> None:
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     data = Path(args.data)
     data.mkdir(parents=True, exist_ok=True)
-    flips = {} if args.flips is None else {"flips": args.flips}
-    segmenter = load_segmenter(args.weights, target="fetal-head", postprocess=args.postprocess, **flips)
+    segmenter = load_segmenter(args.weights, target="fetal-head", postprocess=args.postprocess, flips=args.flips)
     t0 = time.perf_counter()
     rows = []
     sets = {}
@@ -334,7 +333,7 @@ def main() -> None:
                                                "kind": kind}, f"oracle labels, {style}", Path(tmp), args)
             save(False)
         if phantom_set:                        # the other target we ship weights for, with its own network
-            phantom = load_segmenter(None, target="phantom", postprocess=args.postprocess, **flips)
+            phantom = load_segmenter(None, target="phantom", postprocess=args.postprocess, flips=args.flips)
             rows += set_rows(phantom, phantom_set, {"row": f"phantom: {args.train_style} -> {args.train_style} (in-style)",
                                                     "style": args.train_style, "kind": "phantom", "target": "phantom"},
                              "oracle labels, phantom", Path(tmp), args, "phantom")
@@ -343,7 +342,7 @@ def main() -> None:
         for mode in args.compare_postprocess if in_style else []:
             if mode == args.postprocess:
                 continue
-            other = load_segmenter(args.weights, target="fetal-head", postprocess=mode, **flips)
+            other = load_segmenter(args.weights, target="fetal-head", postprocess=mode, flips=args.flips)
             rows.append({"row": f"postprocess {mode}, {args.train_style}", "style": args.train_style,
                          "kind": "postprocess", "segmentation": segmentation_figures(other, in_style)[0]})
         enc = encoding_figures(segmenter, in_style, args.encoding_frames) if in_style else None

@@ -109,8 +109,7 @@ def main() -> None:
     values = parse_overlay(args.set)
     config = overlay(config, values, where="--set")
     extra = {} if args.postprocess is None else {"postprocess": args.postprocess}
-    extra.update({} if args.flips is None else {"flips": args.flips})
-    segmenter = load_segmenter(args.weights, target=args.target, **extra)
+    segmenter = load_segmenter(args.weights, target=args.target, flips=args.flips, **extra)
     weights = weights_file(args.weights, args.target)
     key = file_sha256(weights)[:12] + f"_{segmenter.postprocess}_{segmenter.backend}"
     key += f"_flips{segmenter.flips}" if segmenter.flips else ""

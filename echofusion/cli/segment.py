@@ -75,7 +75,7 @@ def run(args) -> int:
         raise InputError(f"the volumes of {src} do not have distinct names")
     weights_target = choose_target(args.target, sequence_target, args.weights)
     segmenter = load_segmenter(args.weights, backend=args.backend, target=weights_target, threshold=args.threshold,
-                               precision=args.precision, **({} if args.flips is None else {"flips": args.flips}),
+                               precision=args.precision, flips=args.flips,
                                postprocess="none" if args.all_components else args.postprocess)
     if len(jobs) == 1 and jobs[0][0] == out:     # one label file: written under a temporary name, then renamed
         with claim_output(out, args.overwrite, folder=False, inputs=[src]):

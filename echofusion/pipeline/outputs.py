@@ -46,8 +46,7 @@ def make_segmenter(kind: str, sequence, weights: str | Path | None = None,
         from echofusion.segment.weights import choose_target
 
         return load_segmenter(weights, target=choose_target(target, sequence.target if sequence is not None else None, weights),
-                              threads=threads, precision=precision,
-                              **({} if flips is None else {"flips": flips}))
+                              threads=threads, precision=precision, flips=flips)
     raise InputError(f"unknown segmenter '{kind}' (unet or oracle)")
 
 

@@ -251,16 +251,17 @@ class UNetSegmenter:
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
                    device: str = "cpu", threshold: float = 0.5, postprocess: str = DEFAULT_POSTPROCESS,
-                   threads: int | None = None, precision: str = "auto", flips: int = DEFAULT_FLIPS) -> UNetSegmenter:
+                   threads: int | None = None, precision: str = "auto", flips: int | None = None) -> UNetSegmenter:
     """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
     or a training output folder holding ``model.safetensors``); None = the weights shipped in
     ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``). ``postprocess``: one of
     ``POSTPROCESS_MODES`` (see the module docstring). ``threads``, ``precision``: see
     :func:`make_runner`. ``flips``: test-time flips (:func:`flip_sets`; 0 = none, each level doubles
-    the forward passes; default ``DEFAULT_FLIPS``). ``ECHOFUSION_BACKEND`` and ``ECHOFUSION_PRECISION`` replace an ``auto``
+    the forward passes; None: ``DEFAULT_FLIPS``). ``ECHOFUSION_BACKEND`` and ``ECHOFUSION_PRECISION`` replace an ``auto``
     backend and precision."""
     if postprocess not in POSTPROCESS_MODES:
         raise InputError(f"unknown post-processing {postprocess!r} (choose {', '.join(POSTPROCESS_MODES)})")
+    flips = DEFAULT_FLIPS if flips is None else flips
     flip_sets(flips)                                     # validates the level
     path = weights_file(weights, target)
     net, info = load_network(path)
