@@ -71,3 +71,39 @@ def test_observed_label_points_weigh_by_the_probability_only_when_asked():
     assert off.weights is None
     assert on.weights.shape == (len(on.points_volume_mm),) and len(on.points_volume_mm) > 200
     assert np.all(on.weights > 0.9)                        # a sharp boundary: full confidence
+
+
+def _thin_slab_expected_half_width_mm(thickness_mm: float, sigma_mm: float) -> float:
+    """Where a slab's blurred occupancy (a box of ``thickness_mm`` convolved with a Gaussian of
+    ``sigma_mm``) crosses 0.5: the half width of its iso-surface (mm from the mid-plane)."""
+    from scipy.optimize import brentq
+    from scipy.stats import norm
+
+    h = 0.5 * thickness_mm
+    return brentq(lambda x: norm.cdf((x + h) / sigma_mm) - norm.cdf((x - h) / sigma_mm) - 0.5, 0.0, h + 3 * sigma_mm)
+
+
+def test_the_structures_grid_keeps_a_thin_falx_that_a_2_mm_grid_loses():
+    """A midline falx 2 mm thick (two 1 mm voxels) inside an open sector: the structures' default
+    grid (1 mm, as the voxels) finds both of its faces where the analytic blurred slab puts them;
+    on the former 2 mm grid its block mean (one layer of 2 mm) blurred by one 2 mm voxel peaks at
+    0.37 and no surface is left, so the alignment lost the structure that pins the head's tilt."""
+    from echofusion.slam.config import structure_defaults
+
+    n = 64
+    mask = np.zeros((n, n, n), bool)
+    mask[8:56, 8:56, 30:32] = True                       # x = 30, 31: the slab's mid-plane at x = 31.0 mm (centres 30.5 / 31.5)
+    edge = sector_edge_distance_mm(np.ones((n, n, n), bool), (1.0,) * 3)
+    config = structure_defaults()
+    assert config.label_spacing_mm == 1.0
+    obs = observe_label(mask, edge, np.eye(4), (1.0,) * 3, config)
+    faces = obs.points_volume_mm[np.abs(obs.points_volume_mm[:, 1] - 31.5) < 12]      # away from the slab's rim
+    faces = faces[np.abs(faces[:, 2] - 31.5) < 12]
+    assert len(faces) > config.min_points
+    sigma = float(np.sqrt(config.smoothing_vox ** 2 + 1.0 / 12.0))         # the blur and the voxels' own
+    expected = _thin_slab_expected_half_width_mm(2.0, sigma)
+    half_width = np.abs(faces[:, 0] - 30.5)              # index = mm; the slab's voxels 30, 31 -> mid-plane 30.5
+    assert np.median(half_width) == pytest.approx(expected, abs=0.1), (np.median(half_width), expected)
+    coarse = observe_label(mask, coarse_edge(edge, 2), np.eye(4), (1.0,) * 3,
+                           VolumetricConfig(**{**vars(config), "label_spacing_mm": 2.0}))
+    assert coarse.empty
