@@ -182,9 +182,15 @@ def encoding_figures(segmenter, sequences, max_frames: int) -> dict:
             "min_dice_between_encodings": float(np.min(between)) if between else None}
 
 
+# the pipeline's stages that tracking and fusion take (``metrics.json`` seconds_per_frame): label
+# observation, raycast, ICP, label alignment, TSDF and label-model fusion, relocalisation
+TRACKING_STAGES = ("label", "raycast", "track", "volumetric", "integrate", "relocalise")
+
+
 def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network", config=None) -> dict:
     """The pipeline on every sequence (``config``: a ``PipelineConfig``, default the defaults without
-    progress, report and segmentation files); ATE, losses per 100 visible frames, longest run (means)."""
+    progress, report and segmentation files); ATE, losses per 100 visible frames, longest run, ms per
+    frame of tracking and fusion (:data:`TRACKING_STAGES`; means)."""
     from echofusion.evaluate.run import evaluate_run, visible_indices
     from echofusion.io.sequence import read_sequence
     from echofusion.pipeline import PipelineConfig, run_pipeline
@@ -195,15 +201,17 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network", c
         out = folder / f"run_{name}_{Path(path).name}"      # the network's and the oracle's runs apart
         cfg = config or PipelineConfig(progress=False, report=False, write_segmentations=False)
         t = time.perf_counter()
-        run_pipeline(seq, out, cfg, make_segmenter(path, seq))
+        metrics = run_pipeline(seq, out, cfg, make_segmenter(path, seq))
         ev = evaluate_run(seq, out)
+        per_frame = metrics["seconds_per_frame"]
         visible = max(len(visible_indices(seq)), 1)
         rows.append({"sequence": Path(path).name, "ate_mm": ev["ate_rmse_mm"], "ate_deg": ev["ate_rmse_deg"],
                      "ate_origin_mm": ev["ate_origin_rmse_mm"], "ate_origin_deg": ev["ate_origin_rmse_deg"],
                      "losses": ev["tracking_losses_in_view"],
                      "losses_per_100": ev["losses_in_view_per_100_visible_frames"],
                      "longest_run": ev["longest_tracked_run"], "visible_frames": visible,
-                     "surface_mm": ev.get("surface_error_mm"), "seconds": time.perf_counter() - t})
+                     "surface_mm": ev.get("surface_error_mm"), "seconds": time.perf_counter() - t,
+                     "tracking_ms": 1000.0 * sum(per_frame.get(s, 0.0) for s in TRACKING_STAGES)})
         print(f"generalisation: {name} {Path(path).name}: ATE {ev['ate_rmse_mm']:.2f} mm / {ev['ate_rmse_deg']:.2f} deg",
               file=sys.stderr, flush=True)
     def mean(key):
@@ -213,7 +221,8 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network", c
             "ate_origin_deg": mean("ate_origin_deg"), "ate_deg_worst":
             max((r["ate_deg"] for r in rows if r["ate_deg"] is not None), default=None),
             "losses_per_100": mean("losses_per_100"), "longest_run": mean("longest_run"),
-            "visible_frames": mean("visible_frames"), "surface_mm": mean("surface_mm"), "per_sequence": rows}
+            "visible_frames": mean("visible_frames"), "surface_mm": mean("surface_mm"),
+            "tracking_ms": mean("tracking_ms"), "per_sequence": rows}
 
 
 def set_rows(segmenter, sequences, row: dict, oracle_row: str, folder: Path, args, name: str = "") -> list[dict]:

@@ -12,15 +12,22 @@ the spread. The seeds default to the tuning set 9600-9605, apart from the held-o
     .venv/bin/python benchmarks/tuning.py --set volumetric.confidence=true --repeats 2
     .venv/bin/python benchmarks/tuning.py --target phantom --first-seed 9650 --sequences 4
     .venv/bin/python benchmarks/tuning.py --weights runs/train/snapshots/step_003800.safetensors
+    .venv/bin/python benchmarks/tuning.py --baseline-set tracking.structures.label_spacing_mm=2.0
 
-Prints one table (per sequence: ATE mm / deg of each repeat; the mean over sequences) and writes
-``benchmarks/results/tuning.json``.
+``--baseline-set`` also runs a baseline configuration (the ``--config`` files with these values
+instead of ``--set``'s), alternating with the configuration in every repeat, so that their times
+(ms per frame of tracking and fusion) compare under the same load.
+
+Prints one table (per sequence: ATE mm / deg of each repeat and configuration; the means and the
+tracking time) and writes ``benchmarks/results/tuning.json``.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import platform
 import sys
 import tempfile
 import time
@@ -91,6 +98,8 @@ def main() -> None:
     ap.add_argument("--flips", type=int, default=None, help="test-time flips of the segmenter (0-3; default: its default)")
     ap.add_argument("--config", action="append", default=[], help="TOML/JSON overlay of the pipeline config")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="one config value (JSON)")
+    ap.add_argument("--baseline-set", action="append", default=None, metavar="KEY=VALUE",
+                    help="also run a baseline: the --config files with these values (JSON) instead of --set's")
     ap.add_argument("--repeats", type=int, default=1, help="runs of each sequence (tracking is not bit-reproducible)")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "tuning.json"))
     args = ap.parse_args()
@@ -107,7 +116,11 @@ def main() -> None:
     for path in args.config:
         config = load_config(config, path)
     values = parse_overlay(args.set)
-    config = overlay(config, values, where="--set")
+    configs = {"configuration": overlay(config, values, where="--set")}
+    baseline_values = None
+    if args.baseline_set is not None:
+        baseline_values = parse_overlay(args.baseline_set)
+        configs["baseline"] = overlay(config, baseline_values, where="--baseline-set")
     extra = {} if args.postprocess is None else {"postprocess": args.postprocess}
     segmenter = load_segmenter(args.weights, target=args.target, flips=args.flips, **extra)
     weights = weights_file(args.weights, args.target)
@@ -119,24 +132,32 @@ def main() -> None:
     t0 = time.perf_counter()
     labels = {p: cached_labels(segmenter, p, data / "labels" / key / f"{p.name}.npz") for p in sequences}
     print(f"tuning: labels of {len(sequences)} sequences ready ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
-    runs = []
+    runs = {name: [] for name in configs}
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(args.repeats):
-            runs.append(end_to_end(sequences, lambda p, s: CachedSegmenter(labels[p]), Path(tmp), f"repeat{k}",
-                                   config=config))
-            print(f"tuning: repeat {k + 1}/{args.repeats}: ATE {runs[-1]['ate_mm']:.2f} mm / "
-                  f"{runs[-1]['ate_deg']:.2f} deg", file=sys.stderr, flush=True)
-    print("| sequence | " + " | ".join(f"run {k + 1} mm / deg" for k in range(args.repeats)) + " |")
-    print("|---" * (args.repeats + 1) + "|")
+            for name, cfg in configs.items():
+                runs[name].append(end_to_end(sequences, lambda p, s: CachedSegmenter(labels[p]), Path(tmp),
+                                             f"{name}{k}", config=cfg))
+                print(f"tuning: repeat {k + 1}/{args.repeats}, {name}: ATE {runs[name][-1]['ate_mm']:.2f} mm / "
+                      f"{runs[name][-1]['ate_deg']:.2f} deg", file=sys.stderr, flush=True)
+    columns = [(name, k) for name in configs for k in range(args.repeats)]
+    print("| sequence | " + " | ".join(f"{name} {k + 1} mm / deg" for name, k in columns) + " |")
+    print("|---" * (len(columns) + 1) + "|")
     for i, path in enumerate(sequences):
-        cells = [f"{r['per_sequence'][i]['ate_mm']:.2f} / {r['per_sequence'][i]['ate_deg']:.2f}" for r in runs]
+        cells = [f"{runs[n][k]['per_sequence'][i]['ate_mm']:.2f} / {runs[n][k]['per_sequence'][i]['ate_deg']:.2f}"
+                 for n, k in columns]
         print(f"| {path.name} | " + " | ".join(cells) + " |")
-    means = np.array([[r["ate_mm"], r["ate_deg"]] for r in runs])
-    print(f"| mean | " + " | ".join(f"{m:.2f} / {d:.2f}" for m, d in means) + " |")
-    print(f"\nmean over repeats {means[:, 0].mean():.2f} mm / {means[:, 1].mean():.2f} deg, "
-          f"spread {np.ptp(means[:, 0]):.2f} mm / {np.ptp(means[:, 1]):.2f} deg")
+    print("| mean | " + " | ".join(f"{runs[n][k]['ate_mm']:.2f} / {runs[n][k]['ate_deg']:.2f}" for n, k in columns) + " |")
+    print("| ms per frame, tracking and fusion | " + " | ".join(f"{runs[n][k]['tracking_ms']:.0f}" for n, k in columns) + " |")
+    for name in configs:
+        means = np.array([[r["ate_mm"], r["ate_deg"], r["tracking_ms"]] for r in runs[name]])
+        print(f"\n{name}: mean over repeats {means[:, 0].mean():.2f} mm / {means[:, 1].mean():.2f} deg, "
+              f"spread {np.ptp(means[:, 0]):.2f} mm / {np.ptp(means[:, 1]):.2f} deg, "
+              f"tracking and fusion {means[:, 2].mean():.0f} ms per frame")
     doc = {"benchmark": "tuning", "args": vars(args), "weights": str(weights), "labels_key": key,
-           "overlay": values, "runs": runs, "seconds": time.perf_counter() - t0}
+           "overlay": values, "runs": runs["configuration"], "baseline_overlay": baseline_values,
+           "baseline_runs": runs.get("baseline"), "machine": f"{platform.processor() or platform.machine()}, "
+           f"{os.cpu_count()} cores", "seconds": time.perf_counter() - t0}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=1))
 
