@@ -126,9 +126,10 @@ def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np
                                 T_volume_from_index)
     # signed distance on the bounding box of the mask grown by the truncation (the rest is invalid)
     grow = np.ceil(config.truncation_mm / spacing).astype(int) + 3
-    nz = np.nonzero(mask > 0)
-    lo = np.maximum([int(a.min()) for a in nz] - grow, 0)
-    hi = np.minimum([int(a.max()) + 1 for a in nz] + grow, mask.shape)
+    occupied = mask > 0          # its extent per axis from projections: a tenth of np.nonzero's time
+    spans = [np.flatnonzero(occupied.any(axis=axes)) for axes in ((1, 2), (0, 2), (0, 1))]       # z, y, x
+    lo = np.maximum([int(span[0]) for span in spans] - grow, 0)
+    hi = np.minimum([int(span[-1]) + 1 for span in spans] + grow, mask.shape)
     box = tuple(slice(a, b) for a, b in zip(lo, hi))
     # the voxels' own box blur: the label's voxels, and the block mean when coarsened
     box_var = 1.0 / 12.0 + (1.0 / (12.0 * factor ** 2) if factor > 1 else 0.0)
