@@ -144,8 +144,8 @@ def structure_defaults() -> VolumetricConfig:
     small shapes, so a shorter truncation than the outline's and fewer points; four times the
     outline's weight in the joint alignment (measured with the true structures and the network's
     outline on held-out seeds 9400-9402: 0.35-0.43 mm / 0.34-1.09 deg against 0.53-0.68 mm /
-    0.73-2.26 deg at weight 1; 2 and 8 on the shipped network's labels of tuning seeds 9600-9605:
-    1.23 / 1.40 and 1.05 / 1.23 against 1.03 / 1.19 mm / deg).
+    0.73-2.26 deg at weight 1; weights 2 and 8, on the 2 mm grid, with the shipped network's labels
+    of tuning seeds 9600-9605: 1.23 / 1.40 and 1.05 / 1.23 against 1.03 / 1.19 mm / deg).
 
     Observed and fused on a 1 mm grid: on the former 2 mm grid a falx 1-2 mm thick vanishes in the
     block mean (``tests/slam/test_label_observation.py``), and the shipped network's labels of the
