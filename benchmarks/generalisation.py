@@ -47,6 +47,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from echofusion.pipeline.stages import TRACKER_STAGES  # noqa: E402
+
 GOALS = {"dice_in_style": 0.95, "dice_cross_style": 0.93, "boundary_p90_mm": 1.0, "absent_foreground": 0.01,
          "encoding_dice": 0.99, "ate_in_style": (1.0, 1.0), "ate_cross_style": (2.0, 2.0), "losses_per_100": 1.0}
 
@@ -182,9 +184,9 @@ def encoding_figures(segmenter, sequences, max_frames: int) -> dict:
             "min_dice_between_encodings": float(np.min(between)) if between else None}
 
 
-# the pipeline's stages that tracking and fusion take (``metrics.json`` seconds_per_frame): label
-# observation, raycast, ICP, label alignment, TSDF and label-model fusion, relocalisation
-TRACKING_STAGES = ("label", "raycast", "track", "volumetric", "integrate", "relocalise")
+# the pipeline's stages that tracking and fusion take (``metrics.json`` seconds_per_frame): the label
+# observation and the tracker's own (raycast, ICP, label alignment and fusion, TSDF, relocalisation)
+TRACKING_STAGES = ("label",) + TRACKER_STAGES
 
 
 def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network", config=None) -> dict:

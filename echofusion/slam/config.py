@@ -147,14 +147,14 @@ def structure_defaults() -> VolumetricConfig:
     0.73-2.26 deg at weight 1; weights 2 and 8, on the 2 mm grid, with the shipped network's labels
     of tuning seeds 9600-9605: 1.23 / 1.40 and 1.05 / 1.23 against 1.03 / 1.19 mm / deg).
 
-    Observed and fused on a 1 mm grid: on the former 2 mm grid a falx 1-2 mm thick vanishes in the
+    Observed and fused on a 1 mm grid: on a 2 mm grid a falx 1-2 mm thick vanishes in the
     block mean (``tests/slam/test_label_observation.py``), and the shipped network's labels of the
     tuning seeds tracked to 1.01 mm / 1.18 deg there against 0.76 / 0.90 here (every sequence
     closer; the phantom's 9650-9653 1.40 / 1.94 -> 1.15 / 1.36; ``benchmarks/tuning.py
     --baseline-set``, ``benchmarks/results/tuning_structures_grid*.json``). The 1 mm observation has about
     twice the points; 1500 of them (as many as the 2 mm grid gave) align as well as 3000 did
     (0.75 / 0.89) in half the time. The finer observation fits its model less tightly (median
-    residual 0.6-1.0 mm where the 2 mm grid's was 0.4-0.9): with the former 1 mm median gate a
+    residual 0.6-1.0 mm where the 2 mm grid's was 0.4-0.9): with a 1 mm median gate a
     tuning sequence went to relocalisations that the outline then decided, 4.0 mm / 4.0 deg; 1.3
     and 1.5 mm gave the same figures, 1.3 stands. The inlier gate (0.45 within 1 mm) is looser
     than the outline's: a network's structures are thin and less exact (a tighter gate, 0.6 / 0.8

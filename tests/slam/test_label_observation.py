@@ -86,13 +86,13 @@ def _thin_slab_expected_half_width_mm(thickness_mm: float, sigma_mm: float) -> f
 def test_the_structures_grid_keeps_a_thin_falx_that_a_2_mm_grid_loses():
     """A midline falx 2 mm thick (two 1 mm voxels) inside an open sector: the structures' default
     grid (1 mm, as the voxels) finds both of its faces where the analytic blurred slab puts them;
-    on the former 2 mm grid its block mean (one layer of 2 mm) blurred by one 2 mm voxel peaks at
+    on a 2 mm grid its block mean (one layer of 2 mm) blurred by one 2 mm voxel peaks at
     0.37 and no surface is left, so the alignment lost the structure that pins the head's tilt."""
     from echofusion.slam.config import structure_defaults
 
     n = 64
     mask = np.zeros((n, n, n), bool)
-    mask[8:56, 8:56, 30:32] = True                       # x = 30, 31: the slab's mid-plane at x = 31.0 mm (centres 30.5 / 31.5)
+    mask[8:56, 8:56, 30:32] = True                       # voxels x = 30, 31 (index = mm): mid-plane x = 30.5 mm
     edge = sector_edge_distance_mm(np.ones((n, n, n), bool), (1.0,) * 3)
     config = structure_defaults()
     assert config.label_spacing_mm == 1.0
