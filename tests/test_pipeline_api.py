@@ -110,6 +110,9 @@ def test_sector_detected_from_the_first_volumes(sequence):
     first = [pipe.process(sequence.volume(i), sequence.frames[i].time_s) for i in range(3)]
     assert [r.status for r in first[:2]] == ["pending", "pending"] and first[2].status != "pending"
     assert [r.index for r in seen] == [0, 1, 2] and seen[0].status == "initial"
+    # the held frames' labels come with their results as they are decided
+    for r in seen:
+        np.testing.assert_array_equal(r.segmentation.mask, sequence.label(r.index).array > 0)
     for i in range(3, len(sequence)):
         pipe.process(sequence.volume(i), sequence.frames[i].time_s)
     probe, found = sequence.probe, pipe.geometry.sector
@@ -117,6 +120,17 @@ def test_sector_detected_from_the_first_volumes(sequence):
     assert abs(found.azimuth_fov_deg - probe.azimuth_fov_deg) < 3.0
     errors = pose_errors(sequence, pipe.results)
     assert len(errors) == len(sequence) and errors[:, 0].max() < 2.5, errors
+
+
+def test_results_kept_by_the_pipeline_hold_no_labels(sequence, sequential):
+    """What the pipeline keeps per frame stays small (a long scan's labels would fill the memory):
+    its results are those returned, without the label."""
+    pipe, results = sequential
+    assert all(r.segmentation is not None for r in results)
+    assert all(kept.segmentation is None for kept in pipe.results)
+    assert [(k.index, k.status, k.fragment) for k in pipe.results] == [(r.index, r.status, r.fragment) for r in results]
+    for kept, r in zip(pipe.results, results):
+        np.testing.assert_array_equal(kept.T_model_from_volume, r.T_model_from_volume)
 
 
 def test_snapshot_and_finish_write_a_complete_run(sequence, sequential, tmp_path):

@@ -114,11 +114,6 @@ class LiveRun:
         if self.progress:
             for f, r in decided_pairs:
                 print(self.status_line(f, r), file=sys.stderr, flush=True)
-        for r in decided:
-            # a live scan has no end: drop each decided frame's label from its result, which the
-            # pipeline keeps until finish() (about 10 MB a 128^3 frame; the network's labels are
-            # already on their way to OUT/segmentations/, and nothing downstream reads these)
-            r.segmentation = None
         return decided_pairs
 
     def status_line(self, frame: LiveFrame, result) -> str:

@@ -108,7 +108,12 @@ class Pipeline:
     :class:`~echofusion.geometry.sector.SectorGeometry` of the volumes (volume frame), or None:
     ``config.sector`` decides (a sector file; otherwise detected on the first
     ``config.sector_frames`` volumes given). ``on_result``: called with every :class:`FrameResult`
-    as it is decided, in frame order."""
+    as it is decided, in frame order.
+
+    :attr:`results` holds every decided frame's result without its label (``segmentation`` None):
+    the label comes with the result that :meth:`process` returns, :meth:`process_sequence` yields
+    and ``on_result`` is given; kept for every frame it would hold about 10 MB per 128^3 frame
+    (probability, mask and structures), 1.6 GB over 300 frames of 96^3."""
 
     def __init__(self, config: PipelineConfig | None = None, segmenter=None, sector=None,
                  on_result: Callable[[FrameResult], None] | None = None, expected_frames: int | None = None):
@@ -167,14 +172,12 @@ class Pipeline:
         volume was given); ``frame_index``: its index (None: its place in the run); ``source``: a
         way to read it again at :meth:`finish` (else it is kept, see
         :class:`~echofusion.pipeline.frames.FrameStore`)."""
-        frame = self._admit(volume, time_s, frame_index, source)
-        if self.geometry is None:
-            self._held.append(frame)
-            if len(self._held) < self.config.sector_frames:
-                return FrameResult(frame.number, frame.frame_index, frame.time_s, "pending",
-                                   "waiting for volumes to detect the sector", None, None, frame.seconds, None)
-            return self._release_held()[-1]
-        return self._track(self._prepare(frame))
+        decided = self._decide(volume, time_s, frame_index, source)
+        if decided:
+            return decided[-1]
+        frame = self._held[-1]
+        return FrameResult(frame.number, frame.frame_index, frame.time_s, "pending",
+                           "waiting for volumes to detect the sector", None, None, frame.seconds, None)
 
     def process_sequence(self) -> Iterable[FrameResult]:
         """Every frame of the sequence of :meth:`for_sequence`, in order, the next ``lookahead`` ones
@@ -196,9 +199,7 @@ class Pipeline:
             if item is None:
                 return
             volume, time_s, frame_index, source = item
-            before = len(self.results)
-            self.process(volume() if callable(volume) else volume, time_s, frame_index, source)
-            yield from self.results[before:]   # nothing while held for the sector, then all held
+            yield from self._decide(volume() if callable(volume) else volume, time_s, frame_index, source)
         lookahead = self.config.lookahead
         if lookahead == 0:
             for volume, time_s, frame_index, source in items:
@@ -277,6 +278,15 @@ class Pipeline:
             self.geometry = stages.make_geometry(sector, self.config)
         self.compounder = IncrementalCompounder(self.config.compound, sector)
 
+    def _decide(self, volume: Volume, time_s, frame_index, source) -> list[FrameResult]:
+        """The results decided by this volume, with their labels: none while it is held for the
+        sector, all the held ones once the sector is detected, else its own."""
+        frame = self._admit(volume, time_s, frame_index, source)
+        if self.geometry is None:
+            self._held.append(frame)
+            return self._release_held() if len(self._held) >= self.config.sector_frames else []
+        return [self._track(self._prepare(frame))]
+
     def _admit(self, volume, time_s, frame_index, source) -> Frame:
         now = time.perf_counter()
         if self._t_start is None:
@@ -325,7 +335,7 @@ class Pipeline:
                              record.fragment, T, frame.seconds, frame.segmentation)
         if self.config.compound_enabled and record.fragment == 0 and T is not None:
             stages.compound(frame, T, self.compounder)
-        self.results.append(result)
+        self.results.append(dataclasses.replace(result, segmentation=None))
         self._progress.update(result)
         if self.on_result is not None:
             self.on_result(result)
