@@ -31,7 +31,7 @@ import numpy as np
 
 from echofusion.geometry import se3
 from echofusion.slam.config import VolumetricConfig
-from echofusion.slam.grid import resample_linear, trilinear
+from echofusion.slam.grid import resample_linear, trilinear, trilinear_with_steps
 from echofusion.slam.label_observation import LabelObservation
 
 
@@ -82,9 +82,11 @@ class SDFModel:
         self.sdf_mm = np.zeros(self.shape, np.float32)     # weighted mean
         self.weight = np.zeros(self.shape, np.float32)
         self.frames_integrated = 0
-        self._known = np.full(self.shape, np.nan, np.float32)   # sdf_mm, NaN where nothing was fused
-        # differences of sdf_mm between neighbours along x, y, z (at the half-voxel points between them)
-        self._steps = [np.zeros(tuple(n - (a == axis) for a, n in enumerate(self.shape)), np.float32) for axis in (2, 1, 0)]
+        # what the alignment samples (grid.trilinear_with_steps gathers all four at once), (4, Z, Y, X):
+        # [0] sdf_mm, NaN where nothing was fused; [1], [2], [3] the differences of sdf_mm to the
+        # next voxel along x, y, z (0 at the last voxel along each); kept by _refresh
+        self._field = np.zeros((4,) + self.shape, np.float32)
+        self._field[0] = np.nan
 
     @classmethod
     def around(cls, observation: LabelObservation, volume_shape_zyx, T_model_from_volume: np.ndarray,
@@ -143,20 +145,27 @@ class SDFModel:
         w_new = np.minimum(weight[ok] + 1.0, self.config.max_weight)
         sdf[ok] += (v[ok] - sdf[ok]) / w_new                    # running mean; capped: a moving average
         weight[ok] = w_new
-        self._known[box] = np.where(weight > 0, sdf, np.float32(np.nan))
-        self._update_steps(lo[::-1], hi[::-1])
+        self._refresh(lo[::-1], hi[::-1])
         return int(ok.sum())
 
-    def _update_steps(self, lo_zyx: np.ndarray, hi_zyx: np.ndarray) -> None:
-        """Refresh the neighbour differences after ``sdf_mm`` changed in the box [lo, hi)."""
-        for steps, axis in zip(self._steps, (2, 1, 0)):
+    def _refresh(self, lo_zyx, hi_zyx) -> None:
+        """Bring ``_field`` up to date after ``sdf_mm`` / ``weight`` changed in the (Z, Y, X) voxel box
+        [lo, hi) (sequences of 3 ints): the known distance there, and the neighbour differences that
+        involve its voxels (along each axis from one voxel before the box). Each channel's sub-box is
+        contiguous in x, as cheap as separate arrays: 5.7 ms for a 110^3 box where the four separate
+        arrays took 5.9, on this machine's 2 cores (interleaving the four per voxel, (Z, Y, X, 4),
+        made it twice as slow, 18 against 10 ms in a run on a random field, for a gather 12 us faster
+        per 1500 points)."""
+        box = tuple(slice(a, b) for a, b in zip(lo_zyx, hi_zyx))
+        self._field[(0,) + box] = np.where(self.weight[box] > 0, self.sdf_mm[box], np.float32(np.nan))
+        for channel, axis in zip((1, 2, 3), (2, 1, 0)):
             a, b = np.array(lo_zyx), np.array(hi_zyx)
             a[axis], b[axis] = max(a[axis] - 1, 0), min(b[axis], self.shape[axis] - 1)
             if np.any(b <= a):
                 continue
             region = tuple(slice(u, v) for u, v in zip(a, b))
             ahead = tuple(slice(u + (k == axis), v + (k == axis)) for k, (u, v) in enumerate(zip(a, b)))
-            steps[region] = self.sdf_mm[ahead] - self.sdf_mm[region]
+            self._field[(channel,) + region] = self.sdf_mm[ahead] - self.sdf_mm[region]
 
     # --- alignment ---------------------------------------------------------------------------
 
@@ -166,17 +175,15 @@ class SDFModel:
         central differences of the interpolated distance half a voxel each way (smoother than the
         interpolant's own gradient, which left a test pose 0.29 deg off instead of 0.21 deg); 0 within
         half a voxel of the grid's faces (the grid has a 25 mm margin)."""
-        index = self._index_xyz(points_model_mm)
-        d = trilinear(self._known, index)
-        known = np.isfinite(d)
         # f(p + e/2) - f(p - e/2) of the trilinear f is the trilinear interpolant of the neighbour
-        # differences, which sit half a voxel back along e: one sample per axis instead of two
-        g = np.stack([trilinear(steps, index - 0.5 * np.eye(3)[axis]) for axis, steps in enumerate(self._steps)], 1)
-        return np.where(known, d, 0.0), known, np.nan_to_num(g) / self.spacing_mm
+        # differences half a voxel back along e: sampled with the distance, in one gather
+        d, steps = trilinear_with_steps(self._field, self._index_xyz(points_model_mm))
+        known = np.isfinite(d)
+        return np.where(known, d, 0.0), known, steps / self.spacing_mm
 
     def residuals(self, points_model_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Model signed distance (mm) at (N, 3) model points and whether the model knows it there."""
-        d = trilinear(self._known, self._index_xyz(points_model_mm))
+        d = trilinear(self._field[0], self._index_xyz(points_model_mm))
         known = np.isfinite(d)
         return np.where(known, d, 0.0), known
 
@@ -196,7 +203,7 @@ class SDFModel:
         points ``q`` (N, 3), scaled by ``sdf_sigma_mm``, Huber-weighted and weighted by the points'
         ``weights`` (N,) when given, averaged; rotation about ``centre`` (d(d)/d(omega) = (q - centre) x g)."""
         cfg = self.config
-        J = np.concatenate([np.cross(q - centre, g), g], axis=1) / cfg.sdf_sigma_mm
+        J = _jacobian(q - centre, g) / cfg.sdf_sigma_mm
         e = d / cfg.sdf_sigma_mm
         a = np.abs(e)
         huber = cfg.huber_mm / cfg.sdf_sigma_mm
@@ -224,7 +231,9 @@ def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_v
     model's ``config.joint_weight``, so that a pair counts by its weight however many points it has,
     and a direction one pair leaves free (a rotation about a near-sphere's centre) is set by another. Rotation about the first pair's points'
     centroid; iterations and convergence from the first pair's config. Returns the pose and each
-    pair's :class:`VolumetricCheck`."""
+    pair's :class:`VolumetricCheck`. Two pairs (the structures' 151^3 model at 1 mm and the
+    outline's 76^3 at 2 mm, 1500 points each) for 20 iterations: 25 ms per call on this machine's
+    2 cores, 45 ms when each sample took four trilinear gathers (``benchmarks/volumetric.py``)."""
     cfg = pairs[0][0].config
     chosen = [_even_subsample(len(obs.points_volume_mm), model.config.max_points) for model, obs in pairs]
     points = [np.asarray(obs.points_volume_mm, float)[k] for (_, obs), k in zip(pairs, chosen)]
@@ -259,6 +268,17 @@ def volumetric_ok(check: VolumetricCheck, config: VolumetricConfig) -> tuple[boo
         return False, f"too few label boundary points ({check.points})"
     return threshold_gate(check.overlap, check.inlier_ratio, check.median_abs_mm, config.min_overlap,
                           config.min_inlier_ratio, config.max_median_mm, what="label ")
+
+
+def _jacobian(r: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """(N, 6): ``r x g`` (the rotation's columns) and ``g`` of (N, 3) lever arms ``r`` and gradients
+    ``g``; the cross product written out (np.cross's arithmetic, without its axis handling)."""
+    J = np.empty((len(r), 6))
+    J[:, 0] = r[:, 1] * g[:, 2] - r[:, 2] * g[:, 1]
+    J[:, 1] = r[:, 2] * g[:, 0] - r[:, 0] * g[:, 2]
+    J[:, 2] = r[:, 0] * g[:, 1] - r[:, 1] * g[:, 0]
+    J[:, 3:] = g
+    return J
 
 
 def _even_subsample(count: int, n: int) -> np.ndarray:

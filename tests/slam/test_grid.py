@@ -4,7 +4,7 @@ import numpy as np
 from scipy import ndimage
 
 from echofusion.geometry import se3
-from echofusion.slam.grid import resample_linear, trilinear
+from echofusion.slam.grid import resample_linear, trilinear, trilinear_with_steps
 
 
 def _field(shape=(20, 24, 28), nan_fraction=0.05, seed=0):
@@ -50,3 +50,15 @@ def test_resample_linear_matches_scipy_affine_transform():
     assert np.array_equal(np.isfinite(ours), np.isfinite(scipy))
     both = np.isfinite(ours)
     assert both.sum() > 5000 and np.max(np.abs(ours[both] - scipy[both])) < 1e-4
+
+
+def test_trilinear_with_steps_on_degenerate_grids_and_bad_indices():
+    """The value is :func:`trilinear` of the field; a grid with a side under 2 or a NaN / infinite
+    index gives an unknown value and zero steps."""
+    field = np.stack([_field(shape=(6, 7, 8))] + [np.ones((6, 7, 8), np.float32)] * 3)
+    index = np.array([[np.nan, 2.0, 2.0], [2.0, np.inf, 2.0], [3.3, 2.7, 1.6]])
+    value, steps = trilinear_with_steps(field, index)
+    assert np.array_equal(value, trilinear(field[0], index), equal_nan=True)
+    assert np.isnan(value[:2]).all() and not steps[:2].any() and (steps[2] == 1.0).all()
+    value, steps = trilinear_with_steps(np.ones((4, 1, 5, 5), np.float32), np.array([[1.0, 1.0, 0.0]]))
+    assert np.isnan(value).all() and steps.shape == (1, 3) and not steps.any()

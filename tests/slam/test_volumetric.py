@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from scipy import ndimage
 
 from echofusion.geometry import se3
 from echofusion.slam.config import VolumetricConfig
@@ -164,3 +165,76 @@ def test_points_of_no_confidence_do_not_pull_the_alignment(model, edge, weighted
         assert deg < 0.5 and mm < 0.5, (deg, mm)
     else:
         assert mm > 1.0, (deg, mm)
+
+
+def _plain_sample(sdf_zyx, weight_zyx, index_xyz):
+    """The sampling that SDFModel.sample stands for, written per axis with SciPy: the distance where
+    the point's cell lies in the grid and all 8 corners have weight (else unknown); along each axis
+    e the difference of the distance's interpolant between ``index +- e / 2`` where both cells lie
+    in the grid (else 0). (N, 3) x, y, z indices; gradients in steps per voxel."""
+    shape_xyz = np.array(sdf_zyx.shape[::-1])
+    at = lambda field, idx: ndimage.map_coordinates(field, idx[:, ::-1].T, order=1, mode="nearest", output=np.float64)
+    inside = np.all((index_xyz >= 0) & (index_xyz < shape_xyz - 1), axis=1)
+    cell = np.where(inside[:, None], np.floor(index_xyz), 0).astype(int)
+    corners = [cell + (dx, dy, dz) for dx in (0, 1) for dy in (0, 1) for dz in (0, 1)]
+    known = inside & np.all([weight_zyx[c[:, 2], c[:, 1], c[:, 0]] > 0 for c in corners], axis=0)
+    value = np.where(known, at(sdf_zyx, np.where(inside[:, None], index_xyz, 0)), 0.0)
+    gradient = np.zeros_like(index_xyz)
+    for e in range(3):
+        half = 0.5 * np.eye(3)[e]
+        both = inside & (index_xyz[:, e] >= 0.5) & (index_xyz[:, e] < shape_xyz[e] - 1.5)
+        p = np.where(both[:, None], index_xyz, 1.0)
+        gradient[:, e] = np.where(both, at(sdf_zyx, p + half) - at(sdf_zyx, p - half), 0.0)
+    return value, known, gradient
+
+
+def _index_near_faces(shape_zyx, n, rng):
+    """(n, 3) x, y, z indices: uniform over the grid and a voxel beyond it, a third of them on or
+    next to the planes where the cells and the gradients end (0, 0.5, n - 1.5, n - 1) and on voxel
+    centres and half voxels, and a few NaN / infinite."""
+    hi = np.array(shape_zyx[::-1], float) - 1
+    index = rng.uniform(-1.0, hi + 1.0, size=(n, 3))
+    planes = np.stack([np.zeros(3), np.full(3, 0.5), hi - 0.5, hi], 0)            # (4, 3)
+    near = rng.random((n, 3)) < 0.35
+    jitter = rng.choice([0.0, 0.0, -1e-9, 1e-9, -0.01, 0.01], size=(n, 3))
+    index = np.where(near, planes[rng.integers(0, 4, size=(n, 3)), np.arange(3)] + jitter, index)
+    grid_points = rng.random((n, 3)) < 0.1
+    index = np.where(grid_points, np.round(2 * index) / 2, index)
+    index[:3] = [[np.nan, 2.0, 2.0], [2.0, np.inf, 2.0], [2.0, 2.0, -np.inf]]
+    return index
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_sample_is_the_plain_trilinear_distance_and_its_half_voxel_differences(seed):
+    """SDFModel.sample (one gather of the distance and its neighbour differences) against the
+    plain formulation on a random field with unfused holes, at points near the faces."""
+    rng = np.random.default_rng(seed)
+    shape = (11, 14, 17)
+    m = SDFModel(np.array([-3.0, 1.0, 2.0]), shape, VolumetricConfig(spacing_mm=1.5))
+    m.sdf_mm[:] = rng.normal(scale=4.0, size=shape).astype(np.float32)
+    m.weight[:] = np.where(rng.random(shape) < 0.1, 0.0, rng.integers(1, 5, size=shape)).astype(np.float32)
+    m.sdf_mm[m.weight == 0] = 0.0                                     # as fusion leaves unfused voxels
+    m._refresh((0, 0, 0), shape)
+    index = _index_near_faces(shape, 6000, rng)
+    with np.errstate(all="raise"):
+        d, known, g = m.sample(m.origin_model_mm + 1.5 * index)
+        d_only, known_only = m.residuals(m.origin_model_mm + 1.5 * index)
+    value, known_ref, gradient = _plain_sample(m.sdf_mm, m.weight, index)
+    assert np.array_equal(known, known_ref) and 0.15 < known.mean() < 0.8
+    assert np.array_equal(known_only, known) and np.array_equal(d_only, d)
+    assert np.allclose(d, value, rtol=0, atol=1e-5) and not d[~known].any()
+    assert np.allclose(g * 1.5, gradient, rtol=0, atol=1e-5)
+    assert (g == 0).any(axis=1).mean() > 0.2 and (g != 0).all(axis=1).mean() > 0.1   # both kinds are tested
+
+
+def test_box_updates_keep_the_sampled_field_consistent(edge):
+    """Fusing frames updates boxes of the model; what the alignment samples then equals a refresh
+    of the whole grid."""
+    cfg = VolumetricConfig(spacing_mm=1.5)
+    obs = observe_label(head_label(), edge, T_INDEX, (SPACING,) * 3, cfg)
+    m = SDFModel.around(obs, (N, N, N), np.eye(4), cfg)
+    for T in (np.eye(4), se3.from_rotvec_deg((3.0, 0.0, 5.0), (4.0, -2.0, 1.0)), se3.make_pose(None, (30.0, 0.0, 0.0))):
+        m.integrate(obs, T)
+    boxed = m._field.copy()
+    m._refresh((0, 0, 0), m.shape)
+    assert np.array_equal(boxed, m._field, equal_nan=True)
