@@ -50,10 +50,19 @@ class PipelineConfig:
 def for_target(config: PipelineConfig, target: str | None) -> PipelineConfig:
     """``config`` with its ``"auto"`` settings that depend on the target decided for ``target`` (the
     segmenter's or the sequence's, e.g. ``"fetal-head"``, ``"phantom"``; None: left as they are):
-    ``tracking.relocalise.outline_gate`` is ``"on"`` for :data:`~echofusion.slam.config.OUTLINE_GATED_TARGETS`."""
+    for :data:`~echofusion.slam.config.OUTLINE_GATED_TARGETS` (whose outline fixes their pose)
+    ``tracking.relocalise.outline_gate`` is ``"on"`` and ``unpinned`` is ``"search"``, for the
+    others ``"off"`` and ``"lose"``."""
     relocalise = config.tracking.relocalise
-    if target is None or relocalise.outline_gate != "auto":
+    if target is None:
         return config
-    gate = "on" if target in OUTLINE_GATED_TARGETS else "off"
-    tracking = dataclasses.replace(config.tracking, relocalise=dataclasses.replace(relocalise, outline_gate=gate))
+    gated = target in OUTLINE_GATED_TARGETS
+    decided = {}
+    if relocalise.outline_gate == "auto":
+        decided["outline_gate"] = "on" if gated else "off"
+    if relocalise.unpinned == "auto":
+        decided["unpinned"] = "search" if gated else "lose"
+    if not decided:
+        return config
+    tracking = dataclasses.replace(config.tracking, relocalise=dataclasses.replace(relocalise, **decided))
     return dataclasses.replace(config, tracking=tracking)

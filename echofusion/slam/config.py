@@ -80,10 +80,18 @@ class RelocaliseConfig:
                                          # outline's gate at its pose (tracking keeps the structures' pose
                                          # regardless); "off"; "auto": on for OUTLINE_GATED_TARGETS (the
                                          # pipeline resolves it from the target; a Tracker reads it as off)
+    min_structures_consensus: float = 0.3  # a relocalisation the structures decide needs this consensus
+                                         # (overlap x inlier ratio; tracking needs only their gate): on tuning
+                                         # seeds the two wrong ones had 0.14 and 0.15, the 52 right ones 0.42-0.88
+    unpinned: str = "auto"               # a frame with internal structures that pass their gate from no
+                                         # start: "lose" it (its outline and depth are not searched: they leave
+                                         # a near-sphere's rotation free), or "search" them; "auto": search for
+                                         # OUTLINE_GATED_TARGETS, else lose (a Tracker reads it as lose)
 
     LIMITS = {"rotation_steps_deg": between(0, 180), "history": between(1, 1000), "screen_downsample": between(1, 64),
               "keep_best": between(1, 1000), "rotation_prior_per_rad": NON_NEGATIVE,
-              "outline_gate": one_of("auto", "on", "off")}
+              "outline_gate": one_of("auto", "on", "off"),
+              "min_structures_consensus": between(0, 1), "unpinned": one_of("auto", "lose", "search")}
 
 
 # Targets whose outline fixes their pose on its own, so that a relocalisation by weak internal structures

@@ -196,6 +196,13 @@ class Tracker:
         """This frame has a label and the fragment a label model to align it against."""
         return self._label is not None and self.sdf is not None
 
+    @property
+    def _unpinned_lost(self) -> bool:
+        """This frame has internal structures and the fragment their model, and a frame whose
+        structures fit from no start is lost (``relocalise.unpinned``; ``"auto"`` reads as lose)."""
+        return (self._structures is not None and self.structure_sdf is not None
+                and self.config.relocalise.unpinned != "search")
+
     def _model_from_volume(self, T_model_from_camera: np.ndarray) -> np.ndarray:
         return T_model_from_camera @ se3.invert(self.T_volume_from_camera)
 
@@ -229,12 +236,13 @@ class Tracker:
         D = se3.invert(self.good_poses()[-1]) @ T_model_from_camera
         return check.rank(self.config.relocalise.rotation_prior_per_rad * np.radians(se3.rotation_angle_deg(D)))
 
-    def _best_structures(self, starts: list[np.ndarray],
-                         outline_gate: bool = False) -> tuple[np.ndarray | None, VolumetricCheck | None]:
-        """:meth:`_align_structures` from each start; the passing pose that ranks first
-        (:meth:`_rank`: the most points on the model within the inlier distance, less the motion
-        prior), else None and the last check. A start within ``SAME_START_MM`` / ``_DEG`` of a
-        pose already found is skipped: it lies in that pose's basin and would end there."""
+    def _best_structures(self, starts: list[np.ndarray], outline_gate: bool = False,
+                         min_consensus: float = 0.0) -> tuple[np.ndarray | None, VolumetricCheck | None]:
+        """:meth:`_align_structures` from each start; the passing pose (and with at least
+        ``min_consensus``) that ranks first (:meth:`_rank`: the most points on the model within the
+        inlier distance, less the motion prior), else None and the last check. A start within
+        ``SAME_START_MM`` / ``_DEG`` of a pose already found is skipped: it lies in that pose's
+        basin and would end there."""
         best, best_check, best_rank, last = None, None, None, None
         found = []
         for T0 in starts:
@@ -245,6 +253,8 @@ class Tracker:
             if T is None:
                 continue
             found.append(T)
+            if check.consensus < min_consensus:     # its basin is known, and too weak
+                continue
             rank = self._rank(T, check)
             if best_rank is None or rank > best_rank:
                 best, best_check, best_rank = T, check, rank
@@ -292,16 +302,22 @@ class Tracker:
     def _relocalise_label(self) -> tuple[np.ndarray | None, VolumetricCheck | None, bool]:
         """Search the pose of this frame's label in the fragment's label model from the candidates
         of :func:`~echofusion.slam.relocalise.candidate_poses`, each refined by the internal
-        structures when there are any (:meth:`_best_structures`); the passing one that ranks first
+        structures when there are any (:meth:`_best_structures`, with ``relocalise.min_structures_consensus``:
+        a relocalisation is a global decision); the passing one that ranks first
         (:meth:`_rank`; the structures' when one passes their gate, else the
-        outline's), else None; and whether the structures decided."""
+        outline's), else None; and whether the structures decided. With ``relocalise.unpinned``
+        ``"lose"``, structures that pass from no start decide that nothing is found (None, their
+        check, True)."""
         good = self.good_poses()
         centre = se3.apply(self._model_from_volume(good[-1]), self._label.points_volume_mm).mean(axis=0)
         starts = [self._predicted()] + candidate_poses(good, centre, self.config.relocalise)
-        best_structures, best_structures_check = self._best_structures(starts,
-                                                                       self.config.relocalise.outline_gate == "on")
+        relocalise = self.config.relocalise
+        best_structures, best_structures_check = self._best_structures(starts, relocalise.outline_gate == "on",
+                                                                       relocalise.min_structures_consensus)
         if best_structures is not None:       # the structures decide: the outline alone is not searched
             return best_structures, best_structures_check, True
+        if self._unpinned_lost:
+            return None, best_structures_check, True
         best, best_check, best_rank = None, None, None
         for T0 in starts:
             T, check, ok, _ = self._align_label(T0)
@@ -368,6 +384,9 @@ class Tracker:
             if T is not None:
                 return self._accept(index, depth, T, "relocalised", reason, check,
                                     None if by_structures else vcheck, vcheck if by_structures else None)
+            if by_structures:      # unpinned: the outline and the depth would leave the rotation free
+                return FrameRecord(index, "lost", None, None, f"{reason or 'lost before'}; internal structures not found",
+                                   check, structures=vcheck)
             self._label = None     # not found with the label: try the depth model, without fusing the label
             self._structures = None
             t = time.perf_counter()

@@ -269,6 +269,28 @@ def test_the_motion_prior_prefers_a_near_basin_to_a_far_one_that_fits_a_little_b
     assert check is answers[id(best)]
 
 
+def test_a_relocalisation_needs_the_structures_consensus_that_tracking_does_not():
+    """Tuning seed 9612's frame 32 (beam style): the structures' alignment passed their gate at
+    overlap 0.30 and inlier ratio 0.45 (consensus 0.14), 10 deg off; every right relocalisation on
+    the tuning seeds had 0.42 or more. Below the relocalisation's floor (0.3) such a basin is not
+    taken; a weaker basin than the floor with a stronger one beside it leaves the stronger."""
+    from echofusion.slam.volumetric import VolumetricCheck
+
+    last = orbit_pose(0.0, 0.0)
+    weak, strong = last @ se3.from_rotvec_deg([0, 10.0, 0]), last @ se3.from_rotvec_deg([0, 0, 3.0])
+    answers = {id(weak): VolumetricCheck(1500, 0.30, 0.45, 1.11, 1.5), id(strong): VolumetricCheck(1500, 0.90, 0.60, 0.8, 1.0)}
+    config = TrackingConfig()
+    floor = config.relocalise.min_structures_consensus
+    assert answers[id(weak)].consensus < floor < 0.42
+    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=last)
+    tracker.track(render_depth(head_mesh(), K, W, W, last))
+    tracker._align_structures = lambda T0, outline_gate=False: (T0, answers[id(T0)])
+    assert tracker._best_structures([weak])[0] is weak                       # tracking: the gate alone
+    best, check = tracker._best_structures([weak], min_consensus=floor)
+    assert best is None and check is answers[id(weak)]
+    assert tracker._best_structures([weak, strong], min_consensus=floor)[0] is strong
+
+
 def test_the_outline_gate_refuses_a_structures_pose_the_outline_contradicts():
     """After 5 tracked frames of a sphere with internal structures, a frame whose structures are
     right but whose outline is not the target's (a sphere 8 mm larger): the structures' alignment
@@ -294,22 +316,55 @@ def test_the_outline_gate_refuses_a_structures_pose_the_outline_contradicts():
     assert gated is None
 
 
-def test_the_outline_gate_is_decided_by_the_target():
-    """``auto`` becomes ``on`` for the phantom and ``off`` for the fetal head; a setting given
-    stays; an unknown target leaves ``auto`` (read as off)."""
+@pytest.mark.parametrize("unpinned, status", [("lose", "lost"), ("search", "relocalised"), ("auto", "lost")])
+def test_a_frame_whose_structures_fit_nowhere_is_lost_not_placed_by_its_outline(unpinned, status):
+    """After 5 tracked frames of a sphere with internal structures, a frame (the same pose) whose
+    structures are another shape (one 12 mm ball): they fit the structures' model from no start.
+    Its outline, a sphere, fits at any rotation, so placing the frame by it would guess the
+    rotation: with ``unpinned`` ``"lose"`` (the fetal head's) the frame is lost and nothing of it is
+    fused; with ``"search"`` the outline relocalises it."""
+    from echofusion.slam.volumetric import volumetric_ok
+    from tests.slam.analytic import sphere_mesh
+
+    tracker, poses, observe = _track_turning_sphere(True)
+    tracker.config.relocalise.unpinned = unpinned
+    T = poses[-1]
+    fused = tracker.sdf.frames_integrated, tracker.structure_sdf.frames_integrated
+    sphere = sphere_mesh(40.0, resolution=100)
+    record = tracker.track(render_depth(sphere, K, W, W, T), observe([sphere], T, tracker.config.volumetric),
+                           observe([sphere_mesh(12.0, (0.0, 14.0, -10.0), resolution=40)], T, tracker.config.structures))
+    assert record.status == status, record.reason
+    if status == "lost":
+        assert "internal structures not found" in record.reason
+        assert record.structures is not None and not volumetric_ok(record.structures, tracker.config.structures)[0]
+        assert (tracker.sdf.frames_integrated, tracker.structure_sdf.frames_integrated) == fused
+    else:
+        assert record.structures is None and record.volumetric is not None     # the outline decided
+        assert tracker.structure_sdf.frames_integrated == fused[1]             # its structures are not fused
+
+
+def test_the_target_decides_the_outline_gate_and_the_unpinned_frames():
+    """``auto`` becomes ``on`` / ``search`` for the phantom (its outline fixes its pose) and ``off``
+    / ``lose`` for the fetal head; a setting given stays; an unknown target leaves ``auto`` (read
+    as off / lose)."""
     from echofusion.pipeline.config import PipelineConfig, for_target
 
-    def gate(config, target):
-        return for_target(config, target).tracking.relocalise.outline_gate
+    def decided(config, target):
+        relocalise = for_target(config, target).tracking.relocalise
+        return relocalise.outline_gate, relocalise.unpinned
 
-    assert gate(PipelineConfig(), "phantom") == "on" and gate(PipelineConfig(), "fetal-head") == "off"
-    assert gate(PipelineConfig(), None) == "auto"
+    assert decided(PipelineConfig(), "phantom") == ("on", "search")
+    assert decided(PipelineConfig(), "fetal-head") == ("off", "lose")
+    assert decided(PipelineConfig(), None) == ("auto", "auto")
     given = PipelineConfig()
     given.tracking.relocalise.outline_gate = "off"
-    assert gate(given, "phantom") == "off"
+    given.tracking.relocalise.unpinned = "lose"
+    assert decided(given, "phantom") == ("off", "lose")
+    given.tracking.relocalise.outline_gate = "auto"
+    assert decided(given, "phantom") == ("on", "lose")
     config = PipelineConfig()
     for_target(config, "phantom")
-    assert config.tracking.relocalise.outline_gate == "auto"            # for_target copies, never edits
+    assert (config.tracking.relocalise.outline_gate, config.tracking.relocalise.unpinned) == ("auto", "auto")  # copies
 
 
 def test_constant_velocity_predictions_stay_rigid_over_a_long_sequence():
