@@ -5,10 +5,12 @@ disk, so each configuration costs only the tracking; configurations are overlays
 config (``--set volumetric.confidence=true``, values as JSON, or a TOML/JSON file per ``--config``).
 Tracking is not bit-reproducible (Open3D's parallel sums) and chaotic on sequences with poor
 labels, so ``--repeats`` runs each configuration several times and the table gives the mean and
-the spread. The seeds default to the tuning set 9600-9605, apart from the held-out seeds of
+the spread. The seeds default to the tuning set 9600-9619 (the first six alone never took the
+relocalisation paths that later sequences failed on), apart from the held-out seeds of
 ``benchmarks/generalisation.py`` (9400-9409), which stay untouched for the final figures.
 
-    .venv/bin/python benchmarks/tuning.py                                  # the defaults, seeds 9600-9605
+    .venv/bin/python benchmarks/tuning.py                                  # the defaults, seeds 9600-9619
+    .venv/bin/python benchmarks/tuning.py --style psf --first-seed 9610 --sequences 10
     .venv/bin/python benchmarks/tuning.py --set volumetric.confidence=true --repeats 2
     .venv/bin/python benchmarks/tuning.py --target phantom --first-seed 9650 --sequences 4
     .venv/bin/python benchmarks/tuning.py --weights runs/train/snapshots/step_003800.safetensors
@@ -88,7 +90,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data", default=str(ROOT / "runs" / "tuning"), help="where the tuning sets live")
     ap.add_argument("--target", default="fetal-head", choices=["fetal-head", "phantom"])
-    ap.add_argument("--sequences", type=int, default=6)
+    ap.add_argument("--sequences", type=int, default=20)
     ap.add_argument("--first-seed", type=int, default=9600)
     ap.add_argument("--frames", type=int, default=40)
     ap.add_argument("--absent-frames", type=int, default=2)
