@@ -197,11 +197,15 @@ class Tracker:
         return self._label is not None and self.sdf is not None
 
     @property
+    def _structure_alignment(self) -> bool:
+        """This frame has internal structures and the fragment their model to align them against."""
+        return self._structures is not None and self.structure_sdf is not None
+
+    @property
     def _unpinned_lost(self) -> bool:
-        """This frame has internal structures and the fragment their model, and a frame whose
-        structures fit from no start is lost (``relocalise.unpinned``; ``"auto"`` reads as lose)."""
-        return (self._structures is not None and self.structure_sdf is not None
-                and self.config.relocalise.unpinned != "search")
+        """The structures can be aligned, and a frame whose structures fit from no start is lost
+        (``relocalise.unpinned``; ``"auto"`` reads as lose)."""
+        return self._structure_alignment and self.config.relocalise.unpinned != "search"
 
     def _model_from_volume(self, T_model_from_camera: np.ndarray) -> np.ndarray:
         return T_model_from_camera @ se3.invert(self.T_volume_from_camera)
@@ -219,7 +223,7 @@ class Tracker:
         against their models (:func:`~echofusion.slam.volumetric.align_jointly`); the pose (None when
         the structures fail their gate, or with ``outline_gate`` the outline its own) and the
         structures' check (None without structures)."""
-        if self._structures is None or self.structure_sdf is None:
+        if not self._structure_alignment:
             return None, None
         T_mv, (outline, check) = align_jointly([(self.sdf, self._label), (self.structure_sdf, self._structures)],
                                                self._model_from_volume(T_model_from_camera_init))
