@@ -9,7 +9,7 @@ view is the same head moved by 5 deg / 2.7 mm. ``align_jointly`` of the two pair
 calls it (1500 points each, the structures weighted 4), convergence off so that every call runs
 ``--iterations`` Gauss-Newton steps; ``integrate`` of the moved view into each model. Wall-clock
 per call, minimum and median over the repeats (a shared machine's load shows in the median).
-Writes benchmarks/results/volumetric.json.
+Writes benchmarks/results/volumetric.json (with the machine: CPU, cores, library versions).
 """
 
 from __future__ import annotations
@@ -24,11 +24,13 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from echofusion.geometry import se3  # noqa: E402
 from echofusion.slam.config import VolumetricConfig, structure_defaults  # noqa: E402
 from echofusion.slam.label_observation import observe_label, sector_edge_distance_mm  # noqa: E402
 from echofusion.slam.volumetric import SDFModel, align_jointly  # noqa: E402
+from run_all import machine  # noqa: E402  (CPU, cores, library versions)
 
 RESULTS = Path(__file__).resolve().parent / "results" / "volumetric.json"
 SIZE = 100                                     # voxels of 1 mm per side
@@ -81,7 +83,7 @@ def main(argv=None) -> int:
     for name, (lo, mid) in rows.items():
         print(f"{name:28s} {lo:8.1f} {mid:10.1f}")
     RESULTS.parent.mkdir(exist_ok=True)
-    RESULTS.write_text(json.dumps({"models": [m.shape for m in models], "iterations": args.iterations,
+    RESULTS.write_text(json.dumps({"machine": machine(), "models": [m.shape for m in models], "iterations": args.iterations,
                                    "ms": {k: {"min": v[0], "median": v[1]} for k, v in rows.items()}}, indent=2) + "\n")
     return 0
 
