@@ -27,7 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from echofusion.geometry import se3  # noqa: E402
-from echofusion.slam.config import VolumetricConfig, structure_defaults  # noqa: E402
+from echofusion.slam.config import STRUCTURE_WEIGHT, VolumetricConfig, structure_defaults  # noqa: E402
 from echofusion.slam.label_observation import observe_label, sector_edge_distance_mm  # noqa: E402
 from echofusion.slam.volumetric import SDFModel, align_jointly  # noqa: E402
 from run_all import machine  # noqa: E402  (CPU, cores, library versions)
@@ -65,7 +65,7 @@ def main(argv=None) -> int:
     p.add_argument("--iterations", type=int, default=20)
     args = p.parse_args(argv)
     no_stop = {"iterations": args.iterations, "converged_deg": 0.0, "converged_mm": 0.0}
-    configs = (dataclasses.replace(structure_defaults(), **no_stop),
+    configs = (dataclasses.replace(structure_defaults(), joint_weight=STRUCTURE_WEIGHT, **no_stop),
                VolumetricConfig(max_points=1500, **no_stop))
     edge = sector_edge_distance_mm(np.ones((SIZE,) * 3, bool), (1.0,) * 3)
     T_moved = se3.make_pose(None, CENTRE) @ se3.from_rotvec_deg((3.0, -2.0, 4.0), (2.0, -1.5, 1.0)) @ se3.make_pose(None, -CENTRE)

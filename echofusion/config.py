@@ -38,16 +38,23 @@ class Limit:
     low_exclusive: bool = False
     choices: tuple = ()
 
+    @property
+    def ranged(self) -> bool:
+        return self.low is not None or self.high is not None
+
     def describe(self) -> str:
-        if self.choices:
-            return "one of " + ", ".join(repr(c) for c in self.choices)
         low = "" if self.low is None else f"{'>' if self.low_exclusive else '>='} {self.low:g}"
         high = "" if self.high is None else f"<= {self.high:g}"
-        return " and ".join(p for p in (low, high) if p)
+        numbers = " and ".join(p for p in (low, high) if p)
+        choices = "one of " + ", ".join(repr(c) for c in self.choices) if self.choices else ""
+        return " or ".join(p for p in (choices, numbers) if p)
 
     def admits(self, value) -> bool:
-        if self.choices:
-            return value in self.choices
+        """A value among ``choices``, or a number in the range (with both, either will do)."""
+        if value in self.choices:
+            return True
+        if not self.ranged or isinstance(value, (str, bool)):
+            return False
         if self.low is not None and (value < self.low or (self.low_exclusive and value == self.low)):
             return False
         return self.high is None or value <= self.high
@@ -64,6 +71,11 @@ def between(low: float, high: float) -> Limit:
 
 def one_of(*choices) -> Limit:
     return Limit(choices=tuple(choices))
+
+
+def or_auto(limit: Limit) -> Limit:
+    """``limit``'s range, or ``"auto"`` (a value decided later, e.g. from the target)."""
+    return dataclasses.replace(limit, choices=limit.choices + ("auto",))
 
 
 def check(config: Any, where: str = "config", _prefix: str = "") -> None:
@@ -165,7 +177,8 @@ def _overlay(config: T, values: dict[str, Any], where: str) -> T:
 
 
 def _coerce(value: Any, hint: Any, where: str) -> Any:
-    if hint in (float,) and isinstance(value, (int, float)) and not isinstance(value, bool):
+    options = typing.get_args(hint) if typing.get_origin(hint) in (typing.Union, types.UnionType) else (hint,)
+    if float in options and isinstance(value, (int, float)) and not isinstance(value, bool):
         return float(value)
     if hint in (int,) and isinstance(value, bool):
         raise ConfigError(f"{where}: expected an integer, got {value!r}")

@@ -2,7 +2,7 @@ import dataclasses
 
 import pytest
 
-from echofusion.config import load_config, overlay, to_dict
+from echofusion.config import POSITIVE, load_config, or_auto, overlay, to_dict
 from echofusion.errors import ConfigError
 
 
@@ -43,3 +43,20 @@ def test_load_toml_and_json(tmp_path):
     with pytest.raises(ConfigError):
         load_config(Outer(), tmp_path / "missing.toml")
     assert to_dict(Outer())["inner"]["levels"] == [10, 5, 3]
+
+
+@dataclasses.dataclass(frozen=True)
+class Weighted:
+    weight: float | str = "auto"
+
+    LIMITS = {"weight": or_auto(POSITIVE)}
+
+
+def test_a_setting_can_be_a_number_in_its_range_or_auto():
+    assert overlay(Weighted(), {"weight": 2}).weight == 2.0 and isinstance(overlay(Weighted(), {"weight": 2}).weight, float)
+    assert overlay(Weighted(weight=3.0), {"weight": "auto"}).weight == "auto"
+    for bad in ("heavy", 0, -1.0, True):
+        with pytest.raises(ConfigError, match="weight"):
+            overlay(Weighted(), {"weight": bad})
+    with pytest.raises(ConfigError, match="one of 'auto' or > 0"):
+        overlay(Weighted(), {"weight": "heavy"})

@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 
 from echofusion.config import between
-from echofusion.slam.config import OUTLINE_GATED_TARGETS, TrackingConfig
+from echofusion.slam.config import OUTLINE_GATED_TARGETS, TrackingConfig, structure_weight_for
 
 
 def _compound_config():
@@ -51,8 +51,9 @@ def for_target(config: PipelineConfig, target: str | None) -> PipelineConfig:
     """``config`` with its ``"auto"`` settings that depend on the target decided for ``target`` (the
     segmenter's or the sequence's, e.g. ``"fetal-head"``, ``"phantom"``; None: left as they are):
     for :data:`~echofusion.slam.config.OUTLINE_GATED_TARGETS` (whose outline fixes their pose)
-    ``tracking.relocalise.outline_gate`` is ``"on"`` and ``unpinned`` is ``"search"``, for the
-    others ``"off"`` and ``"lose"``."""
+    ``tracking.relocalise.outline_gate`` is ``"on"``, ``unpinned`` ``"search"`` and
+    ``tracking.structures.joint_weight`` the outline's own, for the others ``"off"``, ``"lose"`` and
+    four times the outline's (:func:`~echofusion.slam.config.structure_weight_for`)."""
     relocalise = config.tracking.relocalise
     if target is None:
         return config
@@ -62,7 +63,7 @@ def for_target(config: PipelineConfig, target: str | None) -> PipelineConfig:
         decided["outline_gate"] = "on" if gated else "off"
     if relocalise.unpinned == "auto":
         decided["unpinned"] = "search" if gated else "lose"
-    if not decided:
-        return config
-    tracking = dataclasses.replace(config.tracking, relocalise=dataclasses.replace(relocalise, **decided))
-    return dataclasses.replace(config, tracking=tracking)
+    tracking = structure_weight_for(config.tracking, target)
+    if decided:
+        tracking = dataclasses.replace(tracking, relocalise=dataclasses.replace(relocalise, **decided))
+    return config if tracking is config.tracking else dataclasses.replace(config, tracking=tracking)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from echofusion.config import FRACTION, NON_NEGATIVE, POSITIVE, between, one_of
+from echofusion.config import FRACTION, NON_NEGATIVE, POSITIVE, between, one_of, or_auto
 
 
 @dataclasses.dataclass
@@ -100,6 +100,14 @@ class RelocaliseConfig:
 # and a network's outline fails its gate often (tuning seeds 9600-9605: 1.20 / 1.36 without, 1.38 / 1.56 with).
 OUTLINE_GATED_TARGETS = ("phantom",)
 
+# The structures' weight in the joint alignment (``structures.joint_weight`` ``"auto"``): four times the
+# outline's where the outline leaves the rotation free (the fetal head, and a Tracker without a target;
+# ``structure_defaults``), the outline's own for OUTLINE_GATED_TARGETS, whose outline fixes the pose and
+# whose network's structures are weak (phantom tuning seeds 9650-9653, shipped INT8 network, one flip:
+# weight 4 1.15 mm / 1.36 deg, 2 0.93 / 1.22, 1 0.87 / 1.13, 0.5 0.90 / 1.25; structures off 2.38 / 6.69).
+STRUCTURE_WEIGHT = 4.0
+STRUCTURE_WEIGHT_OUTLINE_GATED = 1.0
+
 
 @dataclasses.dataclass
 class VolumetricConfig:
@@ -129,7 +137,9 @@ class VolumetricConfig:
                                          # this many times smaller, its raycast too
     max_weight: float = 64.0             # cap of the fused weight per voxel (a running mean beyond it)
     sdf_sigma_mm: float = 0.1            # residual scale (mm) of the point-to-SDF term
-    joint_weight: float = 1.0            # weight of this alignment's equations when aligned jointly with another
+    joint_weight: float | str = 1.0      # weight of this alignment's equations when aligned jointly with another
+                                         # ("auto", the structures' default: decided from the target, see
+                                         # STRUCTURE_WEIGHT)
     confidence: bool = False             # with the segmenter's probability: a boundary point weighs
                                          # (c - confidence_low) / (1 - confidence_low) in [0, 1], c the
                                          # probability's drop across +-confidence_mm of it (a network's
@@ -144,13 +154,14 @@ class VolumetricConfig:
               "huber_mm": POSITIVE, "min_points": NON_NEGATIVE, "inlier_mm": POSITIVE, "min_overlap": FRACTION,
               "min_inlier_ratio": FRACTION, "max_median_mm": POSITIVE, "icp_downsample": between(1, 64),
               "max_weight": POSITIVE, "sdf_sigma_mm": POSITIVE,
-              "joint_weight": POSITIVE, "confidence_low": between(0.0, 0.99), "confidence_mm": POSITIVE}
+              "joint_weight": or_auto(POSITIVE), "confidence_low": between(0.0, 0.99), "confidence_mm": POSITIVE}
 
 
 def structure_defaults() -> VolumetricConfig:
     """The alignment of the target's internal structures (falx, choroid plexus, ventricles, eyes):
-    small shapes, so a shorter truncation than the outline's and fewer points; four times the
-    outline's weight in the joint alignment (measured with the true structures and the network's
+    small shapes, so a shorter truncation than the outline's and fewer points; their weight in the
+    joint alignment decided from the target (``"auto"``, :data:`STRUCTURE_WEIGHT`): for the fetal
+    head four times the outline's (measured with the true structures and the network's
     outline on held-out seeds 9400-9402: 0.35-0.43 mm / 0.34-1.09 deg against 0.53-0.68 mm /
     0.73-2.26 deg at weight 1; weights 2 and 8, on the 2 mm grid, with the shipped network's labels
     of tuning seeds 9600-9605: 1.23 / 1.40 and 1.05 / 1.23 against 1.03 / 1.19 mm / deg).
@@ -169,7 +180,7 @@ def structure_defaults() -> VolumetricConfig:
     mm, sent the demo to needless relocalisations: 2.9 mm / 4.8 deg against 1.3 mm / 2.8 deg)."""
     return VolumetricConfig(spacing_mm=1.0, label_spacing_mm=1.0, truncation_mm=4.0, max_points=1500, min_points=100,
                             min_overlap=0.3, min_inlier_ratio=0.45, max_median_mm=1.3, icp_downsample=1,
-                            joint_weight=4.0)
+                            joint_weight="auto")
 
 
 @dataclasses.dataclass
@@ -188,3 +199,13 @@ class TrackingConfig:
     on_loss: str = "relocalise"
 
     LIMITS = {"on_loss": one_of("relocalise", "reset")}
+
+
+def structure_weight_for(tracking: TrackingConfig, target: str | None) -> TrackingConfig:
+    """``tracking`` with ``structures.joint_weight`` ``"auto"`` decided for ``target``
+    (:data:`STRUCTURE_WEIGHT_OUTLINE_GATED` for :data:`OUTLINE_GATED_TARGETS`, else, None included,
+    :data:`STRUCTURE_WEIGHT`); a number given is kept."""
+    if tracking.structures.joint_weight != "auto":
+        return tracking
+    weight = STRUCTURE_WEIGHT_OUTLINE_GATED if target in OUTLINE_GATED_TARGETS else STRUCTURE_WEIGHT
+    return dataclasses.replace(tracking, structures=dataclasses.replace(tracking.structures, joint_weight=weight))

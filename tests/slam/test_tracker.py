@@ -367,6 +367,25 @@ def test_the_target_decides_the_outline_gate_and_the_unpinned_frames():
     assert (config.tracking.relocalise.outline_gate, config.tracking.relocalise.unpinned) == ("auto", "auto")  # copies
 
 
+def test_the_target_decides_the_structures_weight_in_the_joint_alignment():
+    """``structures.joint_weight`` ``auto``: the outline's own weight (1) for the phantom, whose
+    outline fixes its pose, four times it for the fetal head, whose near-sphere leaves the rotation
+    to the structures (and for a Tracker given no target); a number given stays."""
+    from echofusion.pipeline.config import PipelineConfig, for_target
+
+    def weight(config, target):
+        return for_target(config, target).tracking.structures.joint_weight
+
+    assert PipelineConfig().tracking.structures.joint_weight == "auto"
+    assert weight(PipelineConfig(), "phantom") == 1.0 == PipelineConfig().tracking.volumetric.joint_weight
+    assert weight(PipelineConfig(), "fetal-head") == 4.0
+    assert weight(PipelineConfig(), None) == "auto"
+    assert Tracker(K, W, W, PipelineConfig().tracking).config.structures.joint_weight == 4.0
+    given = PipelineConfig()
+    given.tracking.structures.joint_weight = 2.5
+    assert weight(given, "phantom") == 2.5 and Tracker(K, W, W, given.tracking).config.structures.joint_weight == 2.5
+
+
 def test_constant_velocity_predictions_stay_rigid_over_a_long_sequence():
     """Tracked frames often start from the constant-velocity prediction ``P1 P0^-1 P1``, and
     ``se3.invert`` transposes: without orthonormalising, the rounding error of the rotation grew
