@@ -29,6 +29,7 @@ import dataclasses
 
 import numpy as np
 
+from echofusion.errors import ConfigError
 from echofusion.geometry import se3
 from echofusion.slam.config import VolumetricConfig
 from echofusion.slam.grid import resample_linear, trilinear, trilinear_with_steps
@@ -235,6 +236,10 @@ def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_v
     outline's 76^3 at 2 mm, 1500 points each) for 20 iterations: 25 ms per call on this machine's
     2 cores, 45 ms when each sample took four trilinear gathers (``benchmarks/volumetric.py``)."""
     cfg = pairs[0][0].config
+    for model, _ in pairs:
+        if model.config.joint_weight == "auto":
+            raise ConfigError("joint_weight 'auto' is decided from the target before aligning "
+                              "(slam.config.structure_weight_for)")
     chosen = [_even_subsample(len(obs.points_volume_mm), model.config.max_points) for model, obs in pairs]
     points = [np.asarray(obs.points_volume_mm, float)[k] for (_, obs), k in zip(pairs, chosen)]
     weights = [None if obs.weights is None else np.asarray(obs.weights, float)[k] for (_, obs), k in zip(pairs, chosen)]

@@ -238,3 +238,19 @@ def test_box_updates_keep_the_sampled_field_consistent(edge):
     boxed = m._field.copy()
     m._refresh((0, 0, 0), m.shape)
     assert np.array_equal(boxed, m._field, equal_nan=True)
+
+
+def test_a_joint_weight_left_auto_is_refused_with_a_clear_error(model, edge):
+    """``structures.joint_weight`` ``"auto"`` is decided from the target (``structure_weight_for``)
+    before any alignment; a model built straight from the undecided defaults is refused by name."""
+    import dataclasses
+
+    from echofusion.errors import ConfigError
+    from echofusion.slam.volumetric import align_jointly
+
+    obs = observe_label(head_label(), edge, T_INDEX, (SPACING,) * 3, model.config)
+    undecided = SDFModel.around(obs, (N, N, N), np.eye(4), dataclasses.replace(model.config, joint_weight="auto"))
+    with pytest.raises(ConfigError, match="joint_weight 'auto'"):
+        align_jointly([(model, obs), (undecided, obs)], np.eye(4))
+    T, _ = align_jointly([(model, obs), (model, obs)], np.eye(4))
+    assert _err(T, np.eye(4))[0] < 0.3
