@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 
 from echofusion.config import between
-from echofusion.slam.config import OUTLINE_GATED_TARGETS, TrackingConfig, structure_weight_for
+from echofusion.slam.config import TrackingConfig, decided_for_target
 
 
 def _compound_config():
@@ -49,21 +49,9 @@ class PipelineConfig:
 
 def for_target(config: PipelineConfig, target: str | None) -> PipelineConfig:
     """``config`` with its ``"auto"`` settings that depend on the target decided for ``target`` (the
-    segmenter's or the sequence's, e.g. ``"fetal-head"``, ``"phantom"``; None: left as they are):
-    for :data:`~echofusion.slam.config.OUTLINE_GATED_TARGETS` (whose outline fixes their pose)
-    ``tracking.relocalise.outline_gate`` is ``"on"``, ``unpinned`` ``"search"`` and
-    ``tracking.structures.joint_weight`` the outline's own, for the others ``"off"``, ``"lose"`` and
-    four times the outline's (:func:`~echofusion.slam.config.structure_weight_for`)."""
-    relocalise = config.tracking.relocalise
+    segmenter's or the sequence's, e.g. ``"fetal-head"``, ``"phantom"``; None: left as they are), by
+    :func:`~echofusion.slam.config.decided_for_target`."""
     if target is None:
         return config
-    gated = target in OUTLINE_GATED_TARGETS
-    decided = {}
-    if relocalise.outline_gate == "auto":
-        decided["outline_gate"] = "on" if gated else "off"
-    if relocalise.unpinned == "auto":
-        decided["unpinned"] = "search" if gated else "lose"
-    tracking = structure_weight_for(config.tracking, target)
-    if decided:
-        tracking = dataclasses.replace(tracking, relocalise=dataclasses.replace(relocalise, **decided))
+    tracking = decided_for_target(config.tracking, target)
     return config if tracking is config.tracking else dataclasses.replace(config, tracking=tracking)

@@ -201,11 +201,25 @@ class TrackingConfig:
     LIMITS = {"on_loss": one_of("relocalise", "reset")}
 
 
-def structure_weight_for(tracking: TrackingConfig, target: str | None) -> TrackingConfig:
-    """``tracking`` with ``structures.joint_weight`` ``"auto"`` decided for ``target``
-    (:data:`STRUCTURE_WEIGHT_OUTLINE_GATED` for :data:`OUTLINE_GATED_TARGETS`, else, None included,
-    :data:`STRUCTURE_WEIGHT`); a number given is kept."""
-    if tracking.structures.joint_weight != "auto":
+def decided_for_target(tracking: TrackingConfig, target: str | None) -> TrackingConfig:
+    """``tracking`` with its ``"auto"`` settings that depend on the target decided for ``target``:
+    for :data:`OUTLINE_GATED_TARGETS` (whose outline fixes their pose) ``relocalise.outline_gate``
+    ``"on"``, ``relocalise.unpinned`` ``"search"`` and ``structures.joint_weight``
+    :data:`STRUCTURE_WEIGHT_OUTLINE_GATED`; for any other target, None included (a Tracker given
+    none), ``"off"``, ``"lose"`` and :data:`STRUCTURE_WEIGHT`. Settings given are kept; ``tracking``
+    itself is returned when nothing is decided."""
+    gated = target in OUTLINE_GATED_TARGETS
+    relocalise, structures = tracking.relocalise, tracking.structures
+    decided = {}
+    if relocalise.outline_gate == "auto":
+        decided["outline_gate"] = "on" if gated else "off"
+    if relocalise.unpinned == "auto":
+        decided["unpinned"] = "search" if gated else "lose"
+    if decided:
+        relocalise = dataclasses.replace(relocalise, **decided)
+    if structures.joint_weight == "auto":
+        weight = STRUCTURE_WEIGHT_OUTLINE_GATED if gated else STRUCTURE_WEIGHT
+        structures = dataclasses.replace(structures, joint_weight=weight)
+    if relocalise is tracking.relocalise and structures is tracking.structures:
         return tracking
-    weight = STRUCTURE_WEIGHT_OUTLINE_GATED if target in OUTLINE_GATED_TARGETS else STRUCTURE_WEIGHT
-    return dataclasses.replace(tracking, structures=dataclasses.replace(tracking.structures, joint_weight=weight))
+    return dataclasses.replace(tracking, relocalise=relocalise, structures=structures)

@@ -25,7 +25,7 @@ import numpy as np
 
 from echofusion.errors import ConfigError
 from echofusion.geometry import se3
-from echofusion.slam.config import TrackingConfig, structure_weight_for
+from echofusion.slam.config import TrackingConfig, decided_for_target
 from echofusion.slam.engine import OdometryFailed, TSDFEngine, downsample_depth, scaled_intrinsics
 from echofusion.slam.loss import AlignmentCheck, alignment_residual, jump_ok, residual_ok, valid_depth_ok
 from echofusion.slam.relocalise import candidate_poses, relocalise
@@ -93,7 +93,7 @@ class Tracker:
 
     def __init__(self, K: np.ndarray, width_px: int, height_px: int, config: TrackingConfig | None = None,
                  T_model_from_camera_initial: np.ndarray | None = None, T_volume_from_camera: np.ndarray | None = None):
-        self.config = structure_weight_for(config or TrackingConfig(), None)   # an "auto" left: the fetal head's
+        self.config = decided_for_target(config or TrackingConfig(), None)   # an "auto" left: the fetal head's
         if self.config.on_loss not in ("relocalise", "reset"):
             raise ConfigError(f"on_loss must be 'relocalise' or 'reset', got '{self.config.on_loss}'")
         if self.config.icp.reference not in ("model", "previous"):

@@ -239,7 +239,7 @@ def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_v
     for model, _ in pairs:
         if model.config.joint_weight == "auto":
             raise ConfigError("joint_weight 'auto' is decided from the target before aligning "
-                              "(slam.config.structure_weight_for)")
+                              "(slam.config.decided_for_target)")
     chosen = [_even_subsample(len(obs.points_volume_mm), model.config.max_points) for model, obs in pairs]
     points = [np.asarray(obs.points_volume_mm, float)[k] for (_, obs), k in zip(pairs, chosen)]
     weights = [None if obs.weights is None else np.asarray(obs.weights, float)[k] for (_, obs), k in zip(pairs, chosen)]

@@ -241,7 +241,7 @@ def test_box_updates_keep_the_sampled_field_consistent(edge):
 
 
 def test_a_joint_weight_left_auto_is_refused_with_a_clear_error(model, edge):
-    """``structures.joint_weight`` ``"auto"`` is decided from the target (``structure_weight_for``)
+    """``structures.joint_weight`` ``"auto"`` is decided from the target (``decided_for_target``)
     before any alignment; a model built straight from the undecided defaults is refused by name."""
     import dataclasses
 
