@@ -15,6 +15,10 @@ relocalisation paths that later sequences failed on), apart from the held-out se
     .venv/bin/python benchmarks/tuning.py --target phantom --first-seed 9650 --sequences 4
     .venv/bin/python benchmarks/tuning.py --weights runs/train/snapshots/step_003800.safetensors
     .venv/bin/python benchmarks/tuning.py --baseline-set tracking.structures.label_spacing_mm=2.0
+    .venv/bin/python benchmarks/tuning.py --target phantom --first-seed 9650 --sequences 4 --true-part structures
+
+``--true-part outline|structures`` replaces that part of the network's labels by the truth (the
+simulator's labels, as the oracle segmenter gives them), to measure which part the errors come from.
 
 ``--baseline-set`` also runs a baseline configuration (the ``--config`` files with these values
 instead of ``--set``'s), alternating with the configuration in every repeat, so that their times
@@ -86,6 +90,26 @@ def cached_labels(segmenter, path: Path, cache: Path) -> dict:
     return results
 
 
+def with_true_part(labels: dict, path: Path, part: str) -> dict:
+    """``labels`` ({frame: (probability, mask, structures)}) with ``part`` (``outline``: probability
+    and mask; ``structures``) replaced by the truth of the sequence at ``path`` (the oracle's labels)."""
+    from echofusion.io.sequence import read_sequence
+    from echofusion.segment.oracle import OracleSegmenter
+
+    seq = read_sequence(path)
+    oracle = OracleSegmenter(seq)
+    if part == "structures" and not oracle.gives_structures:
+        raise SystemExit(f"tuning: {path} has no structure labels for --true-part structures")
+    out = {}
+    for i, (probability, mask, structures) in labels.items():
+        truth = oracle.segment(seq.volume(i), frame_index=i)
+        if part == "outline":
+            out[i] = (truth.probability.astype(np.float16), truth.mask, structures)
+        else:
+            out[i] = (probability, mask, truth.structures)
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data", default=str(ROOT / "runs" / "tuning"), help="where the tuning sets live")
@@ -103,6 +127,8 @@ def main() -> None:
     ap.add_argument("--baseline-set", action="append", default=None, metavar="KEY=VALUE",
                     help="also run a baseline: the --config files with these values (JSON) instead of --set's")
     ap.add_argument("--repeats", type=int, default=1, help="runs of each sequence (tracking is not bit-reproducible)")
+    ap.add_argument("--true-part", choices=["outline", "structures"], default=None,
+                    help="replace this part of the network's labels by the truth (the oracle's)")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "tuning.json"))
     args = ap.parse_args()
 
@@ -133,6 +159,8 @@ def main() -> None:
                          args.absent_frames, preset=args.target)
     t0 = time.perf_counter()
     labels = {p: cached_labels(segmenter, p, data / "labels" / key / f"{p.name}.npz") for p in sequences}
+    if args.true_part:
+        labels = {p: with_true_part(labels[p], p, args.true_part) for p in sequences}
     print(f"tuning: labels of {len(sequences)} sequences ready ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
     runs = {name: [] for name in configs}
     with tempfile.TemporaryDirectory() as tmp:
@@ -157,7 +185,7 @@ def main() -> None:
               f"spread {np.ptp(means[:, 0]):.2f} mm / {np.ptp(means[:, 1]):.2f} deg, "
               f"tracking and fusion {means[:, 2].mean():.0f} ms per frame")
     doc = {"benchmark": "tuning", "args": vars(args), "weights": str(weights), "labels_key": key,
-           "overlay": values, "runs": runs["configuration"], "baseline_overlay": baseline_values,
+           "overlay": values, "true_part": args.true_part, "runs": runs["configuration"], "baseline_overlay": baseline_values,
            "baseline_runs": runs.get("baseline"), "machine": f"{platform.processor() or platform.machine()}, "
            f"{os.cpu_count()} cores", "seconds": time.perf_counter() - t0}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
