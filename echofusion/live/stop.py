@@ -3,17 +3,25 @@
 A first SIGINT (Ctrl-C) or SIGTERM asks the run to stop after the frame in hand; the run then
 writes its run folder. A second one interrupts at once (``KeyboardInterrupt``): the run folder,
 being built in a staging folder, is then not put in place, and OUT keeps what it held before.
+
+The signal handler takes no lock and writes its message straight to file descriptor 2: Python runs
+it in the main thread between two bytecodes, possibly while that thread holds the lock of the
+``threading.Event`` it waits on (``Event.set`` there would wait for ever on its own lock) or is
+inside a write to ``sys.stderr`` (a reentrant write raises). :meth:`StopWatch.wait` therefore also
+looks at the flag the handler sets, every ``SIGNAL_POLL_S``.
 """
 
 from __future__ import annotations
 
 import contextlib
 import dataclasses
+import os
 import signal
 import threading
 import time
 from pathlib import Path
 
+SIGNAL_POLL_S = 0.05   # how soon a wait sees a stop that a signal handler asked for
 
 @dataclasses.dataclass
 class StopConditions:
@@ -52,9 +60,15 @@ class StopWatch:
         self._last = self.clock()
 
     def request(self, why: str) -> None:
-        """Ask the loop to stop (thread-safe; what a signal handler calls)."""
-        self.signalled = self.signalled or why
+        """Ask the loop to stop (thread-safe; from another thread, not from a signal handler, which
+        calls :meth:`request_from_signal`)."""
+        self.request_from_signal(why)
         self._event.set()
+
+    def request_from_signal(self, why: str) -> None:
+        """Ask the loop to stop without taking a lock (safe in a signal handler); a :meth:`wait`
+        sees it within ``SIGNAL_POLL_S``."""
+        self.signalled = self.signalled or why
 
     def reason(self) -> str | None:
         """Why the loop should stop now, or None to go on."""
@@ -70,8 +84,13 @@ class StopWatch:
         return None
 
     def wait(self, seconds: float) -> None:
-        """Sleep up to ``seconds``, waking early when a stop is requested."""
-        self._event.wait(seconds)
+        """Sleep up to ``seconds`` (wall time), waking early when a stop is requested: at once from
+        :meth:`request`, within ``SIGNAL_POLL_S`` from :meth:`request_from_signal`."""
+        deadline = time.monotonic() + seconds
+        while not self.signalled:
+            left = deadline - time.monotonic()
+            if left <= 0 or self._event.wait(min(left, SIGNAL_POLL_S)):
+                return
 
 
 @contextlib.contextmanager
@@ -87,11 +106,11 @@ def stop_on_signals(watch: StopWatch):
     def handler(signum, _frame):
         if watch.signalled:
             raise KeyboardInterrupt
-        watch.request(f"{names.get(signum, signum)} received")
-        import sys
-
-        print(f"\nechofusion: {names.get(signum, signum)}: finishing the run "
-              "(again to abort without writing it)", file=sys.stderr, flush=True)
+        watch.request_from_signal(f"{names.get(signum, signum)} received")
+        message = (f"\nechofusion: {names.get(signum, signum)}: finishing the run "
+                   "(again to abort without writing it)\n")
+        with contextlib.suppress(OSError):
+            os.write(2, message.encode())
 
     previous = {s: signal.signal(s, handler) for s in names}
     try:

@@ -112,9 +112,6 @@ def communicate_or_kill(proc, timeout_s: float = 120.0):
         raise
 
 
-@pytest.mark.xfail(strict=False, raises=subprocess.TimeoutExpired,
-                   reason="known defect: in one clean-clone CI run under load the first SIGINT got no answer "
-                          "(no handler message, no exit) within 300 s; not reproduced in three other runs")
 def test_ctrl_c_finishes_the_run_and_a_second_signal_aborts_it(simulated, tmp_path):
     seq_dir, batch, config = simulated
     seq = read_sequence(seq_dir)
