@@ -129,7 +129,7 @@ class InterruptedWhileWriting(RecordingPipeline):
             raise AssertionError("not interrupted")
 
 
-def test_ctrl_c_twice_while_the_run_is_written_leaves_no_run(tmp_path, capsys):
+def test_ctrl_c_twice_while_the_run_is_written_leaves_no_run(tmp_path, capfd):
     folder, out = tmp_path / "export", tmp_path / "run"
     folder.mkdir()
     Exporter(folder, random_volumes(2)).run()
@@ -139,4 +139,4 @@ def test_ctrl_c_twice_while_the_run_is_written_leaves_no_run(tmp_path, capsys):
         run_live(source, run, StopWatch(StopConditions(max_frames=2)), poll_s=0.01)
     assert not out.exists()                                    # nothing that could pass for a run
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".run")] == []   # no staging left
-    assert "again to abort" in capsys.readouterr().err
+    assert "again to abort" in capfd.readouterr().err        # written to fd 2 (no lock in a handler)
