@@ -91,8 +91,8 @@ def add_structure_labels(folder: Path, cfg) -> None:
 
 
 class CachedSegmenter:
-    """A segmenter's results per frame index, computed once and reused by the pipeline (held as
-    float16 probability and uint8 mask)."""
+    """A segmenter's results per frame index, computed once and reused by the pipeline: (float16
+    probability, uint8 mask, uint8 structures or None, float16 structure probability or None)."""
 
     def __init__(self, results: dict):
         self.results = results
@@ -100,13 +100,16 @@ class CachedSegmenter:
     def segment(self, volume, frame_index=None):
         from echofusion.segment.base import SegmentationResult
 
-        probability, mask, structures = self.results[frame_index]
-        return SegmentationResult(probability=probability.astype(np.float32), mask=mask, structures=structures)
+        probability, mask, structures, structure_probability = self.results[frame_index]
+        return SegmentationResult(probability=probability.astype(np.float32), mask=mask, structures=structures,
+                                  structure_probability=None if structure_probability is None
+                                  else structure_probability.astype(np.float32))
 
 
 def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
     """Dice, surface distances per side and foreground on frames without the head, over every frame
-    of ``sequences``; returns (figures, {sequence path: {frame: (probability float16, mask)}})."""
+    of ``sequences``; returns (figures, {sequence path: {frame: (probability float16, mask, structures,
+    structure probability float16)}}) for :class:`CachedSegmenter`."""
     from echofusion.evaluate.segmentation import dice
     from echofusion.geometry import se3
     from echofusion.io.mesh import read_mesh
@@ -126,7 +129,9 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
             result = segmenter.segment(volume, frame_index=i)
             seconds += time.perf_counter() - t
             n += 1
-            cache[path][i] = (result.probability.astype(np.float16), result.mask, result.structures)
+            q = result.structure_probability
+            cache[path][i] = (result.probability.astype(np.float16), result.mask, result.structures,
+                              None if q is None else q.astype(np.float16))
             pred = result.mask > 0
             inner = seq.extra_volume(i, "structure_label")
             if result.structures is not None and inner is not None and inner.array.any():

@@ -68,21 +68,25 @@ def parse_overlay(items: list[str]) -> dict:
 
 
 def cached_labels(segmenter, path: Path, cache: Path) -> dict:
-    """{frame: (probability float16, mask, structures)} of ``segmenter`` on the sequence ``path``,
-    read from ``cache`` (an .npz written once, then renamed) or computed and written."""
+    """{frame: (probability float16, mask, structures, structure probability float16)} of
+    ``segmenter`` on the sequence ``path``, read from ``cache`` (an .npz written once, then renamed)
+    or computed and written (structures and their probability None without them; the probability
+    None in caches written before it was kept)."""
     from echofusion.io.sequence import read_sequence
 
     if cache.is_file():
         z = np.load(cache, allow_pickle=False)
-        return {i: (z[f"p{i}"], z[f"m{i}"], z[f"s{i}"] if f"s{i}" in z else None) for i in range(int(z["n"]))}
+        return {i: (z[f"p{i}"], z[f"m{i}"], z[f"s{i}"] if f"s{i}" in z else None,
+                    z[f"q{i}"] if f"q{i}" in z else None) for i in range(int(z["n"]))}
     seq = read_sequence(path)
     results, arrays = {}, {"n": np.array(len(seq))}
     for i in range(len(seq)):
         r = segmenter.segment(seq.volume(i), frame_index=i)
-        results[i] = (r.probability.astype(np.float16), r.mask, r.structures)
+        q = None if r.structure_probability is None else r.structure_probability.astype(np.float16)
+        results[i] = (r.probability.astype(np.float16), r.mask, r.structures, q)
         arrays[f"p{i}"], arrays[f"m{i}"] = results[i][0], r.mask
         if r.structures is not None:
-            arrays[f"s{i}"] = r.structures
+            arrays[f"s{i}"], arrays[f"q{i}"] = r.structures, q
     cache.parent.mkdir(parents=True, exist_ok=True)
     partial = cache.with_name(cache.name + ".partial.npz")
     np.savez_compressed(partial, **arrays)
@@ -91,8 +95,9 @@ def cached_labels(segmenter, path: Path, cache: Path) -> dict:
 
 
 def with_true_part(labels: dict, path: Path, part: str) -> dict:
-    """``labels`` ({frame: (probability, mask, structures)}) with ``part`` (``outline``: probability
-    and mask; ``structures``) replaced by the truth of the sequence at ``path`` (the oracle's labels)."""
+    """``labels`` ({frame: (probability, mask, structures, structure probability)}) with ``part``
+    (``outline``: probability and mask; ``structures``, and their probability: the truth as 0 / 1)
+    replaced by the truth of the sequence at ``path`` (the oracle's labels)."""
     from echofusion.io.sequence import read_sequence
     from echofusion.segment.oracle import OracleSegmenter
 
@@ -101,12 +106,13 @@ def with_true_part(labels: dict, path: Path, part: str) -> dict:
     if part == "structures" and not oracle.gives_structures:
         raise SystemExit(f"tuning: {path} has no structure labels for --true-part structures")
     out = {}
-    for i, (probability, mask, structures) in labels.items():
+    for i, (probability, mask, structures, structure_probability) in labels.items():
         truth = oracle.segment(seq.volume(i), frame_index=i)
         if part == "outline":
-            out[i] = (truth.probability.astype(np.float16), truth.mask, structures)
+            out[i] = (truth.probability.astype(np.float16), truth.mask, structures, structure_probability)
         else:
-            out[i] = (probability, mask, truth.structures)
+            q = None if truth.structures is None else truth.structures.astype(np.float16)
+            out[i] = (probability, mask, truth.structures, q)
     return out
 
 
