@@ -88,10 +88,9 @@ def make_geometry(sector, config) -> Geometry:
     camera = camera_from_sector(sector, config.image_size_px)
     T = camera.T_volume_from_camera
     tracker = Tracker(camera.K(), camera.width_px, camera.height_px, config.tracking, T, T_volume_from_camera=T)
-    tracking = tracker.config            # with what the target left "auto" decided, as the tracker reads it
-    volumetric = tracking.volumetric.enabled
-    labels = LabelObserver(sector, tracking.volumetric) if volumetric else None
-    structures = LabelObserver(sector, tracking.structures) if volumetric and tracking.structures.enabled else None
+    volumetric = config.tracking.volumetric.enabled
+    labels = LabelObserver(sector, config.tracking.volumetric) if volumetric else None
+    structures = LabelObserver(sector, config.tracking.structures) if volumetric and config.tracking.structures.enabled else None
     return Geometry(sector, camera, DepthRenderer(camera), tracker, labels, structures)
 
 

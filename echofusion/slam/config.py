@@ -108,16 +108,6 @@ OUTLINE_GATED_TARGETS = ("phantom",)
 STRUCTURE_WEIGHT = 4.0
 STRUCTURE_WEIGHT_OUTLINE_GATED = 1.0
 
-# Whether a boundary point weighs by the network's confidence in it (``volumetric.confidence`` and
-# ``structures.confidence`` ``"auto"``; ``label_observation.boundary_confidence``), per target. On for
-# OUTLINE_GATED_TARGETS: phantom tuning seeds 9650-9653 (shipped INT8 network, one flip, 2026-12-23)
-# 0.87 mm / 1.13 deg off, structures only (low 0.5) 0.84 / 1.09, structures only (0.8) 0.82 / 1.08,
-# both (0.8) 0.78 / 1.00, every sequence closer or within 0.01 mm / 0.01 deg. Off for the fetal head,
-# whose structures' boundaries are sharp (tuning seeds 9600-9605: outline 1.17 / 1.39 and a lost run
-# against 1.21 / 1.37 off; structures 1.23 / 1.38 against 1.20 / 1.35; ``docs/tracking.md``).
-CONFIDENCE = False
-CONFIDENCE_OUTLINE_GATED = True
-
 
 @dataclasses.dataclass
 class VolumetricConfig:
@@ -150,11 +140,10 @@ class VolumetricConfig:
     joint_weight: float | str = 1.0      # weight of this alignment's equations when aligned jointly with another
                                          # ("auto", the structures' default: decided from the target, see
                                          # STRUCTURE_WEIGHT)
-    confidence: bool | str = "auto"      # with the segmenter's probability: a boundary point weighs
+    confidence: bool = False             # with the segmenter's probability: a boundary point weighs
                                          # (c - confidence_low) / (1 - confidence_low) in [0, 1], c the
                                          # probability's drop across +-confidence_mm of it (a network's
-                                         # blurred boundary is less exact); off: all weigh 1; "auto":
-                                         # decided from the target (CONFIDENCE)
+                                         # blurred boundary is less exact); off: all weigh 1
     confidence_low: float = 0.8
     confidence_mm: float = 2.0
 
@@ -165,8 +154,7 @@ class VolumetricConfig:
               "huber_mm": POSITIVE, "min_points": NON_NEGATIVE, "inlier_mm": POSITIVE, "min_overlap": FRACTION,
               "min_inlier_ratio": FRACTION, "max_median_mm": POSITIVE, "icp_downsample": between(1, 64),
               "max_weight": POSITIVE, "sdf_sigma_mm": POSITIVE,
-              "joint_weight": or_auto(POSITIVE), "confidence": one_of(True, False, "auto"),
-              "confidence_low": between(0.0, 0.99), "confidence_mm": POSITIVE}
+              "joint_weight": or_auto(POSITIVE), "confidence_low": between(0.0, 0.99), "confidence_mm": POSITIVE}
 
 
 def structure_defaults() -> VolumetricConfig:
@@ -218,16 +206,10 @@ def decided_for_target(tracking: TrackingConfig, target: str | None) -> Tracking
     for :data:`OUTLINE_GATED_TARGETS` (whose outline fixes their pose) ``relocalise.outline_gate``
     ``"on"``, ``relocalise.unpinned`` ``"search"`` and ``structures.joint_weight``
     :data:`STRUCTURE_WEIGHT_OUTLINE_GATED`; for any other target, None included (a Tracker given
-    none), ``"off"``, ``"lose"`` and :data:`STRUCTURE_WEIGHT`; the outline's and the structures'
-    ``confidence`` :data:`CONFIDENCE_OUTLINE_GATED` or :data:`CONFIDENCE`. Settings given are kept;
-    ``tracking`` itself is returned when nothing is decided."""
+    none), ``"off"``, ``"lose"`` and :data:`STRUCTURE_WEIGHT`. Settings given are kept; ``tracking``
+    itself is returned when nothing is decided."""
     gated = target in OUTLINE_GATED_TARGETS
-    confidence = CONFIDENCE_OUTLINE_GATED if gated else CONFIDENCE
-    volumetric, relocalise, structures = tracking.volumetric, tracking.relocalise, tracking.structures
-    if volumetric.confidence == "auto":
-        volumetric = dataclasses.replace(volumetric, confidence=confidence)
-    if structures.confidence == "auto":
-        structures = dataclasses.replace(structures, confidence=confidence)
+    relocalise, structures = tracking.relocalise, tracking.structures
     decided = {}
     if relocalise.outline_gate == "auto":
         decided["outline_gate"] = "on" if gated else "off"
@@ -238,6 +220,6 @@ def decided_for_target(tracking: TrackingConfig, target: str | None) -> Tracking
     if structures.joint_weight == "auto":
         weight = STRUCTURE_WEIGHT_OUTLINE_GATED if gated else STRUCTURE_WEIGHT
         structures = dataclasses.replace(structures, joint_weight=weight)
-    if volumetric is tracking.volumetric and relocalise is tracking.relocalise and structures is tracking.structures:
+    if relocalise is tracking.relocalise and structures is tracking.structures:
         return tracking
-    return dataclasses.replace(tracking, volumetric=volumetric, relocalise=relocalise, structures=structures)
+    return dataclasses.replace(tracking, relocalise=relocalise, structures=structures)

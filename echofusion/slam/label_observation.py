@@ -109,8 +109,7 @@ def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np
     sector); ``edge_mm`` from :func:`sector_edge_distance_mm` on the same grid, or already on the
     coarse grid when ``label_spacing_mm`` coarsens it (:func:`observation_edge_mm`, once per sequence).
     ``probability``: the segmenter's (Z, Y, X) on the mask's grid, which weighs the points
-    (:func:`boundary_confidence`) when ``confidence`` is True (``"auto"`` must be decided from the
-    target first: a :class:`ConfigError`)."""
+    (:func:`boundary_confidence`) when ``confidence`` is on."""
     mask = np.asarray(mask, bool)
     spacing = np.asarray(spacing_zyx_mm, float)
     fine_T_volume_from_index = T_volume_from_index = np.asarray(T_volume_from_index, float)
@@ -140,10 +139,7 @@ def observe_label(mask: np.ndarray, edge_mm: np.ndarray, T_volume_from_index: np
     sdf[box], valid[box] = sdf_box, valid_box
     points = se3.apply(T_volume_from_index, verts_zyx[:, ::-1] + lo[::-1])
     weights = None
-    if probability is not None and config.confidence == "auto":
-        raise ConfigError("confidence 'auto' is decided from the target before observing a label "
-                          "(slam.config.decided_for_target)")
-    if probability is not None and config.confidence is True:
+    if probability is not None and config.confidence:
         weights = boundary_confidence(probability, fine_T_volume_from_index, points, config)
     return LabelObservation(points, sdf, valid, T_volume_from_index, weights)
 

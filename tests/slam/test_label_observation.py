@@ -3,7 +3,6 @@
 import numpy as np
 import pytest
 
-from echofusion.errors import ConfigError
 from echofusion.geometry import se3
 from echofusion.geometry.sector import SectorGeometry
 from echofusion.slam.config import VolumetricConfig
@@ -68,14 +67,10 @@ def test_observed_label_points_weigh_by_the_probability_only_when_asked():
     mask = p > 0.5
     edge = sector_edge_distance_mm(np.ones(mask.shape, bool), (1.0, 1.0, 1.0))
     on = observe_label(mask, edge, np.eye(4), (1.0, 1.0, 1.0), VolumetricConfig(confidence=True), p)
-    off = observe_label(mask, edge, np.eye(4), (1.0, 1.0, 1.0), VolumetricConfig(confidence=False), p)
+    off = observe_label(mask, edge, np.eye(4), (1.0, 1.0, 1.0), VolumetricConfig(), p)
     assert off.weights is None
     assert on.weights.shape == (len(on.points_volume_mm),) and len(on.points_volume_mm) > 200
     assert np.all(on.weights > 0.9)                        # a sharp boundary: full confidence
-    # "auto" (the default) is decided from the target first; left undecided it is an error, not a guess
-    with pytest.raises(ConfigError, match="decided_for_target"):
-        observe_label(mask, edge, np.eye(4), (1.0, 1.0, 1.0), VolumetricConfig(), p)
-    assert observe_label(mask, edge, np.eye(4), (1.0, 1.0, 1.0), VolumetricConfig()).weights is None
 
 
 def _thin_slab_expected_half_width_mm(thickness_mm: float, sigma_mm: float) -> float:

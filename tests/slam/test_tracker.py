@@ -386,34 +386,6 @@ def test_the_target_decides_the_structures_weight_in_the_joint_alignment():
     assert weight(given, "phantom") == 2.5 and Tracker(K, W, W, given.tracking).config.structures.joint_weight == 2.5
 
 
-def test_the_target_decides_whether_boundary_points_weigh_by_the_network_confidence():
-    """``volumetric.confidence`` and ``structures.confidence`` ``auto``: on for the phantom, off for
-    the fetal head and for a Tracker given no target; the run's label observers read the tracker's
-    decision; a value given stays."""
-    from echofusion.geometry.sector import SectorGeometry
-    from echofusion.pipeline.config import PipelineConfig, for_target
-    from echofusion.pipeline.stages import make_geometry
-
-    sector = SectorGeometry(apex_mm=(32.0, -10.0, 32.0), azimuth_fov_deg=70.0, elevation_fov_deg=60.0,
-                            radius_min_mm=15.0, radius_max_mm=72.0)
-
-    def confidence(config, target):
-        tracking = for_target(config, target).tracking
-        return tracking.volumetric.confidence, tracking.structures.confidence
-
-    assert PipelineConfig().tracking.volumetric.confidence == "auto" == PipelineConfig().tracking.structures.confidence
-    assert confidence(PipelineConfig(), "phantom") == (True, True)
-    assert confidence(PipelineConfig(), "fetal-head") == (False, False)
-    assert confidence(PipelineConfig(), None) == ("auto", "auto")
-    geometry = make_geometry(sector, PipelineConfig())               # no target: the tracker decides
-    assert (geometry.labels.config.confidence, geometry.structures.config.confidence) == (False, False)
-    phantom = make_geometry(sector, for_target(PipelineConfig(), "phantom"))
-    assert (phantom.labels.config.confidence, phantom.structures.config.confidence) == (True, True)
-    given = PipelineConfig()
-    given.tracking.structures.confidence = False
-    assert confidence(given, "phantom") == (True, False)
-
-
 def test_constant_velocity_predictions_stay_rigid_over_a_long_sequence():
     """Tracked frames often start from the constant-velocity prediction ``P1 P0^-1 P1``, and
     ``se3.invert`` transposes: without orthonormalising, the rounding error of the rotation grew
