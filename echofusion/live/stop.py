@@ -5,10 +5,10 @@ writes its run folder. A second one interrupts at once (``KeyboardInterrupt``): 
 being built in a staging folder, is then not put in place, and OUT keeps what it held before.
 
 The signal handler takes no lock and writes its message straight to file descriptor 2: Python runs
-it in the main thread between two bytecodes, possibly while that thread holds the lock of the
-``threading.Event`` it waits on (``Event.set`` there would wait for ever on its own lock) or is
-inside a write to ``sys.stderr`` (a reentrant write raises). :meth:`StopWatch.wait` therefore also
-looks at the flag the handler sets, every ``SIGNAL_POLL_S``.
+it in the main thread between two bytecodes, possibly while that thread holds a lock it would need
+(a ``threading.Event``'s, which a loop waiting on it holds between its waits: ``Event.set`` there
+waited for ever) or is inside a write to ``sys.stderr`` (a reentrant write raises). So a stop is a
+plain flag, and :meth:`StopWatch.wait` sleeps in slices of ``SIGNAL_POLL_S``, looking at it.
 """
 
 from __future__ import annotations
@@ -21,7 +21,8 @@ import threading
 import time
 from pathlib import Path
 
-SIGNAL_POLL_S = 0.05   # how soon a wait sees a stop that a signal handler asked for
+SIGNAL_POLL_S = 0.05   # how soon a wait sees a requested stop
+
 
 @dataclasses.dataclass
 class StopConditions:
@@ -53,21 +54,14 @@ class StopWatch:
         self.frames = 0
         self._last = clock()
         self.signalled: str | None = None      # set by the signal handler (or by another thread)
-        self._event = threading.Event()
 
     def frame_done(self) -> None:
         self.frames += 1
         self._last = self.clock()
 
     def request(self, why: str) -> None:
-        """Ask the loop to stop (thread-safe; from another thread, not from a signal handler, which
-        calls :meth:`request_from_signal`)."""
-        self.request_from_signal(why)
-        self._event.set()
-
-    def request_from_signal(self, why: str) -> None:
-        """Ask the loop to stop without taking a lock (safe in a signal handler); a :meth:`wait`
-        sees it within ``SIGNAL_POLL_S``."""
+        """Ask the loop to stop: a flag, no lock (safe in a signal handler and from another thread);
+        a :meth:`wait` sees it within ``SIGNAL_POLL_S``."""
         self.signalled = self.signalled or why
 
     def reason(self) -> str | None:
@@ -84,13 +78,10 @@ class StopWatch:
         return None
 
     def wait(self, seconds: float) -> None:
-        """Sleep up to ``seconds`` (wall time), waking early when a stop is requested: at once from
-        :meth:`request`, within ``SIGNAL_POLL_S`` from :meth:`request_from_signal`."""
+        """Sleep up to ``seconds`` (wall time), waking within ``SIGNAL_POLL_S`` of a :meth:`request`."""
         deadline = time.monotonic() + seconds
-        while not self.signalled:
-            left = deadline - time.monotonic()
-            if left <= 0 or self._event.wait(min(left, SIGNAL_POLL_S)):
-                return
+        while not self.signalled and (left := deadline - time.monotonic()) > 0:
+            time.sleep(min(left, SIGNAL_POLL_S))
 
 
 @contextlib.contextmanager
@@ -106,7 +97,7 @@ def stop_on_signals(watch: StopWatch):
     def handler(signum, _frame):
         if watch.signalled:
             raise KeyboardInterrupt
-        watch.request_from_signal(f"{names.get(signum, signum)} received")
+        watch.request(f"{names.get(signum, signum)} received")
         message = (f"\nechofusion: {names.get(signum, signum)}: finishing the run "
                    "(again to abort without writing it)\n")
         with contextlib.suppress(OSError):

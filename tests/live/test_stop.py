@@ -1,5 +1,5 @@
 """StopWatch: the stop file, the frame budget, the idle timeout and a requested stop (a fake clock); its
-wait and the signal handler (a signal while the wait holds its lock)."""
+wait and the signal handler (a signal during the wait)."""
 
 import subprocess
 import sys
@@ -43,27 +43,24 @@ def test_bad_conditions_are_input_errors(kwargs):
         StopConditions(**kwargs)
 
 
-# The main thread holds the lock of the Event that StopWatch.wait waits on when the signal arrives
-# (Python runs the handler there, between two bytecodes): the handler must neither take that lock
-# (Event.set would wait for ever) nor print through sys.stderr's buffer. Run apart: a deadlock
-# there is a hung child, killed by the timeout, not a hung test session.
-_SIGNAL_WHILE_LOCKED = """
-import os, signal, sys, time
+# A signal while the main thread sleeps in StopWatch.wait (Python runs the handler there, between
+# two bytecodes): the handler takes no lock and does not print through sys.stderr's buffer (it once
+# called Event.set while the waiting thread held that Event's lock, and hung). Run apart: a hang
+# there is a child killed by the timeout, not a hung test session.
+_SIGNAL_DURING_WAIT = """
+import os, signal, threading, time
 from echofusion.live.stop import StopConditions, StopWatch, stop_on_signals
 watch = StopWatch(StopConditions())
 with stop_on_signals(watch):
-    with watch._event._cond:                      # as inside Event.wait, between its waits
-        os.kill(os.getpid(), signal.SIGINT)
-        for _ in range(100000):
-            pass                                  # the handler runs here
+    threading.Timer(0.2, os.kill, args=(os.getpid(), signal.SIGINT)).start()
     t0 = time.monotonic()
     watch.wait(120.0)                             # wakes on the handler's flag, not after 120 s
     print(watch.reason(), round(time.monotonic() - t0, 1))
 """
 
 
-def test_a_signal_that_comes_while_the_wait_holds_its_lock_stops_the_run():
-    proc = subprocess.run([sys.executable, "-c", _SIGNAL_WHILE_LOCKED], capture_output=True, text=True,
+def test_a_signal_during_the_wait_stops_the_run():
+    proc = subprocess.run([sys.executable, "-c", _SIGNAL_DURING_WAIT], capture_output=True, text=True,
                           timeout=60)
     assert proc.returncode == 0, proc.stderr
     reason, waited_s = proc.stdout.rsplit(" ", 1)
@@ -72,7 +69,7 @@ def test_a_signal_that_comes_while_the_wait_holds_its_lock_stops_the_run():
     assert "Ctrl-C (SIGINT): finishing the run" in proc.stderr
 
 
-def test_wait_returns_at_once_on_a_request_from_another_thread_and_sleeps_otherwise():
+def test_wait_returns_early_on_a_request_from_another_thread_and_sleeps_otherwise():
     w = StopWatch(StopConditions())
     t0 = time.monotonic()
     w.wait(0.2)
