@@ -181,27 +181,37 @@ AUGMENTATIONS = ("paper", "domain")
 
 
 def patch_transforms(patch_size: int = 64, noise_std: float = 0.02, flip_prob: float = 0.5, pos: float = 1.0,
-                     neg: float = 1.0, augment: bool = True, augmentation: str = "domain"):
+                     neg: float = 1.0, augment: bool = True, augmentation: str = "domain", structures: float = 0.0):
     """The MONAI dict transform that turns ``{"image": (1, Z, Y, X) float32 normalised, "label": (1, Z,
     Y, X)}`` into one training patch ``{"image": (1, P, P, P), "label": (1, P, P, P)}``.
+
+    Patch centres: on a target voxel (any class > 0) with relative frequency ``pos``, on background
+    with ``neg`` (``RandCropByPosNegLabeld``). ``structures`` > 0 (labels with the internal
+    structures' class 2): centres drawn per class instead (``RandCropByLabelClassesd``, ratios
+    ``neg`` : ``pos`` : ``structures`` for background, the target outside the structures and the
+    structures); a class a frame lacks is left out of that frame's draw.
 
     ``augmentation="paper"``: additive Gaussian noise (sigma ``noise_std``) and flips on each axis.
     ``"domain"`` adds what other scanners and settings change: random rotation (up to 15 degrees)
     and scaling (up to 12 %), a coarser resolution (``RandSimulateLowResolutiond``), blur, contrast
     (gamma 0.7-1.5), intensity scale and shift, a smooth multiplicative bias field (depth gain), and
     noise of a random sigma up to ``2.5 * noise_std``."""
-    from monai.transforms import (Compose, RandAdjustContrastd, RandAffined, RandBiasFieldd, RandCropByPosNegLabeld,
+    from monai.transforms import (Compose, RandAdjustContrastd, RandAffined, RandBiasFieldd, RandCropByLabelClassesd,
+                                  RandCropByPosNegLabeld,
                                   RandFlipd, RandGaussianNoised, RandGaussianSmoothd, RandScaleIntensityd,
                                   RandShiftIntensityd, RandSimulateLowResolutiond, SpatialPadd)
 
     if augmentation not in AUGMENTATIONS:
         raise InputError(f"unknown augmentation {augmentation!r} (choose {' or '.join(AUGMENTATIONS)})")
     keys = ["image", "label"]
-    steps = [
-        SpatialPadd(keys=keys, spatial_size=(patch_size,) * 3),
-        RandCropByPosNegLabeld(keys=keys, label_key="label", spatial_size=(patch_size,) * 3,
-                               pos=pos, neg=neg, num_samples=1),
-    ]
+    if structures > 0:
+        crop = RandCropByLabelClassesd(keys=keys, label_key="label", spatial_size=(patch_size,) * 3,
+                                       ratios=[neg, pos, structures], num_classes=STRUCTURE_CLASS + 1,
+                                       num_samples=1, warn=False)
+    else:
+        crop = RandCropByPosNegLabeld(keys=keys, label_key="label", spatial_size=(patch_size,) * 3,
+                                      pos=pos, neg=neg, num_samples=1)
+    steps = [SpatialPadd(keys=keys, spatial_size=(patch_size,) * 3), crop]
     if augment and augmentation == "domain":
         steps += [
             RandAffined(keys=keys, prob=0.3, rotate_range=(0.26,) * 3, scale_range=(0.12,) * 3,

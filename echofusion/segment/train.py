@@ -30,7 +30,8 @@ from echofusion.config import FRACTION, NON_NEGATIVE, POSITIVE, Limit, between, 
 from echofusion.errors import InputError
 from echofusion.io.atomic import write_text
 from echofusion.segment.accuracy import dice
-from echofusion.segment.network import NetworkConfig, Normalisation
+from echofusion.segment.boundary_loss import BoundaryLoss
+from echofusion.segment.network import STRUCTURE_CLASS, NetworkConfig, Normalisation
 
 
 @dataclasses.dataclass
@@ -70,6 +71,10 @@ class TrainConfig:
     loss: str = "ce"                    # "ce" (the paper's cross-entropy) or "dice_ce" (MONAI's DiceCELoss: the
                                         # weighted cross-entropy plus a soft Dice over the foreground classes)
     dice_weight: float = 1.0            # the Dice term's weight in "dice_ce"
+    boundary_weight: float = 0.0        # "dice_ce" plus this times the structures' boundary loss (Kervadec:
+                                        # probability times signed distance to the true boundary, boundary_loss.py)
+    structure_patches: float = 0.0      # relative frequency of patch centres on internal-structure voxels
+                                        # (3 classes; 0: centres on target/background only, by pos and neg)
     network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
 
     LIMITS = {"patch_size": between(8, 512), "batch_size": between(1, 4096), "learning_rate": Limit(0.0, 10.0, True),
@@ -80,7 +85,8 @@ class TrainConfig:
               "log_every": between(1, 10**9), "checkpoint_every": between(1, 10**9), "seed": NON_NEGATIVE,
               "spacing_mm": POSITIVE, "max_frames_per_sequence": between(1, 10**9),
               "normalisation": one_of("percentile", "linear"), "augmentation": one_of("domain", "paper"),
-              "structure_weight": POSITIVE, "loss": one_of("ce", "dice_ce"), "dice_weight": NON_NEGATIVE}
+              "structure_weight": POSITIVE, "loss": one_of("ce", "dice_ce"), "dice_weight": NON_NEGATIVE,
+              "boundary_weight": NON_NEGATIVE, "structure_patches": NON_NEGATIVE}
 
 
 # ---------------------------------------------------------------- checkpoints (no pickle)
@@ -214,7 +220,11 @@ def make_loss(config: TrainConfig, device):
 
     dice_ce = DiceCELoss(include_background=False, to_onehot_y=True, softmax=True, batch=True, weight=weight,
                          lambda_dice=config.dice_weight, lambda_ce=1.0)
-    return lambda logits, labels: dice_ce(logits, labels[:, None])
+    if not config.boundary_weight:
+        return lambda logits, labels: dice_ce(logits, labels[:, None])
+    boundary = BoundaryLoss(STRUCTURE_CLASS)
+    return lambda logits, labels: (dice_ce(logits, labels[:, None])
+                                   + config.boundary_weight * boundary(logits, labels))
 
 
 def validation_score(val: dict) -> float:
@@ -252,6 +262,12 @@ def _check_config(config: TrainConfig) -> None:
         raise InputError(f"min_lr_fraction must be in [0, 1], got {config.min_lr_fraction}")
     if config.learning_rate <= 0 or config.batch_size < 1 or config.max_steps < 1:
         raise InputError("learning_rate, batch_size and max_steps must be positive")
+    if config.boundary_weight and config.network.out_channels < 3:
+        raise InputError("boundary_weight needs a network with the internal structures' class (out_channels = 3)")
+    if config.boundary_weight and config.loss != "dice_ce":
+        raise InputError(f"boundary_weight needs loss = \"dice_ce\", got loss = {config.loss!r}")
+    if config.structure_patches and config.network.out_channels < 3:
+        raise InputError("structure_patches needs a network with the internal structures' class (out_channels = 3)")
 
 
 def _load_init(net, config: TrainConfig):
@@ -423,7 +439,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     sampler = PatchSampler(train_frames, seed=config.seed * 1000003 + rank * 7919 + step,
                            patch_size=config.patch_size, normalisation=normalisation, noise_std=config.noise_std,
                            flip_prob=config.flip_prob, pos=config.pos, neg=config.neg,
-                           augmentation=config.augmentation)
+                           augmentation=config.augmentation, structures=config.structure_patches)
     loss_fn = make_loss(config, device)
     info_training = {
         "data": Path(data).resolve().name, "labels": config.labels,
