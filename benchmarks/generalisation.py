@@ -90,9 +90,18 @@ def add_structure_labels(folder: Path, cfg) -> None:
     write_text(folder / "sequence.json", json.dumps(doc, indent=1))
 
 
+def compact(result) -> tuple:
+    """A ``SegmentationResult`` as the label caches keep it (:class:`CachedSegmenter`,
+    ``tuning.cached_labels``): (float16 probability, uint8 mask, uint8 structures or None, float16
+    structure probability or None)."""
+    q = result.structure_probability
+    return (result.probability.astype(np.float16), result.mask, result.structures,
+            None if q is None else q.astype(np.float16))
+
+
 class CachedSegmenter:
-    """A segmenter's results per frame index, computed once and reused by the pipeline: (float16
-    probability, uint8 mask, uint8 structures or None, float16 structure probability or None)."""
+    """A segmenter's results per frame index, computed once and reused by the pipeline, each as
+    :func:`compact` keeps it."""
 
     def __init__(self, results: dict):
         self.results = results
@@ -108,8 +117,8 @@ class CachedSegmenter:
 
 def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
     """Dice, surface distances per side and foreground on frames without the head, over every frame
-    of ``sequences``; returns (figures, {sequence path: {frame: (probability float16, mask, structures,
-    structure probability float16)}}) for :class:`CachedSegmenter`."""
+    of ``sequences``; returns (figures, {sequence path: {frame: :func:`compact` result}}) for
+    :class:`CachedSegmenter`."""
     from echofusion.evaluate.segmentation import dice
     from echofusion.geometry import se3
     from echofusion.io.mesh import read_mesh
@@ -129,9 +138,7 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
             result = segmenter.segment(volume, frame_index=i)
             seconds += time.perf_counter() - t
             n += 1
-            q = result.structure_probability
-            cache[path][i] = (result.probability.astype(np.float16), result.mask, result.structures,
-                              None if q is None else q.astype(np.float16))
+            cache[path][i] = compact(result)
             pred = result.mask > 0
             inner = seq.extra_volume(i, "structure_label")
             if result.structures is not None and inner is not None and inner.array.any():

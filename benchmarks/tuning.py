@@ -45,7 +45,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from generalisation import CachedSegmenter, end_to_end, test_set  # noqa: E402
+from generalisation import CachedSegmenter, compact, end_to_end, test_set  # noqa: E402
 
 
 def parse_overlay(items: list[str]) -> dict:
@@ -68,8 +68,8 @@ def parse_overlay(items: list[str]) -> dict:
 
 
 def cached_labels(segmenter, path: Path, cache: Path) -> dict:
-    """{frame: (probability float16, mask, structures, structure probability float16)} of
-    ``segmenter`` on the sequence ``path``, read from ``cache`` (an .npz written once, then renamed)
+    """{frame: ``generalisation.compact`` result (probability float16, mask, structures, structure
+    probability float16)} of ``segmenter`` on the sequence ``path``, read from ``cache`` (an .npz written once, then renamed)
     or computed and written (structures and their probability None without them; the probability
     None in caches written before it was kept)."""
     from echofusion.io.sequence import read_sequence
@@ -81,12 +81,10 @@ def cached_labels(segmenter, path: Path, cache: Path) -> dict:
     seq = read_sequence(path)
     results, arrays = {}, {"n": np.array(len(seq))}
     for i in range(len(seq)):
-        r = segmenter.segment(seq.volume(i), frame_index=i)
-        q = None if r.structure_probability is None else r.structure_probability.astype(np.float16)
-        results[i] = (r.probability.astype(np.float16), r.mask, r.structures, q)
-        arrays[f"p{i}"], arrays[f"m{i}"] = results[i][0], r.mask
-        if r.structures is not None:
-            arrays[f"s{i}"], arrays[f"q{i}"] = r.structures, q
+        results[i] = probability, mask, structures, q = compact(segmenter.segment(seq.volume(i), frame_index=i))
+        arrays[f"p{i}"], arrays[f"m{i}"] = probability, mask
+        if structures is not None:
+            arrays[f"s{i}"], arrays[f"q{i}"] = structures, q
     cache.parent.mkdir(parents=True, exist_ok=True)
     partial = cache.with_name(cache.name + ".partial.npz")
     np.savez_compressed(partial, **arrays)
