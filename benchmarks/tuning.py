@@ -19,6 +19,9 @@ relocalisation paths that later sequences failed on), apart from the held-out se
 
 ``--true-part outline|structures`` replaces that part of the network's labels by the truth (the
 simulator's labels, as the oracle segmenter gives them), to measure which part the errors come from.
+``--label-figures N`` measures the labels themselves on every N-th frame (the outline's and the
+structures' boundary distances to the truth, the structures' Dice, precision and recall), to set
+beside the tracking.
 
 ``--baseline-set`` also runs a baseline configuration (the ``--config`` files with these values
 instead of ``--set``'s), alternating with the configuration in every repeat, so that their times
@@ -40,6 +43,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from scipy import ndimage
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -114,6 +118,55 @@ def with_true_part(labels: dict, path: Path, part: str) -> dict:
     return out
 
 
+def _surface(mask: np.ndarray) -> np.ndarray:
+    return mask & ~ndimage.binary_erosion(mask)
+
+
+def _boundary_distances_vox(prediction: np.ndarray, truth: np.ndarray) -> np.ndarray | None:
+    """Symmetric distances (voxels) between the surface voxels of two masks: each predicted one
+    to the nearest true one and back; None when either mask is empty."""
+    if not prediction.any() or not truth.any():
+        return None
+    to_truth = ndimage.distance_transform_edt(~_surface(truth))
+    to_prediction = ndimage.distance_transform_edt(~_surface(prediction))
+    return np.concatenate([to_truth[_surface(prediction)], to_prediction[_surface(truth)]])
+
+
+def label_figures(labels: dict, path: Path, every: int) -> dict:
+    """How far the cached labels of the sequence at ``path`` lie from its truth (the oracle's), on
+    every ``every``-th frame: the outline's and the structures' symmetric surface-voxel distances
+    (voxels of the sequence's grid: mm at 1 mm) and the structures' Dice, precision and recall."""
+    from echofusion.io.sequence import read_sequence
+    from echofusion.segment.oracle import OracleSegmenter
+
+    seq = read_sequence(path)
+    oracle = OracleSegmenter(seq)
+    outline, structures, counts = [], [], np.zeros(3)
+    for i in sorted(labels)[::every]:
+        _, mask, predicted, _ = labels[i]
+        truth = oracle.segment(seq.volume(i), frame_index=i)
+        d = _boundary_distances_vox(mask > 0, truth.mask > 0)
+        if d is not None:
+            outline.append(d)
+        if predicted is None or truth.structures is None:
+            continue
+        p, t = predicted > 0, truth.structures > 0
+        counts += [(p & t).sum(), (p & ~t).sum(), (~p & t).sum()]
+        d = _boundary_distances_vox(p, t)
+        if d is not None:
+            structures.append(d)
+    out = {"frames_every": every}
+    for name, parts in (("outline", outline), ("structures", structures)):
+        if parts:
+            d = np.concatenate(parts)
+            out[f"{name}_boundary_mean_vox"], out[f"{name}_boundary_p90_vox"] = float(d.mean()), float(np.percentile(d, 90))
+    if counts.any():
+        tp, fp, fn = counts
+        out.update(structures_dice=float(2 * tp / (2 * tp + fp + fn)), structures_precision=float(tp / max(tp + fp, 1)),
+                   structures_recall=float(tp / max(tp + fn, 1)))
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data", default=str(ROOT / "runs" / "tuning"), help="where the tuning sets live")
@@ -133,6 +186,9 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=1, help="runs of each sequence (tracking is not bit-reproducible)")
     ap.add_argument("--true-part", choices=["outline", "structures"], default=None,
                     help="replace this part of the network's labels by the truth (the oracle's)")
+    ap.add_argument("--label-figures", type=int, default=0, metavar="EVERY",
+                    help="also measure the labels against the truth on every EVERY-th frame (boundary distances, "
+                         "the structures' Dice, precision and recall); 0: not")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "tuning.json"))
     args = ap.parse_args()
 
@@ -166,6 +222,15 @@ def main() -> None:
     if args.true_part:
         labels = {p: with_true_part(labels[p], p, args.true_part) for p in sequences}
     print(f"tuning: labels of {len(sequences)} sequences ready ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
+    figures = {}
+    if args.label_figures:
+        figures = {p.name: label_figures(labels[p], p, args.label_figures) for p in sequences}
+        for name, row in figures.items():
+            print(f"tuning: labels of {name}: " + ", ".join(f"{k} {v:.3g}" for k, v in row.items()), file=sys.stderr)
+        keys = sorted({k for row in figures.values() for k in row} - {"frames_every"})
+        figures["mean over sequences"] = {k: float(np.mean([r[k] for r in figures.values() if k in r])) for k in keys}
+        print("tuning: labels, mean over sequences: " + ", ".join(
+            f"{k} {v:.3g}" for k, v in figures["mean over sequences"].items()), file=sys.stderr)
     runs = {name: [] for name in configs}
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(args.repeats):
@@ -189,7 +254,7 @@ def main() -> None:
               f"spread {np.ptp(means[:, 0]):.2f} mm / {np.ptp(means[:, 1]):.2f} deg, "
               f"tracking and fusion {means[:, 2].mean():.0f} ms per frame")
     doc = {"benchmark": "tuning", "args": vars(args), "weights": str(weights), "labels_key": key,
-           "overlay": values, "true_part": args.true_part, "runs": runs["configuration"], "baseline_overlay": baseline_values,
+           "overlay": values, "true_part": args.true_part, "label_figures": figures, "runs": runs["configuration"], "baseline_overlay": baseline_values,
            "baseline_runs": runs.get("baseline"), "machine": f"{platform.processor() or platform.machine()}, "
            f"{os.cpu_count()} cores", "seconds": time.perf_counter() - t0}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
