@@ -11,37 +11,30 @@ Why not MONAI's ``HausdorffDTLoss``: it also takes distance transforms of the *p
 at every step (16 Euclidean distance transforms of 64^3 per batch of two 3-class patches); on
 this project's 2-core CPU that measured 1.4 s per batch, about three times a whole training step.
 The boundary loss needs only the labels' signed distances, one class, two transforms per patch
-(SciPy's ``distance_transform_edt``).
+(``segment/interpolate.py``'s ``signed_distance``, SciPy's ``distance_transform_edt``).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.ndimage import distance_transform_edt
+
+from echofusion.segment.interpolate import signed_distance
 
 
 def signed_distance_voxels(mask: np.ndarray, cap: float) -> np.ndarray:
     """Signed distance to the boundary of ``mask`` (any shape, bool), in voxels, float32, clipped
     to [-cap, cap]: ``-(depth - 0.5)`` inside (a voxel at the boundary: -0.5), ``distance - 0.5``
-    outside (+0.5 next to it). An empty mask is ``cap`` everywhere (nothing may be predicted),
-    a full one ``-cap``."""
+    outside (+0.5 next to it), as :func:`~echofusion.segment.interpolate.signed_distance` gives it.
+    An empty mask is ``cap`` everywhere (nothing may be predicted), a full one ``-cap``."""
     mask = np.asarray(mask, dtype=bool)
+    phi = np.full(mask.shape, cap, np.float32)
     if not mask.any():
-        return np.full(mask.shape, cap, np.float32)
-    if mask.all():
-        return np.full(mask.shape, -cap, np.float32)
+        return phi
     # Voxels more than cap + 1 from the mask's bounding box are clipped at cap anyway: transform only
     # the box grown by that margin (the structures are small, so this is a fraction of the patch).
     margin = int(np.ceil(cap)) + 1
     box = tuple(slice(max(0, int(idx.min()) - margin), int(idx.max()) + margin + 1) for idx in np.nonzero(mask))
-    sub = mask[box]
-    phi = np.full(mask.shape, cap, np.float32)
-    if sub.all():
-        phi[box] = -cap
-        return phi
-    outside = distance_transform_edt(~sub)
-    inside = distance_transform_edt(sub)
-    phi[box] = np.clip(np.where(sub, 0.5 - inside, outside - 0.5), -cap, cap)
+    phi[box] = np.clip(signed_distance(mask[box]), -cap, cap)
     return phi
 
 

@@ -18,13 +18,16 @@ from scipy import ndimage
 from echofusion.errors import InputError
 
 
-def signed_distance_2d(mask: np.ndarray, spacing_mm: tuple[float, float] = (1.0, 1.0)) -> np.ndarray:
-    """Signed distance (H, W) float32 in mm of a 2D bool mask: < 0 inside, > 0 outside.
+def signed_distance(mask: np.ndarray, spacing_mm: tuple[float, ...] | None = None) -> np.ndarray:
+    """Signed distance float32 in mm of a bool mask of any dimension ((H, W) slices here, (Z, Y, X)
+    patches in ``segment/boundary_loss.py``): < 0 inside, > 0 outside. ``spacing_mm`` per axis, in
+    the array's axis order (default 1 mm: distances in voxels).
 
     The boundary sits half-way between an inside and an outside pixel. An empty mask gives +inf
     everywhere (no shape), a full mask -inf.
     """
     mask = np.asarray(mask, dtype=bool)
+    spacing_mm = (1.0,) * mask.ndim if spacing_mm is None else tuple(spacing_mm)
     if not mask.any():
         return np.full(mask.shape, np.inf, dtype=np.float32)
     if mask.all():
@@ -80,7 +83,7 @@ def interpolate_slices(slices: Mapping[int, np.ndarray], shape: tuple[int, int, 
             raise InputError(f"slice {index} has shape {mask.shape}, expected {slice_shape}")
         if not 0 <= index < shape[axis]:
             raise InputError(f"slice index {index} is outside [0, {shape[axis]})")
-        distances[index] = signed_distance_2d(mask > 0, in_plane)
+        distances[index] = signed_distance(mask > 0, in_plane)
     out = np.zeros(shape, dtype=bool)
     view = np.moveaxis(out, axis, 0)   # a view: writing into it writes into out
     keys = sorted(distances)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from echofusion.errors import InputError
-from echofusion.segment.interpolate import (choose_slices, interpolate_slices, signed_distance_2d,
+from echofusion.segment.interpolate import (choose_slices, interpolate_slices, signed_distance,
                                             slices_from_sparse_label, weak_label_from_full)
 
 
@@ -36,7 +36,7 @@ def disk(n, r, cy=None, cx=None):
 
 
 def test_signed_distance_of_a_disk_is_radial():
-    sd = signed_distance_2d(disk(65, 20.0, 32, 32))
+    sd = signed_distance(disk(65, 20.0, 32, 32))
     # at the centre: about -r; 10 pixels outside the edge: about +10 (half-pixel boundary shift)
     assert sd[32, 32] == pytest.approx(-20.0, abs=1.0)
     assert sd[32, 62] == pytest.approx(10.0, abs=1.0)
