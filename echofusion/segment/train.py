@@ -31,6 +31,8 @@ from echofusion.errors import InputError
 from echofusion.io.atomic import write_text
 from echofusion.segment.accuracy import dice
 from echofusion.segment.boundary_loss import BoundaryLoss
+from echofusion.segment.checkpoint import (checkpoint_model_tensors, load_checkpoint, save_checkpoint, snapshot_path,
+                                           weights_digest)
 from echofusion.segment.network import STRUCTURE_CLASS, NetworkConfig, Normalisation
 
 
@@ -87,84 +89,6 @@ class TrainConfig:
               "normalisation": one_of("percentile", "linear"), "augmentation": one_of("domain", "paper"),
               "structure_weight": POSITIVE, "loss": one_of("ce", "dice_ce"), "dice_weight": NON_NEGATIVE,
               "boundary_weight": NON_NEGATIVE, "structure_patches": NON_NEGATIVE}
-
-
-# ---------------------------------------------------------------- checkpoints (no pickle)
-
-def optimizer_to_tensors(optimizer) -> tuple[dict, dict]:
-    """An optimizer's state as (tensors for safetensors, JSON-able rest)."""
-    state = optimizer.state_dict()
-    tensors, scalars = {}, {}
-    for idx, per_param in state["state"].items():
-        for key, value in per_param.items():
-            if hasattr(value, "shape"):
-                tensors[f"optim.{idx}.{key}"] = value
-            else:
-                scalars[f"{idx}.{key}"] = value
-    return tensors, {"param_groups": state["param_groups"], "scalars": scalars}
-
-
-def optimizer_from_tensors(optimizer, tensors: dict, rest: dict) -> None:
-    state: dict[int, dict[str, Any]] = {}
-    for name, value in tensors.items():
-        if name.startswith("optim."):
-            _, idx, key = name.split(".", 2)
-            state.setdefault(int(idx), {})[key] = value
-    for name, value in rest.get("scalars", {}).items():
-        idx, key = name.split(".", 1)
-        state.setdefault(int(idx), {})[key] = value
-    optimizer.load_state_dict({"state": state, "param_groups": rest["param_groups"]})
-
-
-def save_checkpoint(out: Path, net, optimizer, meta: dict) -> None:
-    from echofusion.segment.weights import save_tensors
-
-    tensors = {f"model.{k}": v for k, v in net.state_dict().items()}
-    opt_tensors, opt_rest = optimizer_to_tensors(optimizer)
-    tensors.update(opt_tensors)
-    save_tensors(out / "checkpoint.safetensors", tensors)
-    write_text(out / "checkpoint.json", json.dumps({**meta, "optimizer": opt_rest}, indent=1))
-
-
-SNAPSHOTS = "snapshots"
-
-
-def snapshot_path(out: str | Path, step: int) -> Path:
-    """The weights file of the validation at ``step`` in training output ``out`` (``snapshots=True``)."""
-    return Path(out) / SNAPSHOTS / f"step_{step:06d}.safetensors"
-
-
-def checkpoint_model_tensors(tensors: dict) -> dict:
-    """The network's state dict inside a checkpoint's tensors (their ``model.`` entries)."""
-    return {k[len("model."):]: v for k, v in tensors.items() if k.startswith("model.")}
-
-
-def load_checkpoint(out: Path, net, optimizer) -> dict:
-    from echofusion.segment.weights import load_tensors
-
-    meta_path = out / "checkpoint.json"
-    if not meta_path.is_file():
-        raise InputError(f"nothing to resume: {meta_path} does not exist")
-    meta = json.loads(meta_path.read_text())
-    tensors = load_tensors(out / "checkpoint.safetensors")
-    net.load_state_dict(checkpoint_model_tensors(tensors))
-    optimizer_from_tensors(optimizer, tensors, meta["optimizer"])
-    return meta
-
-
-def weights_digest(state_dict: dict) -> str:
-    """SHA-256 of a state dict's tensors (names, dtypes, shapes and bytes, in name order): equal on
-    every rank of a data-parallel run whose ranks hold the same weights."""
-    import hashlib
-
-    import torch
-
-    h = hashlib.sha256()
-    for name in sorted(state_dict):
-        t = state_dict[name].detach().cpu().contiguous()
-        h.update(f"{name}:{t.dtype}:{tuple(t.shape)}".encode())
-        h.update(t.reshape(-1).view(torch.uint8).numpy().tobytes())
-    return h.hexdigest()
 
 
 # ---------------------------------------------------------------- validation
@@ -499,8 +423,9 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                 best = score
                 save_best(val)
             if config.snapshots:
-                (out / SNAPSHOTS).mkdir(exist_ok=True)
-                save_best(val, snapshot_path(out, step))
+                snapshot = snapshot_path(out, step)
+                snapshot.parent.mkdir(exist_ok=True)
+                save_best(val, snapshot)
             _log({"event": "val", "step": step, "val_dice": val["dice_mean"], "val_dice_std": val["dice_std"],
                   "empty_fg": val["empty_foreground_fraction"], "best": best,
                   **({"structure_dice": val["structure_dice_mean"]} if val["structure_dice_mean"] is not None else {})},

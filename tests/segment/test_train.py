@@ -11,8 +11,9 @@ from echofusion.config import check
 from echofusion.errors import ConfigError, InputError
 from echofusion.segment.data import (PatchSampler, SequenceEntry, find_sequences, load_frames, patch_transforms,
                                      split_by_sequence)
-from echofusion.segment.train import (TrainConfig, checkpoint_model_tensors, make_loss, optimizer_from_tensors,
-                                      optimizer_to_tensors, train)
+from echofusion.segment.checkpoint import (checkpoint_model_tensors, optimizer_from_tensors, optimizer_to_tensors,
+                                           snapshot_path)
+from echofusion.segment.train import TrainConfig, make_loss, train
 
 from segment_synthetic import write_synthetic_dataset
 
@@ -215,7 +216,6 @@ def test_validation_with_foreground_on_empty_frames_is_not_kept_as_best(dataset,
 def test_snapshots_hold_every_validations_weights(dataset, tmp_path):
     """With snapshots, each validation's weights are written beside the log, loadable as shipped
     weights, with that validation's figures; the last equals the final weights (no step between)."""
-    from echofusion.segment.train import snapshot_path
     from echofusion.segment.weights import load_network, load_tensors
 
     out = tmp_path / "run"

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from echofusion.segment.train import checkpoint_model_tensors, weights_digest
+from echofusion.segment.checkpoint import checkpoint_model_tensors, weights_digest
 from echofusion.segment.weights import load_tensors
 
 from segment_synthetic import write_synthetic_dataset
