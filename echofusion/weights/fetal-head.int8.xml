@@ -74,7 +74,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_99841" type="Const" version="opset1">
+		<layer id="7" name="Constant_100883" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 1, 3, 3, 3" offset="12" size="324" />
 			<output>
 				<port id="0" precision="I8">
@@ -86,7 +86,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Convert_99842" type="Convert" version="opset1">
+		<layer id="8" name="Convert_100884" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -107,7 +107,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="9" name="Constant_99843" type="Const" version="opset1">
+		<layer id="9" name="Constant_100885" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="336" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -284,7 +284,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_99845" type="Const" version="opset1">
+		<layer id="20" name="Constant_100887" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="440" size="3888" />
 			<output>
 				<port id="0" precision="I8">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Convert_99846" type="Convert" version="opset1">
+		<layer id="21" name="Convert_100888" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -317,7 +317,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_99847" type="Const" version="opset1">
+		<layer id="22" name="Constant_100889" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="4328" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -494,7 +494,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="Constant_99849" type="Const" version="opset1">
+		<layer id="33" name="Constant_100891" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 1, 3, 3, 3" offset="4428" size="324" />
 			<output>
 				<port id="0" precision="I8">
@@ -506,7 +506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="Convert_99850" type="Convert" version="opset1">
+		<layer id="34" name="Convert_100892" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -527,7 +527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="Constant_99851" type="Const" version="opset1">
+		<layer id="35" name="Constant_100893" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="4752" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -761,7 +761,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Constant_99853" type="Const" version="opset1">
+		<layer id="51" name="Constant_100895" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 12, 3, 3, 3" offset="4864" size="7776" />
 			<output>
 				<port id="0" precision="I8">
@@ -773,7 +773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Convert_99854" type="Convert" version="opset1">
+		<layer id="52" name="Convert_100896" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -794,7 +794,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Constant_99855" type="Const" version="opset1">
+		<layer id="53" name="Constant_100897" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="12640" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -971,7 +971,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_99857" type="Const" version="opset1">
+		<layer id="64" name="Constant_100899" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="12836" size="15552" />
 			<output>
 				<port id="0" precision="I8">
@@ -983,7 +983,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Convert_99858" type="Convert" version="opset1">
+		<layer id="65" name="Convert_100900" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1004,7 +1004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Constant_99859" type="Const" version="opset1">
+		<layer id="66" name="Constant_100901" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="28388" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1181,7 +1181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="Constant_99861" type="Const" version="opset1">
+		<layer id="77" name="Constant_100903" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 12, 3, 3, 3" offset="28584" size="7776" />
 			<output>
 				<port id="0" precision="I8">
@@ -1193,7 +1193,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Convert_99862" type="Convert" version="opset1">
+		<layer id="78" name="Convert_100904" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1214,7 +1214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_99863" type="Const" version="opset1">
+		<layer id="79" name="Constant_100905" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="36360" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1448,7 +1448,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Constant_99865" type="Const" version="opset1">
+		<layer id="95" name="Constant_100907" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 24, 3, 3, 3" offset="36568" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -1460,7 +1460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Convert_99866" type="Convert" version="opset1">
+		<layer id="96" name="Convert_100908" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1481,7 +1481,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="Constant_99867" type="Const" version="opset1">
+		<layer id="97" name="Constant_100909" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="67672" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1658,7 +1658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_99869" type="Const" version="opset1">
+		<layer id="108" name="Constant_100911" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="68060" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -1670,7 +1670,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Convert_99870" type="Convert" version="opset1">
+		<layer id="109" name="Convert_100912" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1691,7 +1691,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Constant_99871" type="Const" version="opset1">
+		<layer id="110" name="Constant_100913" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="130268" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1868,7 +1868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_99873" type="Const" version="opset1">
+		<layer id="121" name="Constant_100915" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 24, 3, 3, 3" offset="130656" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -1880,7 +1880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Convert_99874" type="Convert" version="opset1">
+		<layer id="122" name="Convert_100916" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1901,7 +1901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Constant_99875" type="Const" version="opset1">
+		<layer id="123" name="Constant_100917" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="161760" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2135,7 +2135,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Constant_99877" type="Const" version="opset1">
+		<layer id="139" name="Constant_100919" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48, 3, 3, 3" offset="162160" size="124416" />
 			<output>
 				<port id="0" precision="I8">
@@ -2147,7 +2147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Convert_99878" type="Convert" version="opset1">
+		<layer id="140" name="Convert_100920" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2168,7 +2168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="Constant_99879" type="Const" version="opset1">
+		<layer id="141" name="Constant_100921" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="286576" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2345,7 +2345,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Constant_99881" type="Const" version="opset1">
+		<layer id="152" name="Constant_100923" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="287348" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -2357,7 +2357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Convert_99882" type="Convert" version="opset1">
+		<layer id="153" name="Convert_100924" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2378,7 +2378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="154" name="Constant_99883" type="Const" version="opset1">
+		<layer id="154" name="Constant_100925" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="536180" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2555,7 +2555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Constant_99885" type="Const" version="opset1">
+		<layer id="165" name="Constant_100927" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48, 1, 1, 1" offset="536952" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2567,7 +2567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Convert_99886" type="Convert" version="opset1">
+		<layer id="166" name="Convert_100928" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2588,7 +2588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Constant_99887" type="Const" version="opset1">
+		<layer id="167" name="Constant_100929" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="541560" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2850,7 +2850,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="Constant_99889" type="Const" version="opset1">
+		<layer id="184" name="Constant_100931" type="Const" version="opset1">
 			<data element_type="i8" shape="144, 24, 3, 3, 3" offset="542336" size="93312" />
 			<output>
 				<port id="0" precision="I8">
@@ -2862,7 +2862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="185" name="Convert_99890" type="Convert" version="opset1">
+		<layer id="185" name="Convert_100932" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2883,7 +2883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="Constant_99891" type="Const" version="opset1">
+		<layer id="186" name="Constant_100933" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="635648" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3060,7 +3060,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="197" name="Constant_99893" type="Const" version="opset1">
+		<layer id="197" name="Constant_100935" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="635844" size="15552" />
 			<output>
 				<port id="0" precision="I8">
@@ -3072,7 +3072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="198" name="Convert_99894" type="Convert" version="opset1">
+		<layer id="198" name="Convert_100936" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3093,7 +3093,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="199" name="Constant_99895" type="Const" version="opset1">
+		<layer id="199" name="Constant_100937" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="651396" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3375,7 +3375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="Constant_99897" type="Const" version="opset1">
+		<layer id="217" name="Constant_100939" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 12, 3, 3, 3" offset="651592" size="15552" />
 			<output>
 				<port id="0" precision="I8">
@@ -3387,7 +3387,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Convert_99898" type="Convert" version="opset1">
+		<layer id="218" name="Convert_100940" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3408,7 +3408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="Constant_99899" type="Const" version="opset1">
+		<layer id="219" name="Constant_100941" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="667144" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3585,7 +3585,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="230" name="Constant_99901" type="Const" version="opset1">
+		<layer id="230" name="Constant_100943" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="667244" size="3888" />
 			<output>
 				<port id="0" precision="I8">
@@ -3597,7 +3597,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="231" name="Convert_99902" type="Convert" version="opset1">
+		<layer id="231" name="Convert_100944" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3618,7 +3618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="232" name="Constant_99903" type="Const" version="opset1">
+		<layer id="232" name="Constant_100945" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="671132" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3900,7 +3900,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="250" name="Constant_99905" type="Const" version="opset1">
+		<layer id="250" name="Constant_100947" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 3, 3, 3, 3" offset="671232" size="1944" />
 			<output>
 				<port id="0" precision="I8">
@@ -3912,7 +3912,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Convert_99906" type="Convert" version="opset1">
+		<layer id="251" name="Convert_100948" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3933,7 +3933,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="252" name="Constant_99907" type="Const" version="opset1">
+		<layer id="252" name="Constant_100949" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="673176" size="12" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4110,7 +4110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Constant_99909" type="Const" version="opset1">
+		<layer id="263" name="Constant_100951" type="Const" version="opset1">
 			<data element_type="i8" shape="3, 3, 3, 3, 3" offset="673204" size="243" />
 			<output>
 				<port id="0" precision="I8">
@@ -4122,7 +4122,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Convert_99910" type="Convert" version="opset1">
+		<layer id="264" name="Convert_100952" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4143,7 +4143,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="265" name="Constant_99911" type="Const" version="opset1">
+		<layer id="265" name="Constant_100953" type="Const" version="opset1">
 			<data element_type="f32" shape="3, 1, 1, 1, 1" offset="673448" size="12" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4848,8 +4848,8 @@
 		<edge from-layer="288" from-port="2" to-layer="289" to-port="0" />
 	</edges>
 	<rt_info>
-		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
-		<Runtime_version value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
+		<info name="OpenVINO Runtime" value="2026.5.1-23908-ab249a03430-releases/2026/5.1" />
+		<Runtime_version value="2026.5.1-23908-ab249a03430-releases/2026/5.1" />
 		<conversion_parameters>
 			<framework value="pytorch" />
 			<is_python_object value="True" />
