@@ -16,6 +16,9 @@ from echofusion.io.atomic import write_text
 from echofusion.segment.weights import load_tensors, save_tensors
 
 
+CHECKPOINT_WEIGHTS, CHECKPOINT_META = "checkpoint.safetensors", "checkpoint.json"   # in a training output folder
+
+
 def optimizer_to_tensors(optimizer) -> tuple[dict, dict]:
     """An optimizer's state as (tensors for safetensors, JSON-able rest)."""
     state = optimizer.state_dict()
@@ -45,8 +48,8 @@ def save_checkpoint(out: Path, net, optimizer, meta: dict) -> None:
     tensors = {f"model.{k}": v for k, v in net.state_dict().items()}
     opt_tensors, opt_rest = optimizer_to_tensors(optimizer)
     tensors.update(opt_tensors)
-    save_tensors(out / "checkpoint.safetensors", tensors)
-    write_text(out / "checkpoint.json", json.dumps({**meta, "optimizer": opt_rest}, indent=1))
+    save_tensors(out / CHECKPOINT_WEIGHTS, tensors)
+    write_text(out / CHECKPOINT_META, json.dumps({**meta, "optimizer": opt_rest}, indent=1))
 
 
 SNAPSHOTS = "snapshots"
@@ -63,11 +66,11 @@ def checkpoint_model_tensors(tensors: dict) -> dict:
 
 
 def load_checkpoint(out: Path, net, optimizer) -> dict:
-    meta_path = out / "checkpoint.json"
+    meta_path = out / CHECKPOINT_META
     if not meta_path.is_file():
         raise InputError(f"nothing to resume: {meta_path} does not exist")
     meta = json.loads(meta_path.read_text())
-    tensors = load_tensors(out / "checkpoint.safetensors")
+    tensors = load_tensors(out / CHECKPOINT_WEIGHTS)
     net.load_state_dict(checkpoint_model_tensors(tensors))
     optimizer_from_tensors(optimizer, tensors, meta["optimizer"])
     return meta

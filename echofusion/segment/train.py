@@ -31,8 +31,8 @@ from echofusion.errors import InputError
 from echofusion.io.atomic import write_text
 from echofusion.segment.accuracy import dice
 from echofusion.segment.boundary_loss import BoundaryLoss
-from echofusion.segment.checkpoint import (checkpoint_model_tensors, load_checkpoint, save_checkpoint, snapshot_path,
-                                           weights_digest)
+from echofusion.segment.checkpoint import (CHECKPOINT_META, CHECKPOINT_WEIGHTS, checkpoint_model_tensors, load_checkpoint,
+                                           save_checkpoint, snapshot_path, weights_digest)
 from echofusion.segment.network import STRUCTURE_CLASS, NetworkConfig, Normalisation
 
 
@@ -202,8 +202,8 @@ def _load_init(net, config: TrainConfig):
     from echofusion.segment.weights import WeightsInfo, load_network, load_tensors
 
     path = Path(config.init_weights)
-    if path.name == "checkpoint.safetensors" and (path.parent / "checkpoint.json").is_file():
-        recipe = json.loads((path.parent / "checkpoint.json").read_text()).get("config", {})
+    if path.name == CHECKPOINT_WEIGHTS and (path.parent / CHECKPOINT_META).is_file():
+        recipe = json.loads((path.parent / CHECKPOINT_META).read_text()).get("config", {})
         info = WeightsInfo(network=NetworkConfig.from_json(recipe.get("network", {})), spacing_mm=recipe.get("spacing_mm"),
                            normalisation=Normalisation(), target=recipe.get("target") or "target", training={})
         state = checkpoint_model_tensors(load_tensors(path))
@@ -310,7 +310,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
         dist.init_process_group(backend="nccl" if device.type == "cuda" else "gloo")
     main_rank = rank == 0
     if main_rank:
-        if not resume and (out / "checkpoint.json").exists():
+        if not resume and (out / CHECKPOINT_META).exists():
             raise InputError(f"{out} holds a checkpoint already: pass --resume to continue it, or choose another OUT")
 
     entries = find_sequences(data)
