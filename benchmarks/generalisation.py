@@ -294,8 +294,9 @@ def main() -> None:
     ap.add_argument("--styles", nargs="+", default=["beam", "psf"])
     ap.add_argument("--train-style", default="beam", help="the style the weights were trained on (row names)")
     ap.add_argument("--weights", default=None, help="default: the shipped fetal-head weights")
-    ap.add_argument("--postprocess", default="clean", help="mask post-processing (none, largest, clean)")
-    ap.add_argument("--compare-postprocess", nargs="*", default=["none", "largest"],
+    ap.add_argument("--postprocess", default=None,
+                    help="mask post-processing (none, largest, clean, ball; default: each target's own)")
+    ap.add_argument("--compare-postprocess", nargs="*", default=["none", "largest", "clean"],
                     help="other post-processing modes scored on the in-style set (segmentation only)")
     ap.add_argument("--flips", type=int, default=None, help="test-time flips of both networks (default: the shipped setting)")
     ap.add_argument("--encoding-frames", type=int, default=8)
@@ -330,7 +331,7 @@ def main() -> None:
         doc = {"benchmark": "generalisation", "complete": complete,
                "machine": f"{platform.processor() or platform.machine()}, {__import__('os').cpu_count()} cores",
                "git_commit": commit, "args": vars(args), "weights": segmenter.info.training.get("data"),
-               "flips": segmenter.flips, "goals": GOALS, "rows": rows, "encodings": enc,
+               "flips": segmenter.flips, "postprocess": segmenter.postprocess, "goals": GOALS, "rows": rows, "encodings": enc,
                "seconds": time.perf_counter() - t0}
         out = Path(args.out)
         out.parent.mkdir(parents=True, exist_ok=True)
@@ -363,7 +364,7 @@ def main() -> None:
             save(False)
         in_style = sets.get(args.train_style) or next(iter(sets.values()), None)
         for mode in args.compare_postprocess if in_style else []:
-            if mode == args.postprocess:
+            if mode == segmenter.postprocess:
                 continue
             other = load_segmenter(args.weights, target="fetal-head", postprocess=mode, flips=args.flips)
             rows.append({"row": f"postprocess {mode}, {args.train_style}", "style": args.train_style,

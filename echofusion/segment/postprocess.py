@@ -1,10 +1,19 @@
 """Post-processing of the network's mask: remove what cannot be the target.
 
-``clean`` (the default): an opening with a 3x3x3 cross (2 iterations) first, so blobs of fluid or
-tissue joined to the head by a thin bridge come apart, then the largest component, then the holes
-filled. ``largest``: the largest 26-connected component only (the target is one object). Measured in
-``benchmarks/generalisation.py`` (the ``postprocess`` rows: ``clean`` against ``largest`` takes the
-far side's 90th percentile from 5.1 to 3.4 mm and tracks as well on the tuning seeds).
+* ``largest``: the largest 26-connected component only (the target is one object).
+* ``clean``: an opening with a 3x3x3 cross (2 iterations) first, so blobs of fluid or tissue joined
+  to the target by a thin bridge come apart, then the largest component, then the holes filled.
+* ``ball``: ``clean``, then an opening by a ball whose radius is half the mask's largest inscribed
+  radius, the largest component of what it keeps and the 2 mm the opening shaved off its surface
+  given back. A head is round: every part of it lies in a ball half as wide as the head itself,
+  while what the network wrongly joins to it (the fetal body through the neck, the shadowed tissue
+  under the skull) is thinner or meets it through a narrower neck. The opening runs on a grid of
+  about 2 mm (a coarse voxel inside only when all its fine voxels are: necks thin, never thicken),
+  where its two distance transforms cost a few tens of ms.
+
+The default follows the target's shape (:func:`default_for`): ``ball`` for the fetal head, ``clean``
+for the rest (the phantom's target is the whole fetus, whose body the ball opening would cut off).
+Measured in ``benchmarks/generalisation.py`` (the ``postprocess`` rows, docs/segmentation.md).
 """
 
 from __future__ import annotations
@@ -14,8 +23,17 @@ from scipy import ndimage
 
 from echofusion.errors import InputError
 
-MODES = ("none", "largest", "clean")
-DEFAULT = "clean"
+MODES = ("none", "largest", "clean", "ball")
+DEFAULT = "clean"                                   # a target without its own entry below
+DEFAULT_BY_TARGET = {"fetal-head": "ball"}
+BALL_FRACTION = 0.5         # the opening's radius over the mask's largest inscribed radius
+BALL_GRID_MM = 2.0          # the opening's grid spacing (about)
+BALL_GIVE_BACK_MM = 2.0     # the kept component's surface given back after the opening
+
+
+def default_for(target: str | None) -> str:
+    """The post-processing that suits ``target``'s shape (see the module docstring)."""
+    return DEFAULT_BY_TARGET.get(target, DEFAULT)
 
 
 def largest_component(mask: np.ndarray) -> np.ndarray:
@@ -28,8 +46,9 @@ def largest_component(mask: np.ndarray) -> np.ndarray:
     return labels == int(np.argmax(sizes))
 
 
-def clean_mask(mask: np.ndarray, mode: str = DEFAULT) -> np.ndarray:
-    """(Z, Y, X) bool ``mask`` after the post-processing ``mode`` (see the module docstring)."""
+def clean_mask(mask: np.ndarray, mode: str = DEFAULT, spacing_zyx_mm=(1.0, 1.0, 1.0)) -> np.ndarray:
+    """(Z, Y, X) bool ``mask`` after the post-processing ``mode`` (see the module docstring);
+    ``spacing_zyx_mm``: the voxel size (mm, Z, Y, X), which ``ball`` measures its radius in."""
     if mode not in MODES:
         raise InputError(f"unknown post-processing {mode!r} (choose {', '.join(MODES)})")
     mask = np.asarray(mask) > 0
@@ -45,7 +64,33 @@ def clean_mask(mask: np.ndarray, mode: str = DEFAULT) -> np.ndarray:
     # give back what the opening shaved off the kept component's surface (not the detached blobs)
     grown = sub & dilate_cross(core, 2)
     out[box] = fill_holes(largest_component(grown))
+    if mode == "ball":
+        out[box] = ball_opened(out[box], spacing_zyx_mm)
     return out
+
+
+def ball_opened(mask: np.ndarray, spacing_zyx_mm=(1.0, 1.0, 1.0), fraction: float = BALL_FRACTION) -> np.ndarray:
+    """(Z, Y, X) bool: a hole-free ``mask`` (:func:`clean_mask`'s ``clean``) opened by a ball of
+    ``fraction`` times its largest inscribed radius (mm, ``spacing_zyx_mm``): the largest component
+    of the opening, with ``BALL_GIVE_BACK_MM`` of its surface given back from ``mask``. The opening
+    and its components run on a grid ``f`` times coarser (``f`` voxels making about
+    ``BALL_GRID_MM``; a coarse voxel is inside when all its voxels are)."""
+    mask = np.asarray(mask, bool)
+    spacing = np.asarray(spacing_zyx_mm, np.float64)
+    f = max(1, int(round(BALL_GRID_MM / float(spacing.min()))))
+    shape = mask.shape
+    padded = np.pad(mask, [(0, (-n) % f) for n in shape])
+    coarse = padded.reshape(padded.shape[0] // f, f, padded.shape[1] // f, f, padded.shape[2] // f, f).all(axis=(1, 3, 5))
+    if not coarse.any():
+        return mask
+    inscribed = ndimage.distance_transform_edt(np.pad(coarse, 1), sampling=spacing * f)[1:-1, 1:-1, 1:-1]
+    radius = fraction * float(inscribed.max())
+    opened = ndimage.distance_transform_edt(inscribed < radius, sampling=spacing * f) <= radius
+    core = largest_component(opened & coarse)
+    for axis in range(3):
+        core = np.repeat(core, f, axis=axis)
+    give_back = max(1, int(round(BALL_GIVE_BACK_MM / float(spacing.min()))))
+    return largest_component(mask & dilate_cross(core[:shape[0], :shape[1], :shape[2]], give_back))
 
 
 def dilate_cross(mask: np.ndarray, iterations: int) -> np.ndarray:
@@ -119,8 +164,8 @@ def _bounding_box(mask: np.ndarray, margin: int) -> tuple[slice, ...]:
     return tuple(box)
 
 
-def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
-                         mode: str = DEFAULT) -> tuple[np.ndarray, np.ndarray]:
+def restrict_probability(probability: np.ndarray, threshold: float = 0.5, mode: str = DEFAULT,
+                         spacing_zyx_mm=(1.0, 1.0, 1.0)) -> tuple[np.ndarray, np.ndarray]:
     """(probability, mask): the mask ``probability >= threshold`` after :func:`clean_mask`, and the
     probability zeroed farther than 2 voxels from it and held just below the threshold on removed
     voxels nearer than that, so that ``mask == (probability >= threshold)`` and a depth renderer
@@ -131,7 +176,7 @@ def restrict_probability(probability: np.ndarray, threshold: float = 0.5,
     if not raw.any():
         return probability, raw.astype(np.uint8)
     box = _bounding_box(raw, margin=3)
-    keep_box = clean_mask(raw[box], mode)
+    keep_box = clean_mask(raw[box], mode, spacing_zyx_mm)
     keep = np.zeros(raw.shape, np.uint8)
     keep[box] = keep_box
     if np.array_equal(keep_box, raw[box]):

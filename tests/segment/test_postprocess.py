@@ -1,10 +1,10 @@
-"""Post-processing kernels against SciPy's answers."""
+"""Post-processing: the kernels against SciPy's answers, the modes on analytic shapes."""
 
 import numpy as np
 import pytest
 from scipy import ndimage
 
-from echofusion.segment.postprocess import dilate_cross, erode_cross, fill_holes
+from echofusion.segment.postprocess import clean_mask, default_for, dilate_cross, erode_cross, fill_holes
 
 
 @pytest.mark.parametrize("iterations", [1, 2, 3])
@@ -39,3 +39,50 @@ def test_fill_holes_is_scipys_binary_fill_holes(seed):
         assert np.array_equal(fill_holes(m), expected)
     assert fill_holes(shell).sum() == shell[3:15, 3:14, 3:20].size
     assert not fill_holes(np.zeros((4, 4, 4), bool)).any() and fill_holes(np.ones((4, 4, 4), bool)).all()
+
+
+def _grid_mm(shape, spacing_zyx_mm):
+    """(z, y, x) voxel centres in mm of a (Z, Y, X) grid, as broadcastable arrays."""
+    return np.meshgrid(*(np.arange(n) * d for n, d in zip(shape, spacing_zyx_mm)), indexing="ij", sparse=True)
+
+
+def _head_and_body(spacing_zyx_mm, shape):
+    """A head (ball of radius 20 mm) and a body (ball of radius 14 mm, 40 mm away along X) joined
+    by a neck of radius 7 mm: as the network joins the fetal body to the head."""
+    z, y, x = _grid_mm(shape, spacing_zyx_mm)
+    head = (z - 30) ** 2 + (y - 30) ** 2 + (x - 28) ** 2 <= 20 ** 2
+    body = (z - 30) ** 2 + (y - 30) ** 2 + (x - 68) ** 2 <= 14 ** 2
+    neck = ((z - 30) ** 2 + (y - 30) ** 2 <= 7 ** 2) & (x >= 28) & (x <= 68)
+    far_from_head = (z - 30) ** 2 + (y - 30) ** 2 + (x - 28) ** 2 > 26 ** 2
+    return head, head | body | neck, far_from_head
+
+
+def _dice(a, b):
+    return 2 * np.sum(a & b) / (np.sum(a) + np.sum(b))
+
+
+@pytest.mark.parametrize("spacing", [(1.0, 1.0, 1.0), (1.5, 0.75, 0.75)])
+def test_ball_opens_a_body_joined_by_a_neck_away(spacing):
+    """The neck is too thick for ``clean`` (which keeps it all); ``ball`` keeps the head and none
+    of the body beyond 6 mm from it, in mm whatever the voxel size."""
+    shape = tuple(int(round(n / d)) for n, d in zip((60, 60, 90), spacing))
+    head, mask, far = _head_and_body(spacing, shape)
+    assert np.array_equal(clean_mask(mask, "clean", spacing), mask)
+    kept = clean_mask(mask, "ball", spacing)
+    assert not (kept & far).any()
+    assert _dice(kept, head) > 0.98
+
+
+def test_ball_keeps_a_round_head_whole_also_cut_by_the_sector():
+    """An ellipsoid of the fetal head's proportions (semi-axes 24, 28, 32 mm), whole and cut by a
+    plane through it (the head partly outside the sector), comes back within Dice 0.99."""
+    z, y, x = _grid_mm((72, 72, 80), (1.0, 1.0, 1.0))
+    head = ((z - 36) / 24) ** 2 + ((y - 36) / 28) ** 2 + ((x - 40) / 32) ** 2 <= 1
+    for mask in (head, head & (x <= 52), head & (x + y <= 90)):
+        assert _dice(clean_mask(mask, "ball"), mask) > 0.99
+
+
+def test_each_target_has_the_post_processing_that_suits_its_shape():
+    assert default_for("fetal-head") == "ball"
+    assert default_for("phantom") == "clean"            # the whole fetus: the ball would cut the body off
+    assert default_for(None) == default_for("liver") == "clean"
