@@ -11,9 +11,9 @@
   about 2 mm (a coarse voxel inside only when all its fine voxels are: necks thin, never thicken),
   where its two distance transforms cost a few tens of ms.
 
-The default follows the target's shape (:func:`default_for`): ``ball`` for the fetal head, ``clean``
-for the rest (the phantom's target is the whole fetus, whose body the ball opening would cut off).
-Measured in ``benchmarks/generalisation.py`` (the ``postprocess`` rows, docs/segmentation.md).
+``clean`` is the default. ``ball`` lifts the held-out Dice (``benchmarks/postprocess.py``) but cuts
+the wedges off a head wider than the sector, which one held-out sequence does not survive in
+tracking (docs/segmentation.md); it does not suit the phantom, whose target is the whole fetus.
 """
 
 from __future__ import annotations
@@ -24,16 +24,10 @@ from scipy import ndimage
 from echofusion.errors import InputError
 
 MODES = ("none", "largest", "clean", "ball")
-DEFAULT = "clean"                                   # a target without its own entry below
-DEFAULT_BY_TARGET = {"fetal-head": "ball"}
+DEFAULT = "clean"
 BALL_FRACTION = 0.5         # the opening's radius over the mask's largest inscribed radius
 BALL_GRID_MM = 2.0          # the opening's grid spacing (about)
 BALL_GIVE_BACK_MM = 2.0     # the kept component's surface given back after the opening
-
-
-def default_for(target: str | None) -> str:
-    """The post-processing that suits ``target``'s shape (see the module docstring)."""
-    return DEFAULT_BY_TARGET.get(target, DEFAULT)
 
 
 def largest_component(mask: np.ndarray) -> np.ndarray:

@@ -227,9 +227,7 @@ def test_the_target_picks_the_shipped_weights(tmp_path):
     from echofusion.pipeline import make_segmenter
 
     assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom")).info.target == "phantom"
-    assert load_segmenter(target="phantom").postprocess == "clean"      # each target's own post-processing
-    assert load_segmenter(target="fetal-head").postprocess == "ball"
-    assert load_segmenter(target="fetal-head", postprocess="largest").postprocess == "largest"
+    assert load_segmenter(target="fetal-head", postprocess="ball").postprocess == "ball"
     assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom"),
                           target="fetal-head").info.target == "fetal-head"
 

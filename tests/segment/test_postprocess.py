@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from echofusion.segment.postprocess import clean_mask, default_for, dilate_cross, erode_cross, fill_holes
+from echofusion.segment.postprocess import clean_mask, dilate_cross, erode_cross, fill_holes
 
 
 @pytest.mark.parametrize("iterations", [1, 2, 3])
@@ -81,8 +81,3 @@ def test_ball_keeps_a_round_head_whole_also_cut_by_the_sector():
     for mask in (head, head & (x <= 52), head & (x + y <= 90)):
         assert _dice(clean_mask(mask, "ball"), mask) > 0.99
 
-
-def test_each_target_has_the_post_processing_that_suits_its_shape():
-    assert default_for("fetal-head") == "ball"
-    assert default_for("phantom") == "clean"            # the whole fetus: the ball would cut the body off
-    assert default_for(None) == default_for("liver") == "clean"
