@@ -309,6 +309,7 @@ def main() -> None:
 
     import open3d as o3d
 
+    from echofusion.io.atomic import write_text
     from echofusion.segment.inference import load_segmenter
     from echofusion.segment.oracle import OracleSegmenter
 
@@ -332,11 +333,7 @@ def main() -> None:
                "git_commit": commit, "args": vars(args), "weights": segmenter.info.training.get("data"),
                "flips": segmenter.flips, "postprocess": segmenter.postprocess, "goals": GOALS, "rows": rows, "encodings": enc,
                "seconds": time.perf_counter() - t0}
-        out = Path(args.out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        partial = out.with_name(out.name + ".partial")
-        partial.write_text(json.dumps(doc, indent=1))
-        partial.replace(out)
+        write_text(args.out, json.dumps(doc, indent=1))
 
     for style in (args.styles if args.sequences > 0 else []):     # --sequences 0: the phantom alone
         t = time.perf_counter()

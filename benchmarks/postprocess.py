@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import subprocess
 import sys
@@ -46,6 +47,7 @@ def main() -> None:
     args = ap.parse_args()
 
     from echofusion.evaluate.segmentation import dice
+    from echofusion.io.atomic import write_text
     from echofusion.io.sequence import read_sequence
     from echofusion.segment.inference import load_segmenter
     from echofusion.segment.postprocess import DEFAULT, MODES, restrict_probability
@@ -84,13 +86,9 @@ def main() -> None:
     for r in rows:
         print(f"| {r['style']} | {r['mode']}{' (default)' if r['mode'] == DEFAULT else ''} | "
               f"{r['frames']} | {r['dice_mean']:.4f} | {r['dice_min']:.3f} | {r['frames_under_0.9']} | {r['ms']:.0f} |")
-    doc = {"benchmark": "postprocess", "machine": f"{platform.processor() or platform.machine()}, "
-           f"{__import__('os').cpu_count()} cores", "git_commit": commit, "args": vars(args), "rows": rows}
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    partial = out.with_name(out.name + ".partial")
-    partial.write_text(json.dumps(doc, indent=1))
-    partial.replace(out)
+    doc = {"benchmark": "postprocess", "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
+           "git_commit": commit, "args": vars(args), "rows": rows}
+    write_text(args.out, json.dumps(doc, indent=1))          # a temporary name, then renamed
 
 
 if __name__ == "__main__":
