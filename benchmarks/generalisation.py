@@ -51,6 +51,7 @@ from echofusion.pipeline.stages import TRACKER_STAGES  # noqa: E402
 
 GOALS = {"dice_in_style": 0.95, "dice_cross_style": 0.93, "boundary_p90_mm": 1.0, "absent_foreground": 0.01,
          "encoding_dice": 0.99, "ate_in_style": (1.0, 1.0), "ate_cross_style": (2.0, 2.0), "losses_per_100": 1.0}
+VISIBLE_VOXELS = 2000       # a frame shows the head when its true label holds at least this many voxels
 
 
 def test_set(folder: Path, style: str, appearance: str, sequences: int, frames: int, first_seed: int,
@@ -144,7 +145,7 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
             if result.structures is not None and inner is not None and inner.array.any():
                 structure_dices.append(dice(result.structures > 0, inner.array > 0))
             T_target_from_volume = seq.groundtruth_pose(i)
-            if truth.sum() < 2000 or T_target_from_volume is None:
+            if truth.sum() < VISIBLE_VOXELS or T_target_from_volume is None:
                 if not truth.any():
                     empty.append(float(pred.mean()))
                 continue

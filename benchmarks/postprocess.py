@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from generalisation import test_set  # noqa: E402
+from generalisation import VISIBLE_VOXELS, test_set  # noqa: E402
 
 
 def main() -> None:
@@ -65,7 +65,7 @@ def main() -> None:
             seq = read_sequence(path)
             for i in range(0, len(seq), args.every):
                 truth = seq.label(i).array > 0
-                if truth.sum() < 2000:
+                if truth.sum() < VISIBLE_VOXELS:
                     continue
                 volume = seq.volume(i)
                 raw = segmenter.segment(volume, frame_index=i).probability

@@ -227,9 +227,9 @@ def test_the_target_picks_the_shipped_weights(tmp_path):
     from echofusion.pipeline import make_segmenter
 
     assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom")).info.target == "phantom"
-    assert load_segmenter(target="fetal-head", postprocess="ball").postprocess == "ball"
     assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom"),
                           target="fetal-head").info.target == "fetal-head"
+    assert load_segmenter(target="fetal-head", postprocess="ball").postprocess == "ball"
 
 
 def test_segment_cli_writes_a_slicer_segmentation(weights_file, tmp_path):
