@@ -50,7 +50,7 @@ def main() -> None:
     from echofusion.io.atomic import write_text
     from echofusion.io.sequence import read_sequence
     from echofusion.segment.inference import load_segmenter
-    from echofusion.segment.postprocess import DEFAULT, MODES, restrict_probability
+    from echofusion.segment.postprocess import MODES, default_for, restrict_probability
 
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     segmenter = load_segmenter(args.weights, target="fetal-head", postprocess="none")
@@ -84,7 +84,7 @@ def main() -> None:
                          "ms": 1000.0 * seconds[mode] / max(d.size, 1)})
     print("| style | mode | frames | Dice mean | Dice lowest | frames under 0.9 | ms / frame |\n|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['style']} | {r['mode']}{' (default)' if r['mode'] == DEFAULT else ''} | "
+        print(f"| {r['style']} | {r['mode']}{' (default)' if r['mode'] == default_for('fetal-head') else ''} | "
               f"{r['frames']} | {r['dice_mean']:.4f} | {r['dice_min']:.3f} | {r['frames_under_0.9']} | {r['ms']:.0f} |")
     doc = {"benchmark": "postprocess", "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
            "git_commit": commit, "args": vars(args), "rows": rows}

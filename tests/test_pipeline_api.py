@@ -173,7 +173,7 @@ def test_the_run_records_the_segmenters_test_time_flips(sequence):
     segmenter = make_segmenter("unet", sequence, flips=2)
     assert segmenter.flips == 2
     described = _describe_segmenter(segmenter)
-    assert described["flips"] == 2 and described["postprocess"] == "clean" and described["kind"] == "unet"
+    assert described["flips"] == 2 and described["postprocess"] == "ball" and described["kind"] == "unet"  # the fetal head's own
     from echofusion.segment.inference import DEFAULT_FLIPS
 
     assert _describe_segmenter(make_segmenter("unet", sequence))["flips"] == DEFAULT_FLIPS

@@ -29,9 +29,10 @@ def add_arguments(p) -> None:
     p.add_argument("--threshold", type=float, default=0.5, help="probability threshold of the mask (0.5)")
     p.add_argument("--all-components", action="store_true",
                    help="keep every connected component of the mask (the same as --postprocess none)")
-    p.add_argument("--postprocess", default="clean", metavar="MODE",   # checked by load_segmenter
-                   help="clean: opening, largest component, holes filled (default); ball: clean, then what "
-                        "is thinner than half the target opened away (a round target such as the fetal head); "
+    p.add_argument("--postprocess", default=None, metavar="MODE",      # checked by load_segmenter
+                   help="the target's own by default (ball for the fetal head, clean for the phantom); "
+                        "ball: clean, then what meets the target through a neck narrower than half of it "
+                        "opened away (a round target); clean: opening, largest component, holes filled; "
                         "largest: the largest connected component; none: the thresholded probability as it is")
     p.add_argument("--probability", action="store_true", help="also write the foreground probability")
     p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists")

@@ -6,9 +6,11 @@ in one piece (:class:`~echofusion.segment.probability.ProbabilityNet`: the softm
 network), and the target's probability (and the structures') is cropped and resampled back to the
 input grid. With test-time flips (``flips``, default 1) the network also sees the input mirrored
 and its mirrored-back outputs are averaged (:func:`flip_averaged`). The mask is ``probability >= threshold`` after the
-post-processing (``segment/postprocess.py``; by default ``clean``: an opening, the largest connected
-component, holes filled: the target is one object, and small false detections near the probe would
-otherwise be the first surface the virtual camera sees); the probability is set to 0 outside the kept mask's 2-voxel
+post-processing (``segment/postprocess.py``; by default the weights' target's own: ``clean``, an
+opening, the largest connected component, holes filled, since the target is one object and small
+false detections near the probe would otherwise be the first surface the virtual camera sees; for
+the fetal head ``ball``, which also opens away what the network joins to the head through a neck);
+the probability is set to 0 outside the kept mask's 2-voxel
 neighbourhood, so a depth renderer thresholding the probability sees the same surface.
 
 Precision (OpenVINO only): ``f32``, or ``int8``, the quantized IR that ``echofusion quantize``
@@ -29,7 +31,7 @@ from echofusion.io.volume import Volume
 from echofusion.segment.base import SegmentationResult
 from echofusion.segment.postprocess import DEFAULT as DEFAULT_POSTPROCESS
 from echofusion.segment.postprocess import MODES as POSTPROCESS_MODES
-from echofusion.segment.postprocess import restrict_probability
+from echofusion.segment.postprocess import default_for, restrict_probability
 from echofusion.segment.probability import STRUCTURE_CHANNEL, TARGET_CHANNEL, ProbabilityNet
 from echofusion.segment.weights import WeightsInfo, load_network, weights_file
 
@@ -250,16 +252,17 @@ class UNetSegmenter:
 
 
 def load_segmenter(weights: str | Path | None = None, backend: str = "auto", target: str = "fetal-head",
-                   device: str = "cpu", threshold: float = 0.5, postprocess: str = DEFAULT_POSTPROCESS,
+                   device: str = "cpu", threshold: float = 0.5, postprocess: str | None = None,
                    threads: int | None = None, precision: str = "auto", flips: int | None = None) -> UNetSegmenter:
     """Load a :class:`UNetSegmenter` from ``weights`` (a .safetensors file with its JSON beside it,
     or a training output folder holding ``model.safetensors``); None = the weights shipped in
     ``echofusion/weights/`` for ``target`` (``fetal-head`` or ``phantom``). ``postprocess``: one of
-    ``POSTPROCESS_MODES`` (see the module docstring). ``threads``, ``precision``: see
+    ``POSTPROCESS_MODES`` (see the module docstring); None: the one for the weights' target
+    (``postprocess.default_for``). ``threads``, ``precision``: see
     :func:`make_runner`. ``flips``: test-time flips (:func:`flip_sets`; 0 = none, each level doubles
     the forward passes; None: ``DEFAULT_FLIPS``). ``ECHOFUSION_BACKEND`` and ``ECHOFUSION_PRECISION`` replace an ``auto``
     backend and precision."""
-    if postprocess not in POSTPROCESS_MODES:
+    if postprocess is not None and postprocess not in POSTPROCESS_MODES:
         raise InputError(f"unknown post-processing {postprocess!r} (choose {', '.join(POSTPROCESS_MODES)})")
     flips = DEFAULT_FLIPS if flips is None else flips
     flip_sets(flips)                                     # validates the level
@@ -270,4 +273,5 @@ def load_segmenter(weights: str | Path | None = None, backend: str = "auto", tar
     if os.environ.get("ECHOFUSION_PRECISION") and precision == "auto":
         precision = os.environ["ECHOFUSION_PRECISION"]
     runner = make_runner(ProbabilityNet(net, info.network.out_channels), backend, device, threads, precision, path)
+    postprocess = default_for(info.target) if postprocess is None else postprocess
     return UNetSegmenter(runner=runner, info=info, threshold=threshold, postprocess=postprocess, flips=flips)

@@ -7,13 +7,15 @@
   radius, the largest component of what it keeps and the 2 mm the opening shaved off its surface
   given back. A head is round: every part of it lies in a ball half as wide as the head itself,
   while what the network wrongly joins to it (the fetal body through the neck, the shadowed tissue
-  under the skull) is thinner or meets it through a narrower neck. The opening runs on a grid of
-  about 2 mm (a coarse voxel inside only when all its fine voxels are: necks thin, never thicken),
-  where its two distance transforms cost a few tens of ms.
+  under the skull) meets it through a narrower neck. What the opening removed comes back where it
+  meets the kept head along a wide front rather than a neck (:func:`through_wide_contact`): the
+  head's own parts that the network labelled raggedly, where the head fills the sector's narrow end.
+  The opening runs on a grid of about 2 mm (a coarse voxel inside only when all its fine voxels
+  are: necks thin, never thicken), where its two distance transforms cost a few tens of ms.
 
-``clean`` is the default. ``ball`` lifts the held-out Dice (``benchmarks/postprocess.py``) but cuts
-the wedges off a head wider than the sector, which one held-out sequence does not survive in
-tracking (docs/segmentation.md); it does not suit the phantom, whose target is the whole fetus.
+Each target has its own default (:func:`default_for`): ``ball`` for the fetal head, ``clean`` for
+the rest (the phantom's target is the whole fetus, whose body the ball opening would cut off).
+Measured in ``benchmarks/postprocess.py`` and ``benchmarks/generalisation.py`` (docs/segmentation.md).
 """
 
 from __future__ import annotations
@@ -24,10 +26,17 @@ from scipy import ndimage
 from echofusion.errors import InputError
 
 MODES = ("none", "largest", "clean", "ball")
-DEFAULT = "clean"
+DEFAULT = "clean"                                   # a target without its own entry below
+DEFAULT_BY_TARGET = {"fetal-head": "ball"}
 BALL_FRACTION = 0.5         # the opening's radius over the mask's largest inscribed radius
 BALL_GRID_MM = 2.0          # the opening's grid spacing (about)
 BALL_GIVE_BACK_MM = 2.0     # the kept component's surface given back after the opening
+NECK_RATIO = 0.7            # what the opening removed comes back when its contact is this wide
+
+
+def default_for(target: str | None) -> str:
+    """The post-processing that suits ``target``'s shape (see the module docstring)."""
+    return DEFAULT_BY_TARGET.get(target, DEFAULT)
 
 
 def largest_component(mask: np.ndarray) -> np.ndarray:
@@ -84,7 +93,27 @@ def ball_opened(mask: np.ndarray, spacing_zyx_mm=(1.0, 1.0, 1.0), fraction: floa
     for axis in range(3):
         core = np.repeat(core, f, axis=axis)
     give_back = max(1, int(round(BALL_GIVE_BACK_MM / float(spacing.min()))))
-    return largest_component(mask & dilate_cross(core[:shape[0], :shape[1], :shape[2]], give_back))
+    kept = largest_component(mask & dilate_cross(core[:shape[0], :shape[1], :shape[2]], give_back))
+    return kept | through_wide_contact(mask & ~kept, kept)
+
+
+def through_wide_contact(removed: np.ndarray, kept: np.ndarray, ratio: float = NECK_RATIO) -> np.ndarray:
+    """(Z, Y, X) bool: the 26-connected components of ``removed`` that meet ``kept`` over a wide
+    contact: the voxels of the component next to ``kept`` (6-neighbours) number at least ``ratio``
+    times its size to the power 2/3 (a contact area against the area of a ball of its volume, so
+    the same at any scale). What the network wrongly joins to a head meets it through a neck (the
+    fetal body, the shadowed tissue under the skull: at most 0.39 on the held-out seeds), while a
+    part of the head the opening trims because the network labelled it raggedly (where the head
+    fills the sector's narrow end) meets the rest along a wide front (3 and more)."""
+    labels, n = ndimage.label(removed, structure=np.ones((3, 3, 3), bool))
+    if n == 0:
+        return np.zeros_like(removed, dtype=bool)
+    sizes = np.bincount(labels.ravel(), minlength=n + 1)
+    front = labels[dilate_cross(kept, 1) & removed]
+    contact = np.bincount(front, minlength=n + 1)
+    wide = contact >= ratio * np.power(sizes, 2.0 / 3.0)
+    wide[0] = False
+    return wide[labels]
 
 
 def dilate_cross(mask: np.ndarray, iterations: int) -> np.ndarray:

@@ -229,7 +229,9 @@ def test_the_target_picks_the_shipped_weights(tmp_path):
     assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom")).info.target == "phantom"
     assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom"),
                           target="fetal-head").info.target == "fetal-head"
-    assert load_segmenter(target="fetal-head", postprocess="ball").postprocess == "ball"
+    assert load_segmenter(target="phantom").postprocess == "clean"      # each target's own post-processing
+    assert load_segmenter(target="fetal-head").postprocess == "ball"
+    assert load_segmenter(target="fetal-head", postprocess="largest").postprocess == "largest"
 
 
 def test_segment_cli_writes_a_slicer_segmentation(weights_file, tmp_path):

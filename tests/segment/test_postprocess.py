@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from echofusion.segment.postprocess import clean_mask, dilate_cross, erode_cross, fill_holes
+from echofusion.segment.postprocess import clean_mask, dilate_cross, erode_cross, fill_holes, through_wide_contact
 
 
 @pytest.mark.parametrize("iterations", [1, 2, 3])
@@ -81,3 +81,39 @@ def test_ball_keeps_a_round_head_whole_also_cut_by_the_sector():
     for mask in (head, head & (x <= 52), head & (x + y <= 90)):
         assert _dice(clean_mask(mask, "ball"), mask) > 0.99
 
+
+
+def test_ball_gives_back_what_meets_the_head_along_a_wide_front():
+    """A head (ball of radius 20 mm) with a flange 6 mm thick and 10 mm wide around the half of its
+    equator away from the body, which meets the head along that whole front (as the network's
+    ragged labels where a head fills the sector's narrow end), and a body through a neck: the
+    opening trims the flange, but it comes back whole; the body does not. (A flange that touched
+    the neck would bring the body back with it: one removed component.)"""
+    spacing = (1.0, 1.0, 1.0)
+    head, with_body, far = _head_and_body(spacing, (60, 60, 100))
+    z, y, x = _grid_mm((60, 60, 100), spacing)
+    flange = (np.abs(z - 30) <= 3) & ((y - 30) ** 2 + (x - 28) ** 2 <= 30 ** 2) & ~head & (x <= 26)
+    mask = with_body | flange
+    kept, cleaned = clean_mask(mask, "ball", spacing), clean_mask(mask, "clean", spacing)
+    assert flange.sum() > 3000 and cleaned[flange].mean() > 0.99
+    assert kept[flange & cleaned].all()                         # all that clean keeps of the flange
+    assert not (kept & far & ~flange).any()
+    assert _dice(kept, head | flange) > 0.98
+
+
+def test_through_wide_contact_measures_the_front_against_the_size():
+    """A block meeting the kept cube over a whole face comes back; a block of the same size on a
+    stalk of one voxel's cross-section does not; nothing comes back when nothing was removed."""
+    kept = np.zeros((40, 40, 60), bool)
+    kept[10:30, 10:30, 5:25] = True
+    wide = np.zeros_like(kept)
+    wide[10:30, 10:30, 25:29] = True                            # 20 x 20 front, 1600 voxels
+    stalk = np.zeros_like(kept)
+    stalk[20, 20, 0:5] = True                                   # 1 x 1 front ...
+    stalk[14:26, 14:26, 0:1] = False
+    body = np.zeros_like(kept)
+    body[2:38, 2:38, 40:42] = True                              # 2592 voxels ...
+    body[20, 20, 29:40] = True                                  # ... on a stalk from the wide block
+    assert np.array_equal(through_wide_contact(wide, kept), wide)
+    assert not through_wide_contact(body, kept | wide).any()
+    assert not through_wide_contact(np.zeros_like(kept), kept).any()
