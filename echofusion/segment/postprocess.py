@@ -100,11 +100,12 @@ def ball_opened(mask: np.ndarray, spacing_zyx_mm=(1.0, 1.0, 1.0), fraction: floa
 def through_wide_contact(removed: np.ndarray, kept: np.ndarray, ratio: float = NECK_RATIO) -> np.ndarray:
     """(Z, Y, X) bool: the 26-connected components of ``removed`` that meet ``kept`` over a wide
     contact: the voxels of the component next to ``kept`` (6-neighbours) number at least ``ratio``
-    times its size to the power 2/3 (a contact area against the area of a ball of its volume, so
-    the same at any scale). What the network wrongly joins to a head meets it through a neck (the
-    fetal body, the shadowed tissue under the skull: at most 0.39 on the held-out seeds), while a
-    part of the head the opening trims because the network labelled it raggedly (where the head
-    fills the sector's narrow end) meets the rest along a wide front (3 and more)."""
+    times its size to the power 2/3 (an area against the scale of the component's own surface, so
+    the ratio does not change with the voxel size). What the network wrongly joins to a head meets
+    it through a neck (the fetal body, the shadowed tissue under the skull: at most 0.39 on the
+    held-out seeds), while a part of the head the opening trims because the network labelled it
+    raggedly (where the head fills the sector's narrow end) meets the rest along a wide front
+    (2.97 and more)."""
     labels, n = ndimage.label(removed, structure=np.ones((3, 3, 3), bool))
     if n == 0:
         return np.zeros_like(removed, dtype=bool)
