@@ -106,15 +106,19 @@ def through_wide_contact(removed: np.ndarray, kept: np.ndarray, ratio: float = N
     held-out seeds), while a part of the head the opening trims because the network labelled it
     raggedly (where the head fills the sector's narrow end) meets the rest along a wide front
     (2.97 and more)."""
-    labels, n = ndimage.label(removed, structure=np.ones((3, 3, 3), bool))
-    if n == 0:
-        return np.zeros_like(removed, dtype=bool)
+    removed, kept = np.asarray(removed, bool), np.asarray(kept, bool)
+    out = np.zeros(removed.shape, bool)
+    if not removed.any():
+        return out
+    box = _bounding_box(removed, margin=1)              # the labelling runs on what was removed only
+    labels, n = ndimage.label(removed[box], structure=np.ones((3, 3, 3), bool))
     sizes = np.bincount(labels.ravel(), minlength=n + 1)
-    front = labels[dilate_cross(kept, 1) & removed]
+    front = labels[dilate_cross(kept[box], 1) & removed[box]]
     contact = np.bincount(front, minlength=n + 1)
     wide = contact >= ratio * np.power(sizes, 2.0 / 3.0)
     wide[0] = False
-    return wide[labels]
+    out[box] = wide[labels]
+    return out
 
 
 def dilate_cross(mask: np.ndarray, iterations: int) -> np.ndarray:
