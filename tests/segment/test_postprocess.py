@@ -82,7 +82,6 @@ def test_ball_keeps_a_round_head_whole_also_cut_by_the_sector():
         assert _dice(clean_mask(mask, "ball"), mask) > 0.99
 
 
-
 def test_ball_gives_back_what_meets_the_head_along_a_wide_front():
     """A head (ball of radius 20 mm) with a flange 6 mm thick and 10 mm wide around the half of its
     equator away from the body, which meets the head along that whole front (as the network's
@@ -102,18 +101,16 @@ def test_ball_gives_back_what_meets_the_head_along_a_wide_front():
 
 
 def test_through_wide_contact_measures_the_front_against_the_size():
-    """A block meeting the kept cube over a whole face comes back; a block of the same size on a
-    stalk of one voxel's cross-section does not; nothing comes back when nothing was removed."""
+    """A slab meeting the kept cube over a whole face comes back (front 400 voxels against
+    1600^(2/3) = 137: ratio 2.9); a plate on a stalk of one voxel's cross-section does not (front 1
+    against 2603^(2/3) = 189); nothing comes back when nothing was removed."""
     kept = np.zeros((40, 40, 60), bool)
     kept[10:30, 10:30, 5:25] = True
     wide = np.zeros_like(kept)
     wide[10:30, 10:30, 25:29] = True                            # 20 x 20 front, 1600 voxels
-    stalk = np.zeros_like(kept)
-    stalk[20, 20, 0:5] = True                                   # 1 x 1 front ...
-    stalk[14:26, 14:26, 0:1] = False
     body = np.zeros_like(kept)
-    body[2:38, 2:38, 40:42] = True                              # 2592 voxels ...
-    body[20, 20, 29:40] = True                                  # ... on a stalk from the wide block
+    body[2:38, 2:38, 40:42] = True                              # a plate of 2592 voxels ...
+    body[20, 20, 29:40] = True                                  # ... on an 11-voxel stalk from the slab
     assert np.array_equal(through_wide_contact(wide, kept), wide)
     assert not through_wide_contact(body, kept | wide).any()
     assert not through_wide_contact(np.zeros_like(kept), kept).any()
