@@ -209,8 +209,7 @@ def main() -> None:
     if args.baseline_set is not None:
         baseline_values = parse_overlay(args.baseline_set)
         configs["baseline"] = overlay(config, baseline_values, where="--baseline-set")
-    extra = {} if args.postprocess is None else {"postprocess": args.postprocess}
-    segmenter = load_segmenter(args.weights, target=args.target, flips=args.flips, **extra)
+    segmenter = load_segmenter(args.weights, target=args.target, flips=args.flips, postprocess=args.postprocess)
     weights = weights_file(args.weights, args.target)
     key = file_sha256(weights)[:12] + f"_{segmenter.postprocess}_{segmenter.backend}"
     key += f"_flips{segmenter.flips}" if segmenter.flips else ""

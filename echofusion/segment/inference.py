@@ -29,7 +29,6 @@ import numpy as np
 from echofusion.errors import InputError, MissingDependencyError, WeightsError
 from echofusion.io.volume import Volume
 from echofusion.segment.base import SegmentationResult
-from echofusion.segment.postprocess import DEFAULT as DEFAULT_POSTPROCESS
 from echofusion.segment.postprocess import MODES as POSTPROCESS_MODES
 from echofusion.segment.postprocess import default_for, restrict_probability
 from echofusion.segment.probability import STRUCTURE_CHANNEL, TARGET_CHANNEL, ProbabilityNet
@@ -207,9 +206,14 @@ class UNetSegmenter:
     runner: object
     info: WeightsInfo
     threshold: float = 0.5
-    postprocess: str = DEFAULT_POSTPROCESS   # segment/postprocess.py: none, largest, clean, ball
+    postprocess: str | None = None     # segment/postprocess.py: none, largest, clean, ball; None: the
+                                       # weights' target's own (postprocess.default_for)
     flips: int = DEFAULT_FLIPS         # test-time flips (TTA_LEVELS): 2**flips forward passes
     is_oracle = False                  # a network's labels (not a dataclass field)
+
+    def __post_init__(self):
+        if self.postprocess is None:
+            self.postprocess = default_for(self.info.target)
 
     @property
     def backend(self) -> str:
@@ -273,5 +277,4 @@ def load_segmenter(weights: str | Path | None = None, backend: str = "auto", tar
     if os.environ.get("ECHOFUSION_PRECISION") and precision == "auto":
         precision = os.environ["ECHOFUSION_PRECISION"]
     runner = make_runner(ProbabilityNet(net, info.network.out_channels), backend, device, threads, precision, path)
-    postprocess = default_for(info.target) if postprocess is None else postprocess
     return UNetSegmenter(runner=runner, info=info, threshold=threshold, postprocess=postprocess, flips=flips)
