@@ -80,9 +80,11 @@ class RelocaliseConfig:
                                          # outline's gate at its pose (tracking keeps the structures' pose
                                          # regardless); "off"; "auto": on for OUTLINE_GATED_TARGETS (the
                                          # pipeline resolves it from the target; a Tracker reads it as off)
-    min_structures_consensus: float = 0.3  # a relocalisation the structures decide needs this consensus
-                                         # (overlap x inlier ratio; tracking needs only their gate): on tuning
-                                         # seeds the two wrong ones had 0.14 and 0.15, the 52 right ones 0.42-0.88
+    min_structures_consensus: float = 0.3  # a relocalisation the structures decide needs this rank: consensus
+                                         # (overlap x inlier ratio) less the motion prior, so a far basin needs
+                                         # more (tracking needs only their gate): on tuning seeds the wrong ones
+                                         # had 0.14-0.15 (near) and 0.30-0.31 at 33-134 deg (rank 0.06-0.24),
+                                         # the right ones 0.42-0.92 within 27 deg (rank 0.37 or more)
     unpinned: str = "auto"               # a frame with internal structures that pass their gate from no
                                          # start: "lose" it (its outline and depth are not searched: they leave
                                          # a near-sphere's rotation free), or "search" them; "auto": search for
@@ -175,11 +177,16 @@ def structure_defaults() -> VolumetricConfig:
     (0.75 / 0.89) in half the time. The finer observation fits its model less tightly (median
     residual 0.6-1.0 mm where the 2 mm grid's was 0.4-0.9): with a 1 mm median gate a
     tuning sequence went to relocalisations that the outline then decided, 4.0 mm / 4.0 deg; 1.3
-    and 1.5 mm gave the same figures, 1.3 stands. The inlier gate (0.45 within 1 mm) is looser
+    and 1.5 mm gave the same figures, 1.3 stands. The inlier gate (0.35 within 1 mm) is looser
     than the outline's: a network's structures are thin and less exact (a tighter gate, 0.6 / 0.8
-    mm, sent the demo to needless relocalisations: 2.9 mm / 4.8 deg against 1.3 mm / 2.8 deg)."""
+    mm, sent the demo to needless relocalisations: 2.9 mm / 4.8 deg against 1.3 mm / 2.8 deg). At
+    0.45, tuning seed 9609 (beam) lost its last 16 frames with the head in view, each failing at
+    inliers 0.32-0.45 from a start whose joint pose lay 0.5-1.6 deg from the truth; at 0.35 (or
+    0.30) the tuning means stayed within 0.05 mm / 0.03 deg (beam 9600-9611 0.77 / 0.85 either
+    way, psf 9600-9611 0.78 / 0.94 -> 0.78 / 0.91, phantom 9650-9653 1.07 / 1.34 -> 1.02 / 1.35)
+    and the losses fell (psf 5 -> 2, beam 4 -> 3; ``benchmarks/results/tuning_*gate03*.json``, 2026-12-24)."""
     return VolumetricConfig(spacing_mm=1.0, label_spacing_mm=1.0, truncation_mm=4.0, max_points=1500, min_points=100,
-                            min_overlap=0.3, min_inlier_ratio=0.45, max_median_mm=1.3, icp_downsample=1,
+                            min_overlap=0.3, min_inlier_ratio=0.35, max_median_mm=1.3, icp_downsample=1,
                             joint_weight="auto")
 
 

@@ -242,9 +242,11 @@ class Tracker:
 
     def _best_structures(self, starts: list[np.ndarray], outline_gate: bool = False,
                          min_consensus: float = 0.0) -> tuple[np.ndarray | None, VolumetricCheck | None]:
-        """:meth:`_align_structures` from each start; the passing pose (and with at least
-        ``min_consensus``) that ranks first (:meth:`_rank`: the most points on the model within the
-        inlier distance, less the motion prior), else None and the last check. A start within
+        """:meth:`_align_structures` from each start; the passing pose that ranks first
+        (:meth:`_rank`: the most points on the model within the inlier distance, less the motion
+        prior), else None and the last check. With ``min_consensus`` a pose must also rank at least
+        that high: the floor applies after the prior, so that a basin far from the last good pose
+        needs more consensus than a near one. A start within
         ``SAME_START_MM`` / ``_DEG`` of a pose already found is skipped: it lies in that pose's
         basin and would end there."""
         best, best_check, best_rank, last = None, None, None, None
@@ -257,9 +259,9 @@ class Tracker:
             if T is None:
                 continue
             found.append(T)
-            if check.consensus < min_consensus:     # its basin is known, and too weak
-                continue
             rank = self._rank(T, check)
+            if min_consensus and rank[0] < min_consensus:     # its basin is known, and too weak for how far it is
+                continue
             if best_rank is None or rank > best_rank:
                 best, best_check, best_rank = T, check, rank
         return best, (best_check if best is not None else last)

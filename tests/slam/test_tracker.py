@@ -291,6 +291,30 @@ def test_a_relocalisation_needs_the_structures_consensus_that_tracking_does_not(
     assert tracker._best_structures([weak, strong], min_consensus=floor)[0] is strong
 
 
+def test_the_relocalisation_floor_applies_after_the_motion_prior():
+    """Tuning seed 9610's frame 35 (psf style): the network labels another object, and from one
+    start the structures pass their gate at consensus 0.31, 134 deg from the last good pose (129 mm
+    off). On its consensus alone it clears the floor (0.3) and poisoned the model (29.7 mm / 78.5
+    deg); less the motion prior (0.1 per rad: 0.23) it does not. A basin as strong 10 deg away
+    (prior 0.017) is taken; tracking (no floor) takes either."""
+    from echofusion.slam.volumetric import VolumetricCheck
+
+    last = orbit_pose(0.0, 0.0)
+    near, far = last @ se3.from_rotvec_deg([0, 10.0, 0]), last @ se3.from_rotvec_deg([134.0, 0, 0])
+    answers = {id(near): VolumetricCheck(1500, 0.95, 0.35, 0.9, 1.2), id(far): VolumetricCheck(1500, 0.95, 0.35, 0.9, 1.2)}
+    config = TrackingConfig()
+    floor = config.relocalise.min_structures_consensus
+    assert answers[id(far)].consensus > floor
+    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=last)
+    tracker.track(render_depth(head_mesh(), K, W, W, last))
+    tracker._align_structures = lambda T0, outline_gate=False: (T0, answers[id(T0)])
+    assert tracker._best_structures([far])[0] is far                          # tracking: the gate alone
+    best, check = tracker._best_structures([far], min_consensus=floor)
+    assert best is None and check is answers[id(far)]
+    assert tracker._best_structures([far, near], min_consensus=floor)[0] is near
+    assert tracker._best_structures([near], min_consensus=floor)[0] is near
+
+
 def test_the_outline_gate_refuses_a_structures_pose_the_outline_contradicts():
     """After 5 tracked frames of a sphere with internal structures, a frame whose structures are
     right but whose outline is not the target's (a sphere 8 mm larger): the structures' alignment
