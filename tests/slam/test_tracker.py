@@ -246,6 +246,15 @@ def test_internal_structures_pin_a_rotation_the_outline_cannot_show(with_structu
         assert deg > 8.0, deg
 
 
+def _tracker_whose_starts_are_basins(config: TrackingConfig, last: np.ndarray, answers: dict) -> Tracker:
+    """A tracker with one frame of the head at ``last`` whose structures' alignment leaves each
+    start where it is, with the check ``answers[id(start)]`` (each start is its own basin)."""
+    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=last)
+    tracker.track(render_depth(head_mesh(), K, W, W, last))
+    tracker._align_structures = lambda T0, outline_gate=False: (T0, answers[id(T0)])
+    return tracker
+
+
 @pytest.mark.parametrize("prior_per_rad, chosen", [(0.0, "far"), (0.1, "near")])
 def test_the_motion_prior_prefers_a_near_basin_to_a_far_one_that_fits_a_little_better(prior_per_rad, chosen):
     """The relocalisation of held-out seed 9406's frame 30: one basin 14.8 deg from the last good
@@ -261,9 +270,7 @@ def test_the_motion_prior_prefers_a_near_basin_to_a_far_one_that_fits_a_little_b
                id(far): VolumetricCheck(378, 0.80, 0.65, 0.54, 0.8)}       # consensus 0.52
     config = TrackingConfig()
     config.relocalise.rotation_prior_per_rad = prior_per_rad
-    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=last)
-    tracker.track(render_depth(head_mesh(), K, W, W, last))
-    tracker._align_structures = lambda T0, outline_gate=False: (T0, answers[id(T0)])       # each start is its own basin
+    tracker = _tracker_whose_starts_are_basins(config, last, answers)
     best, check = tracker._best_structures([far, near])
     assert best is {"near": near, "far": far}[chosen]
     assert check is answers[id(best)]
@@ -282,9 +289,7 @@ def test_a_relocalisation_needs_the_structures_consensus_that_tracking_does_not(
     config = TrackingConfig()
     floor = config.relocalise.min_structures_consensus
     assert answers[id(weak)].consensus < floor < 0.42
-    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=last)
-    tracker.track(render_depth(head_mesh(), K, W, W, last))
-    tracker._align_structures = lambda T0, outline_gate=False: (T0, answers[id(T0)])
+    tracker = _tracker_whose_starts_are_basins(config, last, answers)
     assert tracker._best_structures([weak])[0] is weak                       # tracking: the gate alone
     best, check = tracker._best_structures([weak], min_consensus=floor)
     assert best is None and check is answers[id(weak)]
@@ -305,9 +310,7 @@ def test_the_relocalisation_floor_applies_after_the_motion_prior():
     config = TrackingConfig()
     floor = config.relocalise.min_structures_consensus
     assert answers[id(far)].consensus > floor
-    tracker = Tracker(K, W, W, config, T_model_from_camera_initial=last)
-    tracker.track(render_depth(head_mesh(), K, W, W, last))
-    tracker._align_structures = lambda T0, outline_gate=False: (T0, answers[id(T0)])
+    tracker = _tracker_whose_starts_are_basins(config, last, answers)
     assert tracker._best_structures([far])[0] is far                          # tracking: the gate alone
     best, check = tracker._best_structures([far], min_consensus=floor)
     assert best is None and check is answers[id(far)]
