@@ -241,10 +241,10 @@ class Tracker:
         return check.rank(self.config.relocalise.rotation_prior_per_rad * np.radians(se3.rotation_angle_deg(D)))
 
     def _best_structures(self, starts: list[np.ndarray], outline_gate: bool = False,
-                         min_consensus: float = 0.0) -> tuple[np.ndarray | None, VolumetricCheck | None]:
+                         min_rank: float = 0.0) -> tuple[np.ndarray | None, VolumetricCheck | None]:
         """:meth:`_align_structures` from each start; the passing pose that ranks first
         (:meth:`_rank`: the most points on the model within the inlier distance, less the motion
-        prior), else None and the last check. With ``min_consensus`` a pose must also rank at least
+        prior), else None and the last check. With ``min_rank`` (0: none) a pose must also rank at least
         that high: the floor applies after the prior, so that a basin far from the last good pose
         needs more consensus than a near one. A start within
         ``SAME_START_MM`` / ``_DEG`` of a pose already found is skipped: it lies in that pose's
@@ -260,7 +260,7 @@ class Tracker:
                 continue
             found.append(T)
             rank = self._rank(T, check)
-            if min_consensus and rank[0] < min_consensus:     # its basin is known, and too weak for how far it is
+            if min_rank and rank[0] < min_rank:     # its basin is known, and too weak for how far it is
                 continue
             if best_rank is None or rank > best_rank:
                 best, best_check, best_rank = T, check, rank

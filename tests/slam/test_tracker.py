@@ -291,9 +291,9 @@ def test_a_relocalisation_needs_the_structures_consensus_that_tracking_does_not(
     assert answers[id(weak)].consensus < floor < 0.42
     tracker = _tracker_whose_starts_are_basins(config, last, answers)
     assert tracker._best_structures([weak])[0] is weak                       # tracking: the gate alone
-    best, check = tracker._best_structures([weak], min_consensus=floor)
+    best, check = tracker._best_structures([weak], min_rank=floor)
     assert best is None and check is answers[id(weak)]
-    assert tracker._best_structures([weak, strong], min_consensus=floor)[0] is strong
+    assert tracker._best_structures([weak, strong], min_rank=floor)[0] is strong
 
 
 def test_the_relocalisation_floor_applies_after_the_motion_prior():
@@ -312,10 +312,10 @@ def test_the_relocalisation_floor_applies_after_the_motion_prior():
     assert answers[id(far)].consensus > floor
     tracker = _tracker_whose_starts_are_basins(config, last, answers)
     assert tracker._best_structures([far])[0] is far                          # tracking: the gate alone
-    best, check = tracker._best_structures([far], min_consensus=floor)
+    best, check = tracker._best_structures([far], min_rank=floor)
     assert best is None and check is answers[id(far)]
-    assert tracker._best_structures([far, near], min_consensus=floor)[0] is near
-    assert tracker._best_structures([near], min_consensus=floor)[0] is near
+    assert tracker._best_structures([far, near], min_rank=floor)[0] is near
+    assert tracker._best_structures([near], min_rank=floor)[0] is near
 
 
 def test_the_outline_gate_refuses_a_structures_pose_the_outline_contradicts():
