@@ -19,7 +19,8 @@ Test sets are simulated on held-out seeds (never used in training) in each image
   it: ATE (mm / deg, Umeyama-aligned as evo, and aligned at the first frame as evo's
   ``--align_origin``, in which a constant offset taken half way cannot hide), losses per 100
   frames where the head is in view (a loss at a frame without the head, the probe turned away, is
-  not counted), longest run.
+  not counted), the visible frames localised in the main model (a loss counts once however many
+  frames stay lost after it; this shows them), longest run.
 * the phantom (``--phantom-sequences``, held-out seeds from 9500, the beam style): the same
   figures with the shipped phantom network, and its oracle row.
 
@@ -225,6 +226,7 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network", c
                      "losses": ev["tracking_losses_in_view"],
                      "losses_per_100": ev["losses_in_view_per_100_visible_frames"],
                      "longest_run": ev["longest_tracked_run"], "visible_frames": visible,
+                     "localised_in_view": ev["fraction_localised_in_main_model"],
                      "surface_mm": ev.get("surface_error_mm"), "seconds": time.perf_counter() - t,
                      "tracking_ms": 1000.0 * sum(per_frame.get(s, 0.0) for s in TRACKING_STAGES)})
         print(f"generalisation: {name} {Path(path).name}: ATE {ev['ate_rmse_mm']:.2f} mm / {ev['ate_rmse_deg']:.2f} deg",
@@ -236,6 +238,7 @@ def end_to_end(sequences, make_segmenter, folder: Path, name: str = "network", c
             "ate_origin_deg": mean("ate_origin_deg"), "ate_deg_worst":
             max((r["ate_deg"] for r in rows if r["ate_deg"] is not None), default=None),
             "losses_per_100": mean("losses_per_100"), "longest_run": mean("longest_run"),
+            "localised_in_view": mean("localised_in_view"),
             "visible_frames": mean("visible_frames"), "surface_mm": mean("surface_mm"),
             "tracking_ms": mean("tracking_ms"), "per_sequence": rows}
 
@@ -270,7 +273,7 @@ def _fmt(x, spec=".2f"):
 
 def print_table(rows: list[dict]) -> None:
     head = ("| row | Dice | structures Dice | probe-facing med / p90 mm | flanks med / p90 mm | far side med / p90 mm | "
-            "fg without head | ATE mm / deg | ATE at first frame mm / deg | losses / 100 | longest run |")
+            "fg without head | ATE mm / deg | ATE at first frame mm / deg | losses / 100 | visible frames localised | longest run |")
     print(head)
     print("|---" * (head.count("|") - 1) + "|")
     for r in rows:
@@ -280,9 +283,10 @@ def print_table(rows: list[dict]) -> None:
         fg = "-" if s.get("absent_foreground_mean") is None else f"{100 * s['absent_foreground_mean']:.2f}%"
         run = f"{_fmt(e.get('ate_mm'))} / {_fmt(e.get('ate_deg'))}" if e else "-"
         origin = f"{_fmt(e.get('ate_origin_mm'))} / {_fmt(e.get('ate_origin_deg'))}" if e else "-"
+        localised = "-" if e.get("localised_in_view") is None else f"{100 * e['localised_in_view']:.1f}%"
         print(f"| {r['row']} | {_fmt(s.get('dice_mean'), '.3f')} | {_fmt(s.get('structure_dice_mean'), '.3f')} | "
               f"{sides} | {fg} | {run} | {origin} | "
-              f"{_fmt(e.get('losses_per_100'), '.1f')} | {_fmt(e.get('longest_run'), '.1f')} |")
+              f"{_fmt(e.get('losses_per_100'), '.1f')} | {localised} | {_fmt(e.get('longest_run'), '.1f')} |")
 
 
 def main() -> None:

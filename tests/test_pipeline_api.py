@@ -177,3 +177,32 @@ def test_the_run_records_the_segmenters_test_time_flips(sequence):
     from echofusion.segment.inference import DEFAULT_FLIPS
 
     assert _describe_segmenter(make_segmenter("unet", sequence))["flips"] == DEFAULT_FLIPS
+
+
+@pytest.mark.parametrize("refine", [True, False])
+def test_finish_writes_and_compounds_the_refined_poses(sequence, tmp_path, refine):
+    """With ``tracking.refine`` (the default) :meth:`Pipeline.finish` aligns the main model's frames
+    again against the final label models: ``trajectory.tum``, the results the pipeline keeps and the
+    compounding all hold the refined poses, which stay near the truth; without it the tracked ones."""
+    from echofusion.io.trajectory import read_tum
+
+    config = dataclasses.replace(CONFIG, lookahead=0,
+                                 tracking=dataclasses.replace(CONFIG.tracking, refine=refine))
+    pipe = Pipeline.for_sequence(sequence, config, OracleSegmenter(sequence))
+    tracked = [r.T_model_from_volume for r in pipe.process_sequence()]
+    assert pipe.geometry.tracker.structure_sdf is not None      # the oracle gives the structures
+    metrics = pipe.finish(tmp_path / "run")
+    final = [r.T_model_from_volume for r in pipe.results]
+    _, written = read_tum(read_run(tmp_path / "run").trajectory)
+    np.testing.assert_allclose(written, final, atol=1e-4)
+    for number, T in pipe.compounder.poses.items():
+        np.testing.assert_allclose(T, final[number], atol=1e-9)
+    moved = [se3.rotation_angle_deg(se3.invert(a) @ b) + np.linalg.norm(a[:3, 3] - b[:3, 3])
+             for a, b in zip(tracked, final)]
+    np.testing.assert_array_equal(final[0], tracked[0])       # the model frame's own frame stays put
+    if refine:
+        assert max(moved) > 1e-3 and metrics["seconds_per_frame"]["refine"] > 0
+        errors = pose_errors(sequence, pipe.results)
+        assert errors[:, 0].max() < 2.0 and errors[:, 1].max() < 2.0, errors
+    else:
+        np.testing.assert_array_equal(final, tracked)

@@ -81,6 +81,16 @@ class IncrementalCompounder:
                                      self.config)
         self.done[number] = self.canvas.add(volume, self.poses[number], self.sector)
 
+    def move(self, number: int, T_model_from_volume: np.ndarray) -> None:
+        """Frame ``number`` (added before) is at ``T_model_from_volume`` after all (a refined pose):
+        what the canvas holds of the frames is dropped, and :meth:`result` compounds every frame
+        from its volume at its latest pose (a weighted or max compounding cannot take one frame
+        out again)."""
+        if number not in self.poses:
+            raise KeyError(f"frame {number} was not added to the compounding")
+        self.poses[number] = np.asarray(T_model_from_volume, float)
+        self.canvas, self.done = None, {}
+
     def result(self, points_model_mm: np.ndarray, volume: Callable[[int], Volume]) -> Compounder:
         """The compounder of the final grid: the lattice box around ``points_model_mm`` (the fused
         surface's vertices) plus the margin; ``volume(number)`` gives a frame's volume again."""

@@ -255,6 +255,9 @@ class Pipeline:
             if not self._frame_index:
                 raise InputError("no frames were given to the pipeline")
             self._progress.close()
+            if self.geometry is not None:
+                with timed(self.setup_seconds, "refine"):
+                    stages.refine(self.results, self.geometry, self.compounder)
             metrics = write_outputs(self, run)
         finally:
             self._store.close()

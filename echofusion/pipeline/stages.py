@@ -25,7 +25,7 @@ from echofusion.io.volume import Volume
 from echofusion.segment.base import SegmentationResult
 
 STAGES = ("segment", "geometry", "depth", "label", "track", "integrate", "raycast", "relocalise", "volumetric",
-          "compound", "output")
+          "refine", "compound", "output")
 TRACKER_STAGES = ("raycast", "track", "integrate", "relocalise", "volumetric")
 
 
@@ -137,6 +137,18 @@ def track(frame: Frame, geometry: Geometry):
     for stage in TRACKER_STAGES:
         frame.seconds[stage] += tracker.timings.get(stage, 0.0)
     return record
+
+
+def refine(results: list, geometry: Geometry, compounder) -> None:
+    """Once the last frame is in: the tracker's main-model frames aligned again against its final
+    models (:meth:`~echofusion.slam.tracker.Tracker.refine`); their poses replaced in ``results``
+    (the pipeline's :class:`FrameResult` list, by frame number) and in ``compounder`` (None: none)."""
+    position = {r.index: k for k, r in enumerate(results)}
+    for number, T_model_from_camera in geometry.tracker.refine().items():
+        T = T_model_from_camera @ geometry.T_camera_from_volume
+        results[position[number]] = dataclasses.replace(results[position[number]], T_model_from_volume=T)
+        if compounder is not None:
+            compounder.move(number, T)
 
 
 def compound(frame: Frame, T_model_from_volume: np.ndarray, compounder) -> None:

@@ -195,7 +195,9 @@ class TrackingConfig:
     """Everything the tracker needs; ``on_loss`` is ``"relocalise"`` (default) or ``"reset"``.
     ``structures``: the alignment of the target's internal structures, used when the segmenter gives
     them (it refines the outline's pose: the outline of a near-spheroid barely shows a rotation about
-    its centre)."""
+    its centre). ``refine``: once the last frame is in, the main model's frames are aligned again
+    against its final label models (:mod:`echofusion.slam.refine`; the poses of ``trajectory.tum``
+    and the compounding; the live poses sent during a run are the tracked ones)."""
 
     tsdf: TSDFConfig = dataclasses.field(default_factory=TSDFConfig)
     icp: ICPConfig = dataclasses.field(default_factory=ICPConfig)
@@ -204,6 +206,7 @@ class TrackingConfig:
     volumetric: VolumetricConfig = dataclasses.field(default_factory=VolumetricConfig)
     structures: VolumetricConfig = dataclasses.field(default_factory=structure_defaults)
     on_loss: str = "relocalise"
+    refine: bool = True
 
     LIMITS = {"on_loss": one_of("relocalise", "reset")}
 

@@ -28,6 +28,7 @@ from echofusion.geometry import se3
 from echofusion.slam.config import TrackingConfig, decided_for_target
 from echofusion.slam.engine import OdometryFailed, TSDFEngine, downsample_depth, scaled_intrinsics
 from echofusion.slam.loss import AlignmentCheck, alignment_residual, jump_ok, residual_ok, valid_depth_ok
+from echofusion.slam.refine import AlignmentPoints, refine_poses
 from echofusion.slam.relocalise import candidate_poses, relocalise
 from echofusion.slam.label_observation import LabelObservation
 from echofusion.slam.volumetric import SDFModel, VolumetricCheck, align_jointly, volumetric_ok
@@ -114,6 +115,8 @@ class Tracker:
         self._label: LabelObservation | None = None       # this frame's label, when it is used
         self.structure_sdf: SDFModel | None = None        # ... and of the target's internal structures
         self._structures: LabelObservation | None = None
+        # fragment 0's frames fused with structures: what :meth:`refine` aligns again
+        self._kept: dict[int, tuple[AlignmentPoints, AlignmentPoints]] = {}
 
     # --- public ----------------------------------------------------------------------------
 
@@ -158,6 +161,28 @@ class Tracker:
         self.records.append(record)
         return record
 
+    def refine(self) -> dict[int, np.ndarray]:
+        """Once the last frame is in (``config.refine``): every frame of fragment 0 whose label was
+        fused, and which had structures, aligned again against the final label models
+        (:func:`~echofusion.slam.refine.refine_poses`), but the first (whose volume frame is the
+        model frame, ``trajectory.tum``'s identity); where its structures pass their gate there,
+        its pose in ``fragments[0]`` and its record are replaced. Returns {frame: refined
+        ``T_model_from_camera``} (empty when off, or when a second fragment has replaced fragment
+        0's label models, as the reset policy does). Call it once: the frames kept for it are released."""
+        kept, self._kept = self._kept, {}
+        if not kept or self.main_engine is not None or self.structure_sdf is None:
+            return {}
+        poses = self.fragments[0].poses
+        kept.pop(self.fragments[0].first, None)     # its volume frame is the model frame: it stays put
+        refined = refine_poses(self.sdf, self.structure_sdf, kept,
+                               {i: self._model_from_volume(poses[i]) for i in kept}, self.config.structures)
+        out = {}
+        for index, T_model_from_volume in refined.items():
+            T = se3.orthonormalised(T_model_from_volume @ self.T_volume_from_camera)
+            poses[index] = out[index] = T
+            self.records[index] = dataclasses.replace(self.records[index], T_model_from_camera=T)
+        return out
+
     # --- steps -----------------------------------------------------------------------------
 
     def _integrate(self, depth: np.ndarray, T: np.ndarray) -> None:
@@ -181,7 +206,12 @@ class Tracker:
                 check: AlignmentCheck | None = None, volumetric: VolumetricCheck | None = None,
                 structures: VolumetricCheck | None = None) -> FrameRecord:
         """Fuse the frame at ``T`` (``T_model_from_camera``) into the current fragment and record it.
-        The structures are fused only where their own alignment placed them (or in a new model)."""
+        The structures are fused only where their own alignment placed them (or in a new model);
+        for :meth:`refine`, fragment 0's frames with a label fused keep their points and those of
+        their structures, fused or not (a frame the outline placed may fit the final structures)."""
+        if self.config.refine and len(self.fragments) == 1 and self._label is not None and self._structures is not None:
+            self._kept[index] = (AlignmentPoints.of(self._label, self.config.volumetric.max_points),
+                                 AlignmentPoints.of(self._structures, self.config.structures.max_points))
         if structures is None and self.structure_sdf is not None:
             self._structures = None
         T = se3.orthonormalised(T)         # rounding in composed poses would grow frame by frame

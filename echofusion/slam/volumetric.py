@@ -240,7 +240,7 @@ def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_v
         if model.config.joint_weight == "auto":
             raise ConfigError("joint_weight 'auto' is decided from the target before aligning "
                               "(slam.config.decided_for_target)")
-    chosen = [_even_subsample(len(obs.points_volume_mm), model.config.max_points) for model, obs in pairs]
+    chosen = [even_subsample(len(obs.points_volume_mm), model.config.max_points) for model, obs in pairs]
     points = [np.asarray(obs.points_volume_mm, float)[k] for (_, obs), k in zip(pairs, chosen)]
     weights = [None if obs.weights is None else np.asarray(obs.weights, float)[k] for (_, obs), k in zip(pairs, chosen)]
     T = np.asarray(T_model_from_volume_init, float).copy()
@@ -286,7 +286,7 @@ def _jacobian(r: np.ndarray, g: np.ndarray) -> np.ndarray:
     return J
 
 
-def _even_subsample(count: int, n: int) -> np.ndarray:
+def even_subsample(count: int, n: int) -> np.ndarray:
     """Indices of at most ``n`` of ``count`` points, evenly spread over their order."""
     if count <= n:
         return np.arange(count)

@@ -64,3 +64,29 @@ def test_incremental_equals_one_pass_on_the_final_grid(frames, monkeypatch, mode
                                   if inc.done[i] is not None else None)
                    for i, v, T, _ in items]
         assert any(itertools.chain.from_iterable(missing))
+
+
+def test_a_moved_frame_is_compounded_at_its_new_pose(frames):
+    """:meth:`IncrementalCompounder.move` (a pose refined after the frame was compounded): the result
+    is the one-pass answer with the new pose, not a blend of the old and new placements."""
+    seq, items = frames
+    config = CompoundConfig(mode="weighted", spacing_mm=2.0, margin_mm=6.0)
+    inc = IncrementalCompounder(config, seq.probe)
+    for i, volume, T, label in items:
+        inc.add(i, volume, T, *target_box_mm(label, volume, T))
+    moved_index, moved_volume, T_old, _ = items[2]
+    T_new = se3.from_rotvec_deg([0.0, 0.0, 4.0], [3.0, -2.0, 1.0]) @ T_old
+    inc.move(moved_index, T_new)
+    points = np.concatenate([se3.apply(T, volume.physical_points(np.argwhere(label > 0)[:, ::-1].astype(float)))
+                             for _, volume, T, label in items])
+    got = inc.result(points, lambda i: seq.volume(i))
+    one_pass = Compounder(got.grid, config)
+    for i, volume, T, _ in items:
+        one_pass.add(volume, T_new if i == moved_index else T, seq.probe)
+    np.testing.assert_allclose(got.result().array, one_pass.result().array, rtol=1e-4, atol=1e-4)
+    stale = Compounder(got.grid, config)
+    for _, volume, T, _ in items:
+        stale.add(volume, T, seq.probe)
+    assert np.abs(got.result().array - stale.result().array).max() > 1.0     # the move shows
+    with pytest.raises(KeyError):
+        inc.move(999, T_new)

@@ -1,5 +1,7 @@
 """Tracker on analytic depth images from known camera poses: accuracy, loss detection, relocalisation, reset."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -210,7 +212,7 @@ def _occupancy_observation(meshes, T_world_from_camera, edge, config):
     return observe_label(inside.reshape((VOL_N,) * 3), edge, T_index, (VOL_SPACING,) * 3, config)
 
 
-def _track_turning_sphere(with_structures: bool):
+def _track_turning_sphere(with_structures: bool, config: TrackingConfig | None = None):
     """A 40 mm sphere (with :func:`_structures_mesh` inside) turning about its centre in 5 steps of
     3 deg, tracked with its outline (and its structures); returns (tracker, poses, observe) where
     ``observe(meshes, T, config)`` is the label observation of ``meshes`` at camera pose ``T``."""
@@ -219,7 +221,7 @@ def _track_turning_sphere(with_structures: bool):
 
     sphere = sphere_mesh(40.0, resolution=100)
     edge = sector_edge_distance_mm(np.ones((VOL_N,) * 3, bool), (VOL_SPACING,) * 3)
-    config = TrackingConfig()
+    config = config or TrackingConfig()
     poses = [orbit_pose(3.0 * i, 0.0) for i in range(5)]
     tracker = Tracker(K, W, W, config, T_model_from_camera_initial=poses[0], T_volume_from_camera=T_VOLUME_FROM_CAMERA)
     for T in poses:
@@ -427,3 +429,25 @@ def test_constant_velocity_predictions_stay_rigid_over_a_long_sequence():
     last = tracker.fragments[-1].poses[81]
     assert np.abs(last[:3, :3].T @ last[:3, :3] - np.eye(3)).max() < 1e-12
     assert np.allclose(last, np.linalg.matrix_power(step, 81), atol=1e-6)
+
+
+def test_refine_puts_a_frame_knocked_off_its_pose_back_against_the_final_models():
+    """After tracking, one frame's pose is turned 3 deg about the sphere's centre (where its outline
+    cannot show it): :meth:`Tracker.refine` aligns every frame again against the final models and
+    the structures bring that one back to within half a degree of the truth (the others stay within
+    one), replacing its pose in the fragment and its record; a second call has nothing left to do,
+    and with ``refine`` off nothing is kept for it."""
+    tracker, poses, _ = _track_turning_sphere(True)
+    knocked = se3.from_rotvec_deg([0.0, 0.0, 3.0]) @ tracker.fragments[0].poses[2]
+    tracker.fragments[0].poses[2] = knocked
+    assert _errors(knocked, poses[2])[0] > 2.5
+    refined = tracker.refine()
+    assert sorted(refined) == list(range(1, len(poses)))       # the first frame defines the model frame
+    assert _errors(refined[2], poses[2])[0] < 0.5
+    for index, T in refined.items():
+        assert _errors(T, poses[index])[0] < 1.0, index
+        assert tracker.fragments[0].poses[index] is T and tracker.records[index].T_model_from_camera is T
+    assert tracker.refine() == {}
+
+    quiet, _, _ = _track_turning_sphere(True, dataclasses.replace(TrackingConfig(), refine=False))
+    assert all(r.localised for r in quiet.records) and quiet.refine() == {}
