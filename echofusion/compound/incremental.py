@@ -10,7 +10,8 @@ of the final grid outside the part it was compounded into is resampled then (up 
 frame, from the volume kept or read again). A grid voxel's value depends only on where it lies,
 so the answer is that of compounding every frame into the final grid in one pass (the sums taken
 in another order: float32 rounding). ``latest`` depends on the order of the frames: it is
-compounded in one pass at the end.
+compounded in one pass at the end, and so is every mode when the poses are refined at the end
+(``deferred``, the pipeline's ``tracking.refine``).
 """
 
 from __future__ import annotations
@@ -48,17 +49,19 @@ def box_difference(need: tuple[slice, ...], done: tuple[slice, ...] | None) -> l
 
 class IncrementalCompounder:
     """See the module docstring. ``config``: the compounding settings (``spacing_mm``,
-    ``margin_mm``, ``mode``); the lattice is anchored at the first frame added."""
+    ``margin_mm``, ``mode``); the lattice is anchored at the first frame added. ``deferred``: the
+    frames are only recorded as they come and all compounded in :meth:`result` (the poses will be
+    refined at the end: :meth:`move`)."""
 
-    def __init__(self, config: CompoundConfig, sector=None):
-        self.config, self.sector = config, sector
+    def __init__(self, config: CompoundConfig, sector=None, deferred: bool = False):
+        self.config, self.sector, self.deferred = config, sector, bool(deferred)
         self.canvas: Compounder | None = None
         self.done: dict[int, tuple[slice, ...] | None] = {}     # frame number -> canvas slices compounded
         self.poses: dict[int, np.ndarray] = {}
 
     @property
     def incremental(self) -> bool:
-        return self.config.mode != "latest"
+        return self.config.mode != "latest" and not self.deferred
 
     def add(self, number: int, volume: Volume, T_model_from_volume: np.ndarray, target_lo_mm=None,
             target_hi_mm=None) -> None:

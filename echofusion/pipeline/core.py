@@ -279,7 +279,8 @@ class Pipeline:
 
         with timed(self.setup_seconds, "geometry"):
             self.geometry = stages.make_geometry(sector, self.config)
-        self.compounder = IncrementalCompounder(self.config.compound, sector)
+        # refined poses at the end would undo the frames compounded as they come: all at finish then
+        self.compounder = IncrementalCompounder(self.config.compound, sector, deferred=self.config.tracking.refine)
 
     def _decide(self, volume: Volume, time_s, frame_index, source) -> list[FrameResult]:
         """The results decided by this volume, with their labels: none while it is held for the

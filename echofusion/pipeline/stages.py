@@ -158,7 +158,7 @@ def compound(frame: Frame, T_model_from_volume: np.ndarray, compounder) -> None:
 
     with timed(frame.seconds, "compound"):
         box = target_box_mm(frame.segmentation.mask, frame.volume, T_model_from_volume) \
-            if compounder.canvas is None else None
+            if compounder.canvas is None and compounder.incremental else None
         compounder.add(frame.number, frame.volume, T_model_from_volume, *(box or (None, None)))
 
 
