@@ -115,7 +115,7 @@ class Tracker:
         self._label: LabelObservation | None = None       # this frame's label, when it is used
         self.structure_sdf: SDFModel | None = None        # ... and of the target's internal structures
         self._structures: LabelObservation | None = None
-        # fragment 0's frames fused with structures: what :meth:`refine` aligns again
+        # fragment 0's frames fused with their label and seen with structures: what :meth:`refine` aligns again
         self._kept: dict[int, tuple[AlignmentPoints, AlignmentPoints]] = {}
 
     # --- public ----------------------------------------------------------------------------
