@@ -115,7 +115,8 @@ class Tracker:
         self._label: LabelObservation | None = None       # this frame's label, when it is used
         self.structure_sdf: SDFModel | None = None        # ... and of the target's internal structures
         self._structures: LabelObservation | None = None
-        # fragment 0's frames fused with their label and seen with structures: what :meth:`refine` aligns again
+        # fragment 0's frames after its first, fused with their label and seen with structures (what
+        # :meth:`refine` aligns again); dropped with fragment 0's label models when another fragment starts
         self._kept: dict[int, tuple[AlignmentPoints, AlignmentPoints]] = {}
 
     # --- public ----------------------------------------------------------------------------
@@ -170,10 +171,9 @@ class Tracker:
         ``T_model_from_camera``} (empty when off, or when a second fragment has replaced fragment
         0's label models, as the reset policy does). Call it once: the frames kept for it are released."""
         kept, self._kept = self._kept, {}
-        if not kept or self.main_engine is not None or self.structure_sdf is None:
+        if not kept:
             return {}
         poses = self.fragments[0].poses
-        kept.pop(self.fragments[0].first, None)     # its volume frame is the model frame: it stays put
         refined = refine_poses(self.sdf, self.structure_sdf, kept,
                                {i: self._model_from_volume(poses[i]) for i in kept}, self.config.structures)
         out = {}
@@ -208,8 +208,10 @@ class Tracker:
         """Fuse the frame at ``T`` (``T_model_from_camera``) into the current fragment and record it.
         The structures are fused only where their own alignment placed them (or in a new model);
         for :meth:`refine`, fragment 0's frames with a label fused keep their points and those of
-        their structures, fused or not (a frame the outline placed may fit the final structures)."""
-        if self.config.refine and len(self.fragments) == 1 and self._label is not None and self._structures is not None:
+        their structures, fused or not (a frame the outline placed may fit the final structures), but
+        its first: its volume frame is the model frame, it stays put."""
+        if (self.config.refine and len(self.fragments) == 1 and self.fragments[0].poses
+                and self._label is not None and self._structures is not None):
             self._kept[index] = (AlignmentPoints.of(self._label, self.config.volumetric.max_points),
                                  AlignmentPoints.of(self._structures, self.config.structures.max_points))
         if structures is None and self.structure_sdf is not None:
@@ -371,6 +373,7 @@ class Tracker:
                 self.engine.reset()
             self.sdf = None                                # a new fragment starts a new label model
             self.structure_sdf = None
+            self._kept = {}                                # ... and fragment 0's frames cannot be refined
         self.fragments.append(Fragment(len(self.fragments)))
         return self._accept(index, depth, self.T_initial.copy(), status)
 

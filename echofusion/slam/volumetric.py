@@ -229,8 +229,8 @@ def align_jointly(pairs: list[tuple[SDFModel, LabelObservation]], T_model_from_v
                   iterations: int | None = None) -> tuple[np.ndarray, list[VolumetricCheck]]:
     """One ``T_model_from_volume`` for several (model, observation) pairs (e.g. the target's outline
     and its internal structures; an observation is read for its ``points_volume_mm`` and
-    ``weights`` only, so a :class:`~echofusion.slam.refine.AlignmentPoints` does as well): the sum of each pair's averaged normal equations times its
-    model's ``config.joint_weight``, so that a pair counts by its weight however many points it has,
+    ``weights`` only, so a :class:`~echofusion.slam.refine.AlignmentPoints` does as well): the sum
+    of each pair's averaged normal equations times its model's ``config.joint_weight``, so that a pair counts by its weight however many points it has,
     and a direction one pair leaves free (a rotation about a near-sphere's centre) is set by another. Rotation about the first pair's points'
     centroid; iterations and convergence from the first pair's config. Returns the pose and each
     pair's :class:`VolumetricCheck`. Two pairs (the structures' 151^3 model at 1 mm and the
