@@ -300,7 +300,7 @@ def main() -> None:
     ap.add_argument("--train-style", default="beam", help="the style the weights were trained on (row names)")
     ap.add_argument("--weights", default=None, help="default: the shipped fetal-head weights")
     ap.add_argument("--postprocess", default=None,
-                    help="mask post-processing (none, largest, clean, ball; default: each target's own)")
+                    help="mask post-processing (none, largest, clean, parts, ball; default: each target's own)")
     ap.add_argument("--compare-postprocess", nargs="*", default=["none", "largest", "clean"],
                     help="other post-processing modes scored on the in-style set (segmentation only)")
     ap.add_argument("--flips", type=int, default=None, help="test-time flips of both networks (default: the shipped setting)")

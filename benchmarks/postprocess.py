@@ -1,16 +1,19 @@
 """Post-processing modes on the same network output: Dice against the truth and the cost per frame.
 
-The shipped fetal-head network runs once per frame with no post-processing (``postprocess none``),
-and each mode of ``segment/postprocess.py`` is then applied to that very probability
+The shipped network of ``--target`` runs once per frame with no post-processing (``postprocess
+none``), and each mode of ``segment/postprocess.py`` is then applied to that very probability
 (``restrict_probability``, as ``UNetSegmenter.segment`` does), so the modes differ in nothing else.
-Frames: every ``--every``-th frame showing the head of the held-out test sets that
-``benchmarks/generalisation.py`` simulates (seeds from 9400, both styles; made here when missing).
+Frames: every ``--every``-th frame showing the target of the held-out test sets that
+``benchmarks/generalisation.py`` simulates (fetal head: seeds from 9400, both styles; phantom: seeds
+from 9500, the beam style; made here when missing).
 
     .venv/bin/python benchmarks/postprocess.py                    # 10 sequences per style, every 4th frame
     .venv/bin/python benchmarks/postprocess.py --sequences 2 --every 10   # quick
+    .venv/bin/python benchmarks/postprocess.py --target phantom   # 3 phantom sequences
 
 Prints one table (rows: style and mode; columns: mean and lowest Dice, frames under Dice 0.9, ms per
-frame of the post-processing alone) and writes ``benchmarks/results/postprocess.json``.
+frame of the post-processing alone) and writes ``benchmarks/results/postprocess.json``
+(``postprocess_phantom.json`` for the phantom).
 """
 
 from __future__ import annotations
@@ -36,15 +39,24 @@ from generalisation import VISIBLE_VOXELS, test_set  # noqa: E402
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data", default=str(ROOT / "runs" / "generalisation"), help="where the test sets live")
-    ap.add_argument("--sequences", type=int, default=10)
+    ap.add_argument("--target", default="fetal-head", choices=["fetal-head", "phantom"])
+    ap.add_argument("--sequences", type=int, default=None, help="per style (default: 10, the phantom 3)")
     ap.add_argument("--frames", type=int, default=40)
-    ap.add_argument("--first-seed", type=int, default=9400)
+    ap.add_argument("--first-seed", type=int, default=None, help="default: 9400, the phantom 9500")
     ap.add_argument("--absent-frames", type=int, default=2)
-    ap.add_argument("--styles", nargs="+", default=["beam", "psf"])
+    ap.add_argument("--styles", nargs="+", default=None, help="default: beam and psf, the phantom beam")
     ap.add_argument("--every", type=int, default=4, help="score every N-th frame")
-    ap.add_argument("--weights", default=None, help="default: the shipped fetal-head weights")
-    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "postprocess.json"))
+    ap.add_argument("--weights", default=None, help="default: the shipped weights of --target")
+    ap.add_argument("--out", default=None, help="default: benchmarks/results/postprocess.json "
+                                                "(postprocess_phantom.json for the phantom)")
     args = ap.parse_args()
+    phantom = args.target == "phantom"
+    for key, fetal_head, for_phantom in (("sequences", 10, 3), ("first_seed", 9400, 9500),
+                                         ("styles", ["beam", "psf"], ["beam"])):
+        if getattr(args, key) is None:
+            setattr(args, key, for_phantom if phantom else fetal_head)
+    if args.out is None:
+        args.out = str(ROOT / "benchmarks" / "results" / ("postprocess_phantom.json" if phantom else "postprocess.json"))
 
     from echofusion.evaluate.segmentation import dice
     from echofusion.io.atomic import write_text
@@ -53,11 +65,11 @@ def main() -> None:
     from echofusion.segment.postprocess import MODES, default_for, restrict_probability
 
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    segmenter = load_segmenter(args.weights, target="fetal-head", postprocess="none")
+    segmenter = load_segmenter(args.weights, target=args.target, postprocess="none")
     rows = []
     for style in args.styles:
         paths = test_set(Path(args.data), style, "randomised", args.sequences, args.frames, args.first_seed,
-                         args.absent_frames)
+                         args.absent_frames, preset=args.target)
         dices = {m: [] for m in MODES}
         seconds = {m: 0.0 for m in MODES}
         t0, n = time.perf_counter(), 0
@@ -84,7 +96,7 @@ def main() -> None:
                          "ms": 1000.0 * seconds[mode] / max(d.size, 1)})
     print("| style | mode | frames | Dice mean | Dice lowest | frames under 0.9 | ms / frame |\n|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['style']} | {r['mode']}{' (default)' if r['mode'] == default_for('fetal-head') else ''} | "
+        print(f"| {r['style']} | {r['mode']}{' (default)' if r['mode'] == default_for(args.target) else ''} | "
               f"{r['frames']} | {r['dice_mean']:.4f} | {r['dice_min']:.3f} | {r['frames_under_0.9']} | {r['ms']:.0f} |")
     doc = {"benchmark": "postprocess", "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
            "git_commit": commit, "args": vars(args), "rows": rows}

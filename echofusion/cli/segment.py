@@ -30,9 +30,10 @@ def add_arguments(p) -> None:
     p.add_argument("--all-components", action="store_true",
                    help="keep every connected component of the mask (the same as --postprocess none)")
     p.add_argument("--postprocess", default=None, metavar="MODE",      # checked by load_segmenter
-                   help="the target's own by default (ball for the fetal head, clean for the phantom); "
+                   help="the target's own by default (ball for the fetal head, parts for the phantom); "
                         "ball: clean, then what meets the target through a neck narrower than half of it "
                         "opened away (a round target); clean: opening, largest component, holes filled; "
+                        "parts: clean keeping every component at least a tenth of the largest; "
                         "largest: the largest connected component; none: the thresholded probability as it is")
     p.add_argument("--probability", action="store_true", help="also write the foreground probability")
     p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists")

@@ -9,7 +9,8 @@ and its mirrored-back outputs are averaged (:func:`flip_averaged`). The mask is 
 post-processing (``segment/postprocess.py``; by default the weights' target's own: ``clean``, an
 opening, the largest connected component, holes filled, since the target is one object and small
 false detections near the probe would otherwise be the first surface the virtual camera sees; for
-the fetal head ``ball``, which also opens away what the network joins to the head through a neck);
+the fetal head ``ball``, which also opens away what the network joins to the head through a neck;
+for the phantom ``parts``, which keeps its head and body when the mask comes in two pieces);
 the probability is set to 0 outside the kept mask's 2-voxel
 neighbourhood, so a depth renderer thresholding the probability sees the same surface.
 
@@ -206,7 +207,7 @@ class UNetSegmenter:
     runner: object
     info: WeightsInfo
     threshold: float = 0.5
-    postprocess: str | None = None     # segment/postprocess.py: none, largest, clean, ball; None: the
+    postprocess: str | None = None     # segment/postprocess.py: none, largest, clean, parts, ball; None: the
                                        # weights' target's own (postprocess.default_for)
     flips: int = DEFAULT_FLIPS         # test-time flips (TTA_LEVELS): 2**flips forward passes
     is_oracle = False                  # a network's labels (not a dataclass field)

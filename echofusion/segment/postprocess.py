@@ -3,6 +3,11 @@
 * ``largest``: the largest 26-connected component only (the target is one object).
 * ``clean``: an opening with a 3x3x3 cross (2 iterations) first, so blobs of fluid or tissue joined
   to the target by a thin bridge come apart, then the largest component, then the holes filled.
+* ``parts``: ``clean``, keeping every component at least ``PART_FRACTION`` of the largest instead of
+  the largest alone: a target of parts (the phantom's head and body) whose mask the network often
+  joins through a neck thinner than the opening, or not at all. What the network wrongly labels
+  beside the target is far smaller (at most 4% of the largest on the phantom's tuning frames; its
+  own parts cut off there were 18% and more).
 * ``ball``: ``clean``, then an opening by a ball whose radius is half the mask's largest inscribed
   radius, the largest component of what it keeps and the 2 mm the opening shaved off its surface
   given back. A head is round: every part of it lies in a ball half as wide as the head itself,
@@ -13,8 +18,9 @@
   The opening runs on a grid of about 2 mm (a coarse voxel inside only when all its fine voxels
   are: necks thin, never thicken), where its two distance transforms cost a few tens of ms.
 
-Each target has its own default (:func:`default_for`): ``ball`` for the fetal head, ``clean`` for
-the rest (the phantom's target is the whole fetus, whose body the ball opening would cut off).
+Each target has its own default (:func:`default_for`): ``ball`` for the fetal head, ``parts`` for
+the phantom (its target is the whole fetus, whose body the ball opening would cut off), ``clean``
+for any other.
 Measured in ``benchmarks/postprocess.py`` and ``benchmarks/generalisation.py`` (docs/segmentation.md).
 """
 
@@ -25,9 +31,10 @@ from scipy import ndimage
 
 from echofusion.errors import InputError
 
-MODES = ("none", "largest", "clean", "ball")
+MODES = ("none", "largest", "clean", "parts", "ball")
 DEFAULT = "clean"                                   # a target without its own entry below
-DEFAULT_BY_TARGET = {"fetal-head": "ball"}
+DEFAULT_BY_TARGET = {"fetal-head": "ball", "phantom": "parts"}
+PART_FRACTION = 0.1         # ``parts`` keeps the components at least this fraction of the largest
 BALL_FRACTION = 0.5         # the opening's radius over the mask's largest inscribed radius
 BALL_GRID_MM = 2.0          # the opening's grid spacing (about)
 BALL_GIVE_BACK_MM = 2.0     # the kept component's surface given back after the opening
@@ -49,6 +56,19 @@ def largest_component(mask: np.ndarray) -> np.ndarray:
     return labels == int(np.argmax(sizes))
 
 
+def components_at_least(mask: np.ndarray, fraction: float = PART_FRACTION) -> np.ndarray:
+    """(Z, Y, X) bool: the 26-connected components of ``mask`` with at least ``fraction`` times the
+    voxels of its largest (all False when empty)."""
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
+    if n <= 1:
+        return labels > 0
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    kept = sizes >= fraction * sizes.max()
+    kept[0] = False
+    return kept[labels]
+
+
 def clean_mask(mask: np.ndarray, mode: str = DEFAULT, spacing_zyx_mm=(1.0, 1.0, 1.0)) -> np.ndarray:
     """(Z, Y, X) bool ``mask`` after the post-processing ``mode`` (see the module docstring);
     ``spacing_zyx_mm``: the voxel size (mm, Z, Y, X), which ``ball`` measures its radius in."""
@@ -59,14 +79,15 @@ def clean_mask(mask: np.ndarray, mode: str = DEFAULT, spacing_zyx_mm=(1.0, 1.0, 
         return mask
     if mode == "largest":
         return largest_component(mask)
+    keep = components_at_least if mode == "parts" else largest_component
     out = np.zeros_like(mask)
     box = _bounding_box(mask, margin=3)                 # the morphology runs on the mask's box only
     sub = mask[box]
     opened = dilate_cross(erode_cross(sub, 2), 2)       # ndimage.binary_opening(sub, iterations=2)
-    core = largest_component(opened if opened.any() else sub)
-    # give back what the opening shaved off the kept component's surface (not the detached blobs)
+    core = keep(opened if opened.any() else sub)
+    # give back what the opening shaved off the kept components' surface (not the detached blobs)
     grown = sub & dilate_cross(core, 2)
-    out[box] = fill_holes(largest_component(grown))
+    out[box] = fill_holes(keep(grown))
     if mode == "ball":
         out[box] = ball_opened(out[box], spacing_zyx_mm)
     return out

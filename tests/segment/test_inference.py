@@ -229,7 +229,7 @@ def test_the_target_picks_the_shipped_weights(tmp_path):
     assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom")).info.target == "phantom"
     assert make_segmenter("unet", Sequence(frames=[], root=tmp_path, target="phantom"),
                           target="fetal-head").info.target == "fetal-head"
-    assert load_segmenter(target="phantom").postprocess == "clean"      # each target's own post-processing
+    assert load_segmenter(target="phantom").postprocess == "parts"      # each target's own post-processing
     assert load_segmenter(target="fetal-head").postprocess == "ball"
     assert load_segmenter(target="fetal-head", postprocess="largest").postprocess == "largest"
 
@@ -251,7 +251,7 @@ def test_segment_cli_writes_a_slicer_segmentation(weights_file, tmp_path):
     np.testing.assert_allclose(seg["ijkToLPS"], plain.T_volume_from_index(), atol=1e-6)
 
 
-@pytest.mark.parametrize("mode", ["largest", "clean", "ball"])
+@pytest.mark.parametrize("mode", ["largest", "clean", "parts", "ball"])
 def test_restrict_probability_on_the_box_equals_the_whole_grid(mode):
     """The post-processing runs on the raw mask's bounding box; the answer is the whole-grid one
     (written out here: clean the full mask, dilate it by 2, zero the probability elsewhere, hold

@@ -114,3 +114,24 @@ def test_through_wide_contact_measures_the_front_against_the_size():
     assert np.array_equal(through_wide_contact(wide, kept), wide)
     assert not through_wide_contact(body, kept | wide).any()
     assert not through_wide_contact(np.zeros_like(kept), kept).any()
+
+
+def test_parts_keeps_a_target_in_two_pieces_and_drops_what_is_small():
+    """A phantom's head (ball of radius 18 mm) and body (ellipsoid 14 x 14 x 24 mm) joined by a neck
+    of radius 1.5 mm, thinner than the opening, and a false blob (radius 5 mm, under 3% of the head)
+    beside them; a second body, not joined at all: ``clean`` keeps the head alone in both, ``parts``
+    keeps head and body and never the blob."""
+    z, y, x = _grid_mm((60, 60, 110), (1.0, 1.0, 1.0))
+    head = (z - 30) ** 2 + (y - 30) ** 2 + (x - 25) ** 2 <= 18 ** 2
+    body = ((z - 30) / 14) ** 2 + ((y - 30) / 14) ** 2 + ((x - 75) / 24) ** 2 <= 1
+    neck = ((z - 30) ** 2 + (y - 30) ** 2 <= 1.5 ** 2) & (x >= 25) & (x <= 75)
+    blob = (z - 8) ** 2 + (y - 50) ** 2 + (x - 60) ** 2 <= 5 ** 2
+    assert 0.01 < blob.sum() / head.sum() < 0.1 and body.sum() > 0.1 * head.sum()
+    apart = body & (x >= 56)                                    # a body not touching the head
+    for joined, whole in ((head | neck | body, head | body), (head | apart, head | apart)):
+        mask = joined | blob
+        assert _dice(clean_mask(mask, "clean"), head) > 0.98
+        kept = clean_mask(mask, "parts")
+        assert not (kept & blob).any()
+        assert _dice(kept, whole) > 0.98
+    assert np.array_equal(clean_mask(head, "parts"), clean_mask(head, "clean"))  # one piece: the same
