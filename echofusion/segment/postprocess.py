@@ -6,8 +6,8 @@
 * ``parts``: ``clean``, keeping every component at least ``PART_FRACTION`` of the largest instead of
   the largest alone: a target of parts (the phantom's head and body) whose mask the network often
   joins through a neck thinner than the opening, or not at all. What the network wrongly labels
-  beside the target is far smaller (at most 4% of the largest on the phantom's tuning frames; its
-  own parts cut off there were 18% and more).
+  beside the target is far smaller (at most 4% of the largest on the phantom frames looked at piece
+  by piece; its own parts cut off there were 18% and more; docs/segmentation.md).
 * ``ball``: ``clean``, then an opening by a ball whose radius is half the mask's largest inscribed
   radius, the largest component of what it keeps and the 2 mm the opening shaved off its surface
   given back. A head is round: every part of it lies in a ball half as wide as the head itself,
