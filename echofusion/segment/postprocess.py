@@ -46,24 +46,29 @@ def default_for(target: str | None) -> str:
     return DEFAULT_BY_TARGET.get(target, DEFAULT)
 
 
+def _component_sizes(mask: np.ndarray) -> tuple[np.ndarray, int, np.ndarray]:
+    """The 26-connected components of ``mask``: (labels (Z, Y, X), their number, each label's voxel
+    count with label 0, the background, counted as 0)."""
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
+    sizes = np.bincount(labels.ravel(), minlength=n + 1)
+    sizes[0] = 0
+    return labels, n, sizes
+
+
 def largest_component(mask: np.ndarray) -> np.ndarray:
     """(Z, Y, X) bool: the largest 26-connected component of ``mask`` (all False when empty)."""
-    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
+    labels, n, sizes = _component_sizes(mask)
     if n <= 1:
         return labels > 0
-    sizes = np.bincount(labels.ravel())
-    sizes[0] = 0
     return labels == int(np.argmax(sizes))
 
 
 def components_at_least(mask: np.ndarray, fraction: float = PART_FRACTION) -> np.ndarray:
     """(Z, Y, X) bool: the 26-connected components of ``mask`` with at least ``fraction`` times the
     voxels of its largest (all False when empty)."""
-    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
+    labels, n, sizes = _component_sizes(mask)
     if n <= 1:
         return labels > 0
-    sizes = np.bincount(labels.ravel())
-    sizes[0] = 0
     kept = sizes >= fraction * sizes.max()
     kept[0] = False
     return kept[labels]
@@ -132,8 +137,7 @@ def through_wide_contact(removed: np.ndarray, kept: np.ndarray, ratio: float = N
     if not removed.any():
         return out
     box = _bounding_box(removed, margin=1)              # the labelling runs on what was removed only
-    labels, n = ndimage.label(removed[box], structure=np.ones((3, 3, 3), bool))
-    sizes = np.bincount(labels.ravel(), minlength=n + 1)
+    labels, n, sizes = _component_sizes(removed[box])
     front = labels[dilate_cross(kept[box], 1) & removed[box]]
     contact = np.bincount(front, minlength=n + 1)
     wide = contact >= ratio * np.power(sizes, 2.0 / 3.0)
