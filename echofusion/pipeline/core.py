@@ -224,7 +224,7 @@ class Pipeline:
         if self.geometry is None:
             empty = np.zeros((0, 3))
             return Snapshot(empty, empty.astype(np.int64), 0.0, len(self._frame_index), 0)
-        vertices, triangles = self.geometry.tracker.model_engine.extract_mesh()
+        vertices, triangles = self.geometry.tracker.main_mesh()
         localised = sum(r.localised for r in self.results)
         compounded = None
         if compound:
@@ -257,7 +257,8 @@ class Pipeline:
             self._progress.close()
             if self.geometry is not None:
                 with timed(self.setup_seconds, "refine"):
-                    stages.refine(self.results, self.geometry, self.compounder)
+                    stages.refine(self.results, self.geometry,
+                                  self.compounder if self.config.compound_enabled else None)
             metrics = write_outputs(self, run)
         finally:
             self._store.close()

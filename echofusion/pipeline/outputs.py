@@ -72,7 +72,7 @@ def write_outputs(pipe, run: RunFolder) -> dict:
         if not tracker.fragments:
             write_tum(run.trajectory, [], [], units=config.trajectory_units)
         write_text(run.fragments, json.dumps(fragments_doc, indent=1))
-        vertices, triangles = tracker.model_engine.extract_mesh()
+        vertices, triangles = tracker.main_mesh()
         from echofusion.io.mesh import write_mesh
 
         write_mesh(run.mesh, vertices, triangles)

@@ -197,7 +197,10 @@ class TrackingConfig:
     them (it refines the outline's pose: the outline of a near-spheroid barely shows a rotation about
     its centre). ``refine``: once the last frame is in, the main model's frames are aligned again
     against its final label models (:mod:`echofusion.slam.refine`; the poses of ``trajectory.tum``
-    and the compounding; the live poses sent during a run are the tracked ones)."""
+    and the compounding; the live poses sent during a run are the tracked ones). ``refine_first``:
+    the first frame too, and the model frame re-based onto its refined pose, so that the first
+    frame keeps its initial pose (``trajectory.tum`` starts at the identity) and the mesh and every
+    other pose move with it (:meth:`~echofusion.slam.tracker.Tracker.refine`)."""
 
     tsdf: TSDFConfig = dataclasses.field(default_factory=TSDFConfig)
     icp: ICPConfig = dataclasses.field(default_factory=ICPConfig)
@@ -207,6 +210,7 @@ class TrackingConfig:
     structures: VolumetricConfig = dataclasses.field(default_factory=structure_defaults)
     on_loss: str = "relocalise"
     refine: bool = True
+    refine_first: bool = True
 
     LIMITS = {"on_loss": one_of("relocalise", "reset")}
 

@@ -115,16 +115,29 @@ class Tracker:
         self._label: LabelObservation | None = None       # this frame's label, when it is used
         self.structure_sdf: SDFModel | None = None        # ... and of the target's internal structures
         self._structures: LabelObservation | None = None
-        # fragment 0's frames after its first, fused with their label and seen with structures (what
-        # :meth:`refine` aligns again); dropped with fragment 0's label models when another fragment starts
+        # fragment 0's frames fused with their label and seen with structures (what :meth:`refine`
+        # aligns again; its first only with ``refine_first``); dropped with fragment 0's label models
+        # when another fragment starts
         self._kept: dict[int, tuple[AlignmentPoints, AlignmentPoints]] = {}
+        # where the frame fragment 0's models were fused in lies in its model frame: the identity
+        # until :meth:`refine` re-bases the model frame onto the first frame's refined pose
+        self.T_model_from_fused = np.eye(4)
 
     # --- public ----------------------------------------------------------------------------
 
     @property
     def model_engine(self) -> TSDFEngine:
-        """The engine of fragment 0 (the main model: mesh.ply, trajectory.tum)."""
+        """The engine of fragment 0 (the main model: mesh.ply, trajectory.tum), in the frame its
+        frames were fused in (:attr:`T_model_from_fused` from the model frame)."""
         return self.main_engine if self.main_engine is not None else self.engine
+
+    def main_mesh(self) -> tuple[np.ndarray, np.ndarray]:
+        """The main model's surface in the model frame (the frame of fragment 0's poses, re-based by
+        :meth:`refine`): ``(vertices_mm (N, 3) float64, triangles (M, 3) int64)``."""
+        vertices, triangles = self.model_engine.extract_mesh()
+        if not np.array_equal(self.T_model_from_fused, np.eye(4)):
+            vertices = se3.apply(self.T_model_from_fused, vertices)
+        return vertices, triangles
 
     def good_poses(self) -> list[np.ndarray]:
         """``T_model_from_camera`` of the current fragment's localised frames, oldest first."""
@@ -165,23 +178,34 @@ class Tracker:
     def refine(self) -> dict[int, np.ndarray]:
         """Once the last frame is in (``config.refine``): every frame of fragment 0 whose label was
         fused, and which had structures, aligned again against the final label models
-        (:func:`~echofusion.slam.refine.refine_poses`), but the first (whose volume frame is the
-        model frame, ``trajectory.tum``'s identity); where its structures pass their gate there,
-        its pose in ``fragments[0]`` and its record are replaced. Returns {frame: refined
-        ``T_model_from_camera``} (empty when off, or when a second fragment has replaced fragment
-        0's label models, as the reset policy does). Call it once: the frames kept for it are released."""
+        (:func:`~echofusion.slam.refine.refine_poses`); where its structures pass their gate there,
+        its pose in ``fragments[0]`` and its record are replaced. With ``refine_first`` the first
+        frame is aligned too: its volume frame is the model frame, so when it moves the model frame
+        is re-based onto its refined pose (:attr:`T_model_from_fused`, which :meth:`main_mesh`
+        applies): the first frame keeps its initial pose (``trajectory.tum``'s identity) and every
+        other pose of fragment 0 moves with the model frame. Returns {frame: new
+        ``T_model_from_camera``} of the frames that moved (empty when off, or when a second fragment
+        has replaced fragment 0's label models, as the reset policy does). Call it once: the frames
+        kept for it are released."""
         kept, self._kept = self._kept, {}
         if not kept:
             return {}
         poses = self.fragments[0].poses
-        refined = refine_poses(self.sdf, self.structure_sdf, kept,
-                               {i: self._model_from_volume(poses[i]) for i in kept}, self.config.structures)
-        out = {}
-        for index, T_model_from_volume in refined.items():
-            T = se3.orthonormalised(T_model_from_volume @ self.T_volume_from_camera)
-            poses[index] = out[index] = T
+        first = self.fragments[0].first
+        refined = {index: se3.orthonormalised(T_model_from_volume @ self.T_volume_from_camera)
+                   for index, T_model_from_volume in refine_poses(
+                       self.sdf, self.structure_sdf, kept, {i: self._model_from_volume(poses[i]) for i in kept},
+                       self.config.structures).items()}
+        moved = {index: T for index, T in refined.items() if index != first}
+        if first in refined:
+            # the first frame's refined pose in the fused frame, mapped back onto its initial one
+            self.T_model_from_fused = se3.orthonormalised(poses[first] @ se3.invert(refined[first]))
+            moved = {index: se3.orthonormalised(self.T_model_from_fused @ moved.get(index, T))
+                     for index, T in poses.items() if index != first}
+        for index, T in moved.items():
+            poses[index] = T
             self.records[index] = dataclasses.replace(self.records[index], T_model_from_camera=T)
-        return out
+        return moved
 
     # --- steps -----------------------------------------------------------------------------
 
@@ -208,9 +232,10 @@ class Tracker:
         """Fuse the frame at ``T`` (``T_model_from_camera``) into the current fragment and record it.
         The structures are fused only where their own alignment placed them (or in a new model);
         for :meth:`refine`, fragment 0's frames with a label fused keep their points and those of
-        their structures, fused or not (a frame the outline placed may fit the final structures), but
-        its first: its volume frame is the model frame, it stays put."""
-        if (self.config.refine and len(self.fragments) == 1 and self.fragments[0].poses
+        their structures, fused or not (a frame the outline placed may fit the final structures); its
+        first only with ``refine_first`` (its volume frame is the model frame)."""
+        if (self.config.refine and len(self.fragments) == 1
+                and (self.config.refine_first or self.fragments[0].poses)
                 and self._label is not None and self._structures is not None):
             self._kept[index] = (AlignmentPoints.of(self._label, self.config.volumetric.max_points),
                                  AlignmentPoints.of(self._structures, self.config.structures.max_points))

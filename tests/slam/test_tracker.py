@@ -439,7 +439,7 @@ def test_refine_puts_a_frame_knocked_off_its_pose_back_against_the_final_models(
     the structures bring that one back to within half a degree of the truth (the others stay within
     one), replacing its pose in the fragment and its record; a second call has nothing left to do,
     and with ``refine`` off nothing is kept for it."""
-    tracker, poses, _ = _track_turning_sphere(True)
+    tracker, poses, _ = _track_turning_sphere(True, dataclasses.replace(TrackingConfig(), refine_first=False))
     knocked = se3.from_rotvec_deg([0.0, 0.0, 3.0]) @ tracker.fragments[0].poses[2]
     tracker.fragments[0].poses[2] = knocked
     assert _errors(knocked, poses[2])[0] > 2.5
@@ -453,3 +453,44 @@ def test_refine_puts_a_frame_knocked_off_its_pose_back_against_the_final_models(
 
     quiet, _, _ = _track_turning_sphere(True, dataclasses.replace(TrackingConfig(), refine=False))
     assert all(r.localised for r in quiet.records) and quiet.refine() == {}
+
+
+def test_refine_first_re_bases_the_model_frame_onto_the_first_frames_refined_pose():
+    """With ``refine_first`` (the default) the first frame is aligned too. Its kept points are
+    turned by D (2.5 deg about the sphere's centre, 0.4 mm), as a first label placed badly would be:
+    its refined pose in the fused frame is then near D^-1, and the model frame is re-based onto it.
+    The first frame keeps its initial pose, every other frame moves by ``T_model_from_fused`` (near
+    D), which the mesh takes too (measured: D within 0.03 deg / 0.01 mm, the other frames within
+    0.04 deg / 0.08 mm of their tracked poses moved by it); with its points left as they are the
+    model frame moves by 0.03 deg / 0.01 mm."""
+    from scipy.spatial import cKDTree
+
+    from echofusion.slam.refine import AlignmentPoints
+
+    tracker, poses, _ = _track_turning_sphere(True)
+    first = tracker.fragments[0].poses[0].copy()
+    tracked = {i: T.copy() for i, T in tracker.fragments[0].poses.items()}
+    assert sorted(tracker._kept) == list(range(len(poses)))
+    D = se3.from_rotvec_deg([0.0, 0.0, 2.5], [0.4, 0.0, 0.0])   # about the sphere's centre, the model origin
+    A = tracker._model_from_volume(first)
+    D_volume = se3.invert(A) @ D @ A         # the points' move, in the volume frame: they fit at D^-1 A
+    tracker._kept[0] = tuple(AlignmentPoints(se3.apply(D_volume, p.points_volume_mm).astype(np.float32), p.weights)
+                             for p in tracker._kept[0])
+    fused_vertices, _ = tracker.model_engine.extract_mesh()
+    refined = tracker.refine()
+    assert sorted(refined) == list(range(1, len(poses)))
+    np.testing.assert_array_equal(tracker.fragments[0].poses[0], first)
+    deg, mm = _errors(tracker.T_model_from_fused, D)
+    assert deg < 0.2 and mm < 0.2, (deg, mm)
+    for index, T in refined.items():
+        assert max(_errors(T, tracker.T_model_from_fused @ tracked[index])) < 0.2, index
+        assert tracker.fragments[0].poses[index] is T and tracker.records[index].T_model_from_camera is T
+    vertices, _ = tracker.main_mesh()       # the same surface (Open3D's extraction orders it freely)
+    back = se3.apply(se3.invert(tracker.T_model_from_fused), vertices)
+    assert len(back) == len(fused_vertices) > 1000
+    assert cKDTree(fused_vertices).query(back)[0].max() < 1e-6
+
+    still, _, _ = _track_turning_sphere(True)
+    still.refine()
+    deg, mm = _errors(still.T_model_from_fused, np.eye(4))
+    assert deg < 0.1 and mm < 0.1, (deg, mm)
