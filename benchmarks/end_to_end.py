@@ -42,8 +42,8 @@ sys.path.insert(0, str(ROOT))
 
 GOAL_MS = 200.0
 GOAL_RATIO = 10.0
-STAGES = ("segment", "depth", "label", "track", "raycast", "integrate", "volumetric", "relocalise", "geometry",
-          "compound", "output")
+STAGES = ("segment", "depth", "label", "track", "raycast", "integrate", "volumetric", "relocalise", "refine",
+          "geometry", "compound", "output")
 
 
 def _machine() -> dict:

@@ -4,10 +4,11 @@ While tracking, frame k is aligned against the label models of frames 0..k-1: th
 meet a model of one or two views, with the far side and half the structures missing. Once every
 frame is fused the models hold all the views, and each frame's outline and structures aligned
 against them again (from its tracked pose, :func:`~echofusion.slam.volumetric.align_jointly`)
-land closer to the truth. The first frame stays where it is: its volume frame is the model
-frame (``trajectory.tum`` starts at the identity). Measured with the shipped networks' labels on
-the tuning seeds (``benchmarks/tuning.py --baseline-set tracking.refine=false``,
-``docs/tracking.md``).
+land closer to the truth. The first frame is aligned too (``refine_first``); its volume frame is
+the model frame, so the tracker re-bases the model frame onto its refined pose
+(:meth:`~echofusion.slam.tracker.Tracker.refine`: ``trajectory.tum`` still starts at the
+identity). Measured with the shipped networks' labels on the tuning seeds
+(``benchmarks/tuning.py --baseline-set tracking.refine=false``, ``docs/tracking.md``).
 
 What an alignment needs of a frame is kept for this: its boundary points and their weights, an
 even subsample of at most the alignment's ``max_points`` (float32: about 55 kB per frame with the
