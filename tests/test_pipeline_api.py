@@ -200,9 +200,13 @@ def test_finish_writes_and_compounds_the_refined_poses(sequence, tmp_path, refin
     moved = [se3.rotation_angle_deg(se3.invert(a) @ b) + np.linalg.norm(a[:3, 3] - b[:3, 3])
              for a, b in zip(tracked, final)]
     np.testing.assert_array_equal(final[0], tracked[0])       # the model frame's own frame stays put
+    rebased = se3.rotation_angle_deg(pipe.geometry.tracker.T_model_from_fused)
+    assert metrics["model_frame_rebased"]["deg"] == pytest.approx(rebased)
     if refine:
         assert max(moved) > 1e-3 and metrics["seconds_per_frame"]["refine"] > 0
+        assert 0 < rebased < 1.0 and metrics["model_frame_rebased"]["mm"] < 1.0   # the oracle's first frame fits
         errors = pose_errors(sequence, pipe.results)
         assert errors[:, 0].max() < 2.0 and errors[:, 1].max() < 2.0, errors
     else:
         np.testing.assert_array_equal(final, tracked)
+        assert metrics["model_frame_rebased"] == {"deg": 0.0, "mm": 0.0}

@@ -20,6 +20,7 @@ import numpy as np
 
 from echofusion.config import to_dict
 from echofusion.errors import InputError
+from echofusion.geometry import se3
 from echofusion.io import run_folder
 from echofusion.io.atomic import write_text
 from echofusion.io.run_folder import RunFolder
@@ -107,6 +108,9 @@ def write_outputs(pipe, run: RunFolder) -> dict:
         "peak_memory_mb": _peak_memory_mb(),
         "model_memory_mb": tracker.model_engine.memory_bytes() / 2**20,
         "mesh_vertices": int(len(vertices)),
+        # how far the final refinement moved the model frame (tracking.refine_first): 0 when it did not
+        "model_frame_rebased": {"deg": se3.rotation_angle_deg(tracker.T_model_from_fused),
+                                "mm": se3.translation_norm_mm(tracker.T_model_from_fused)},
         "image_size_px": [camera.width_px, camera.height_px],
         "sector": geometry.sector.to_json(),
         "camera": camera.to_json(),
