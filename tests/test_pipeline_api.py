@@ -210,3 +210,21 @@ def test_finish_writes_and_compounds_the_refined_poses(sequence, tmp_path, refin
     else:
         np.testing.assert_array_equal(final, tracked)
         assert metrics["model_frame_rebased"] == {"deg": 0.0, "mm": 0.0}
+
+
+def test_finish_refines_without_compounding(sequence, tmp_path):
+    """With ``compound_enabled`` off no frame is added to the compounding, so the refined poses go
+    to the trajectory alone, not to a compounder that holds no frame (whose ``move`` raises
+    ``KeyError``); no compounded volume is written."""
+    from echofusion.io.trajectory import read_tum
+
+    config = dataclasses.replace(CONFIG, lookahead=0, compound_enabled=False)
+    pipe = Pipeline.for_sequence(sequence, config, OracleSegmenter(sequence))
+    tracked = [r.T_model_from_volume for r in pipe.process_sequence()]
+    pipe.finish(tmp_path / "run")
+    run = read_run(tmp_path / "run")
+    _, written = read_tum(run.trajectory)
+    final = [r.T_model_from_volume for r in pipe.results]
+    np.testing.assert_allclose(written, final, atol=1e-4)
+    assert max(np.abs(a - b).max() for a, b in zip(tracked, final)) > 1e-6      # refined
+    assert not pipe.compounder.poses and not run.compounded.exists()
