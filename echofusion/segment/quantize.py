@@ -1,7 +1,9 @@
 """The INT8 tissue discriminator: post-training quantization with NNCF, and finding its IR again.
 
 :func:`quantize_weights` converts :class:`~echofusion.segment.probability.ProbabilityNet` (the
-network with its softmax; output (K, Z, Y, X) probabilities) to OpenVINO with a dynamic input
+network with its softmax; output (K, Z, Y, X) probabilities), its transposed convolutions rewritten
+as convolutions and voxel shuffles so that they are quantized too (``segment/voxel_shuffle.py``), to
+OpenVINO with a dynamic input
 (1, 1, -1, -1, -1), calibrates NNCF's post-training quantization on frames of a sequence or dataset
 folder, prepared exactly as at inference (:func:`~echofusion.segment.inference.prepare_input`), and
 writes beside the weights ``<stem>.int8.xml`` / ``<stem>.int8.bin`` (OpenVINO IR, weights not
@@ -100,8 +102,7 @@ def quantize_weights(weights: str | Path, data: str | Path, frames: int = 24, ou
     (``out`` a stem; default: the weights' own). Returns the .xml path."""
     from echofusion.io.sequence import read_sequence
     from echofusion.io.volume import Volume
-    from echofusion.segment.inference import convert_to_openvino, openvino_module, prepare_input
-    from echofusion.segment.probability import ProbabilityNet
+    from echofusion.segment.inference import openvino_module, prepare_input
 
     def say(message: str) -> None:
         if progress:
@@ -117,20 +118,39 @@ def quantize_weights(weights: str | Path, data: str | Path, frames: int = 24, ou
         volume: Volume = seq.volume(index)
         inputs.append(prepare_input(volume, info)[0])
         say(f"calibration frame {n}/{len(picks)}: {name} #{index} {volume.shape}")
-    model = convert_to_openvino(ProbabilityNet(net, info.network.out_channels))
     say(f"calibrating NNCF post-training INT8 quantization on {len(inputs)} frames")
-    with contextlib.redirect_stdout(sys.stderr):        # NNCF's progress bars: stderr, like ours
-        quantized = nncf.quantize(model, nncf.Dataset(inputs), subset_size=len(inputs))
+    quantized = quantized_model(net, info, inputs)
     xml, bin_, record = int8_paths(out if out is not None else path)
     doc = {"format": FORMAT, "version": 1, "weights": path.name, "weights_sha256": file_sha256(path),
            "calibration": {"data": str(Path(data).resolve()), "frames_asked": frames,
                            "frames": [{"sequence": name, "index": index} for name, _, index in picks],
-                           "method": "nncf.quantize, default preset, subset_size = frames"},
+                           "method": "nncf.quantize, preset mixed, subset_size = frames",
+                           "graph": "transposed convolutions as convolutions and voxel shuffles"},
            "nncf": nncf.__version__, "openvino": ov.__version__, "git_commit": git_commit(),
            "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
     _save_ir(ov, quantized, xml, bin_, record, doc, inputs[0])
     say(f"wrote {xml} ({(xml.stat().st_size + bin_.stat().st_size) / 2**20:.2f} MB with {bin_.name}) and {record.name}")
     return xml
+
+
+def quantized_model(net, info, inputs: list[np.ndarray], voxel_shuffle: bool = True):
+    """The INT8 ``openvino.Model`` of ``net`` (the network :func:`load_network` gives, with its
+    ``info``) calibrated by NNCF on ``inputs`` ((1, 1, Z, Y, X) float32 arrays as ``prepare_input``
+    makes them). ``voxel_shuffle``: its transposed convolutions rewritten as convolutions and voxel
+    shuffles first (``segment/voxel_shuffle.py``; OpenVINO runs transposed ones in f32); False keeps
+    them, as ``benchmarks/segment.py``'s baseline. NNCF's ``mixed`` preset (activations asymmetric):
+    with the rewritten layers quantized too, its masks stay as close to f32 as the transposed graph's
+    did with the default preset (structures' Dice to f32 0.964 against 0.952 on the fetal head's
+    tuning frames, 0.963 against 0.937 on the phantom's; docs/segmentation.md)."""
+    from echofusion.segment.inference import convert_to_openvino
+    from echofusion.segment.probability import ProbabilityNet
+    from echofusion.segment.voxel_shuffle import with_voxel_shuffle
+
+    nncf = _nncf()
+    module = ProbabilityNet(net, info.network.out_channels)
+    model = convert_to_openvino(with_voxel_shuffle(module) if voxel_shuffle else module)
+    with contextlib.redirect_stdout(sys.stderr):        # NNCF's progress bars: stderr, like ours
+        return nncf.quantize(model, nncf.Dataset(inputs), subset_size=len(inputs), preset=nncf.QuantizationPreset.MIXED)
 
 
 def _save_ir(ov, model, xml: Path, bin_: Path, record: Path, doc: dict, example: np.ndarray) -> None:

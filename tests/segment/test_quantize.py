@@ -1,5 +1,5 @@
 """The INT8 OpenVINO model (``echofusion quantize``, ``segment/quantize.py``): close to f32 on held-out
-frames of other shapes, taken by ``auto`` only when made from these very weights, and the command's
+frames of other shapes (the shipped models too), taken by ``auto`` only when made from these very weights, and the command's
 bad inputs."""
 
 import json
@@ -14,6 +14,7 @@ from echofusion.io.volume import Volume
 from echofusion.segment.inference import load_segmenter
 from echofusion.segment.quantize import find_int8_model, int8_paths
 from echofusion.segment.weights import SHIPPED_DIR, WeightsInfo, file_sha256, save_weights
+from echofusion.simulate import SimulationConfig, iter_frames
 
 from segment_synthetic import ellipsoid_frame, write_synthetic_dataset
 
@@ -38,6 +39,11 @@ def test_int8_model_is_close_to_f32_on_held_out_frames_of_other_shapes(int8_weig
     assert doc["weights_sha256"] == file_sha256(int8_weights) and doc["weights"] == "net.safetensors"
     assert [f["index"] for f in doc["calibration"]["frames"]] == [0, 1, 2, 3]
     assert doc["nncf"] and doc["openvino"] and doc["created"]
+    # the transposed convolutions reach OpenVINO as (quantized) convolutions: segment/voxel_shuffle.py
+    ops = [op for op in find_int8_model(int8_weights).get_ops()]
+    assert not [op for op in ops if op.get_type_name() == "ConvolutionBackpropData"]
+    assert sum(op.get_type_name() == "Convolution" for op in ops) > 0
+    assert "voxel shuffles" in doc["calibration"]["graph"]
     assert not list(int8_weights.parent.glob(".*partial*"))
     f32 = load_segmenter(int8_weights, precision="f32")
     int8 = load_segmenter(int8_weights, precision="int8")
@@ -47,10 +53,10 @@ def test_int8_model_is_close_to_f32_on_held_out_frames_of_other_shapes(int8_weig
         image, _ = ellipsoid_frame(rng, n)
         p32, p8 = f32.probability(Volume(image)), int8.probability(Volume(image))
         assert p8.shape == image.shape and p32.std() > 1e-3
-        # the random net's probability varies little: its median splits the volume (measured Dice 0.990)
-        median = np.median(p32)
-        assert _dice(p32 >= median, p8 >= median) > 0.95
-        assert np.abs(p32 - p8).max() < 0.1       # measured 0.015-0.025
+        # the random net's probability varies little over the volume (std 0.015), so its INT8 error is
+        # judged against that spread (the shipped networks' masks: below)
+        assert np.corrcoef(p32.ravel(), p8.ravel())[0, 1] > 0.9      # measured 0.956-0.963
+        assert np.abs(p32 - p8).max() < 0.1       # measured 0.031-0.037
         assert not np.array_equal(p32, p8)         # really the other model
 
 
@@ -91,6 +97,17 @@ def test_the_shipped_fetal_head_int8_model_matches_its_weights():
     calibration = json.loads(record.read_text())["calibration"]
     assert calibration["data"] and len(calibration["frames"]) == calibration["frames_asked"]     # recorded frames
     assert load_segmenter(target="fetal-head").backend == "openvino-int8"
+
+
+@pytest.mark.parametrize("target", ["fetal-head", "phantom"])
+def test_the_shipped_int8_models_label_like_their_f32_weights(target):
+    # a randomised frame of the target's preset, seed and size used by no training or calibration set
+    frame = next(iter_frames(SimulationConfig(seed=3, preset=target, appearance="randomised", frames=1, size=96)))
+    f32 = load_segmenter(target=target, precision="f32").segment(frame.volume)
+    int8 = load_segmenter(target=target, precision="int8").segment(frame.volume)
+    assert f32.mask.mean() > 0.1                   # the target is in view (25% / 13% of the volume)
+    assert _dice(f32.mask, int8.mask) > 0.98       # measured 0.990 / 0.991
+    assert _dice(f32.structures, int8.structures) > 0.9      # measured 0.982 / 0.975
 
 
 def test_quantize_cli_bad_inputs_exit_2_with_one_line(calibrated_net, tmp_path, capsys, monkeypatch):
