@@ -26,6 +26,9 @@ Measured in ``benchmarks/postprocess.py`` and ``benchmarks/generalisation.py`` (
 
 from __future__ import annotations
 
+import itertools
+
+import cc3d
 import numpy as np
 from scipy import ndimage
 
@@ -48,8 +51,10 @@ def default_for(target: str | None) -> str:
 
 def _component_sizes(mask: np.ndarray) -> tuple[np.ndarray, int, np.ndarray]:
     """The 26-connected components of ``mask``: (labels (Z, Y, X), their number, each label's voxel
-    count with label 0, the background, counted as 0)."""
-    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
+    count with label 0, the background, counted as 0). cc3d's labelling: ``ndimage.label``'s
+    components about 6x faster (3 against 22 ms on a 128^3 mask here), and it runs several times
+    on every frame."""
+    labels, n = cc3d.connected_components(np.asarray(mask, bool), connectivity=26, return_N=True)
     sizes = np.bincount(labels.ravel(), minlength=n + 1)
     sizes[0] = 0
     return labels, n, sizes
@@ -109,7 +114,9 @@ def ball_opened(mask: np.ndarray, spacing_zyx_mm=(1.0, 1.0, 1.0), fraction: floa
     f = max(1, int(round(BALL_GRID_MM / float(spacing.min()))))
     shape = mask.shape
     padded = np.pad(mask, [(0, (-n) % f) for n in shape])
-    coarse = padded.reshape(padded.shape[0] // f, f, padded.shape[1] // f, f, padded.shape[2] // f, f).all(axis=(1, 3, 5))
+    coarse = padded[::f, ::f, ::f].copy()               # the AND of the f^3 strided views: the blocks' .all(),
+    for dz, dy, dx in itertools.product(range(f), repeat=3):    # 20x faster than NumPy's over reshaped axes
+        coarse &= padded[dz::f, dy::f, dx::f]
     if not coarse.any():
         return mask
     inscribed = ndimage.distance_transform_edt(np.pad(coarse, 1), sampling=spacing * f)[1:-1, 1:-1, 1:-1]
@@ -195,9 +202,9 @@ def _cross_neighbours(ndim: int) -> list[tuple[tuple, tuple, tuple]]:
 def fill_holes(mask: np.ndarray) -> np.ndarray:
     """(Z, Y, X) bool: ``mask`` with its holes filled (background not 6-connected to the array's
     faces): ``ndimage.binary_fill_holes(mask)``'s answer from one labelling of the background
-    instead of SciPy's repeated dilation (about 2x faster on a head's box)."""
+    instead of SciPy's repeated dilation (about 2x faster on a head's box; cc3d's labelling)."""
     mask = np.asarray(mask, bool)
-    labels, n = ndimage.label(~mask)
+    labels, n = cc3d.connected_components(~mask, connectivity=6, return_N=True)
     if n == 0:
         return mask
     faces = np.zeros(n + 1, bool)

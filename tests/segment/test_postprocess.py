@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from echofusion.segment.postprocess import clean_mask, dilate_cross, erode_cross, fill_holes, through_wide_contact
+from echofusion.segment.postprocess import (clean_mask, components_at_least, dilate_cross, erode_cross, fill_holes,
+                                           largest_component, through_wide_contact)
 
 
 @pytest.mark.parametrize("iterations", [1, 2, 3])
@@ -39,6 +40,22 @@ def test_fill_holes_is_scipys_binary_fill_holes(seed):
         assert np.array_equal(fill_holes(m), expected)
     assert fill_holes(shell).sum() == shell[3:15, 3:14, 3:20].size
     assert not fill_holes(np.zeros((4, 4, 4), bool)).any() and fill_holes(np.ones((4, 4, 4), bool)).all()
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_components_are_scipys_26_connected_ones(seed):
+    rng = np.random.default_rng(seed)
+    mask = rng.random((21, 18, 25)) > 0.86 + 0.03 * seed                 # many components, some diagonal only
+    mask[2:9, 2:9, 2:9] = True                                           # one clearly the largest
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3, 3), bool))
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    assert n > 20
+    assert np.array_equal(largest_component(mask), labels == np.argmax(sizes))
+    kept = sizes >= 0.1 * sizes.max()
+    kept[0] = False
+    assert np.array_equal(components_at_least(mask, 0.1), kept[labels])
+    assert not largest_component(np.zeros((3, 4, 5), bool)).any()
 
 
 def _grid_mm(shape, spacing_zyx_mm):
