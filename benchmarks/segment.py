@@ -13,6 +13,10 @@ simulated into a temporary folder from seed 9400 when absent): ms per volume (me
 frames and repeats) and the Dice of the INT8 masks against the f32 masks (the head; and the
 internal structures, for a network that has them), every 5th frame showing the head.
 
+Then the INT8 model's graph: the transposed convolutions kept (as OpenVINO runs them: f32) against
+the shipped form, rewritten as convolutions and voxel shuffles, both quantized in the run: forward ms
+and the ratio.
+
 Last, the test-time flips (``--flips`` of ``run`` and ``segment``, 0-3: 1, 2, 4 or 8 forward
 passes) with the default precision on the same frames: ms per ``segment()`` and the Dice of the
 head and of the structures against the sequence's true labels.
@@ -105,6 +109,35 @@ def precision_rows(weights, frames: list, repeats: int) -> list[dict]:
     return rows
 
 
+def graph_rows(weights, frames: list, repeats: int) -> list[dict]:
+    """The INT8 model with the transposed convolutions kept (OpenVINO runs them in f32) against the
+    shipped form, rewritten as convolutions and voxel shuffles (``segment/voxel_shuffle.py``): both
+    quantized here from the same weights, calibrated on the same first 4 of ``frames``, then timed
+    frame by frame one after the other (median ms of the forward pass) and their raw masks
+    (probability >= 0.5) compared with f32's."""
+    from echofusion.segment.inference import OpenVINORunner
+    from echofusion.segment.quantize import quantized_model
+    from echofusion.segment.weights import load_network, weights_file
+
+    f32 = load_segmenter(weights, backend="openvino", precision="f32")
+    net, info = load_network(weights_file(weights, f32.info.target))
+    inputs = [prepare_input(volume, info)[0] for volume in frames]
+    runners = {name: OpenVINORunner(model=quantized_model(net, info, inputs[:4], voxel_shuffle=shuffle), name=name)
+               for name, shuffle in (("transposed convolutions", False), ("voxel shuffle", True))}
+    timing = {name: [] for name in runners}
+    agree = {name: [] for name in runners}
+    for x in inputs:
+        reference = f32.runner(x)[0] >= 0.5
+        for name, runner in runners.items():
+            timing[name].append(time_call(runner, x, repeats)["median_ms"])
+            agree[name].append(dice(runner(x)[0] >= 0.5, reference))
+    base = float(np.median(timing["transposed convolutions"]))
+    return [{"int8_graph": name, "frames": len(inputs), "forward_ms": round(float(np.median(timing[name])), 1),
+             "speedup": round(base / float(np.median(timing[name])), 2),
+             "dice_head_vs_f32": [round(float(np.min(agree[name])), 4), round(float(np.mean(agree[name])), 4)]}
+            for name in runners]
+
+
 def flip_rows(weights, frames: list, repeats: int) -> list[dict]:
     """Each test-time flip level on ``frames`` ((volume, label, structures) triples): median ms of
     ``segment()`` and the mean Dice of the head and the structures against the truth."""
@@ -165,6 +198,12 @@ def main(argv=None) -> int:
               f"{str(r.get('dice_head_vs_f32', '-')):>30} "
               f"{str(r.get('dice_structures_vs_f32', '-')):>24}")
     print(f"({len(frames)} held-out frames {frames[0].shape}; load average {meta['load_average_after']:.1f})")
+    graphs = graph_rows(args.weights, frames, args.repeats)
+    meta["load_average_after_graphs"] = os.getloadavg()[0]
+    print(f"\n{'INT8 graph':>24} {'forward ms':>11} {'speed-up':>9} {'raw head masks vs f32 (min, mean)':>35}")
+    for r in graphs:
+        print(f"{r['int8_graph']:>24} {r['forward_ms']:>11.1f} {r['speedup']:>9.2f} {str(r['dice_head_vs_f32']):>35}")
+    print(f"(both quantized here on the first 4 frames; load average {meta['load_average_after_graphs']:.1f})")
     flips = flip_rows(args.weights, heldout_frames(args.heldout, truth=True), args.repeats)
     meta["load_average_after_flips"] = os.getloadavg()[0]
     print(f"\n{'flips':>5} {'passes':>7} {'backend':>14} {'segment() ms':>13} {'Dice head':>10} {'Dice structures':>16}")
@@ -173,7 +212,8 @@ def main(argv=None) -> int:
               f"{r['dice_head']:>10.4f} {str(r['dice_structures'] if r['dice_structures'] is not None else '-'):>16}")
     print(f"(the same frames against their true labels; load average {meta['load_average_after_flips']:.1f})")
     RESULTS.parent.mkdir(exist_ok=True)
-    RESULTS.write_text(json.dumps({"rows": rows, "precision_rows": precision, "flip_rows": flips, "meta": meta},
+    RESULTS.write_text(json.dumps({"rows": rows, "precision_rows": precision, "graph_rows": graphs,
+                                   "flip_rows": flips, "meta": meta},
                                   indent=1))
     return 0
 

@@ -197,6 +197,7 @@ def main() -> None:
     from echofusion.config import load_config, overlay
     from echofusion.pipeline import PipelineConfig
     from echofusion.segment.inference import load_segmenter
+    from echofusion.segment.quantize import int8_paths
     from echofusion.segment.weights import file_sha256, weights_file
 
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
@@ -213,6 +214,8 @@ def main() -> None:
     weights = weights_file(args.weights, args.target)
     key = file_sha256(weights)[:12] + f"_{segmenter.postprocess}_{segmenter.backend}"
     key += f"_flips{segmenter.flips}" if segmenter.flips else ""
+    if segmenter.backend == "openvino-int8":            # the INT8 model is remade without the weights changing
+        key += "_ir" + file_sha256(int8_paths(weights)[1])[:8]
     data = Path(args.data)
     sequences = test_set(data, args.style, "randomised", args.sequences, args.frames, args.first_seed,
                          args.absent_frames, preset=args.target)
