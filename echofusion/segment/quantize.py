@@ -139,9 +139,9 @@ def quantized_model(net, info, inputs: list[np.ndarray], voxel_shuffle: bool = T
     makes them). ``voxel_shuffle``: its transposed convolutions rewritten as convolutions and voxel
     shuffles first (``segment/voxel_shuffle.py``; OpenVINO runs transposed ones in f32); False keeps
     them, as ``benchmarks/segment.py``'s baseline. NNCF's ``mixed`` preset (activations asymmetric):
-    with the rewritten layers quantized too, its masks stay as close to f32 as the transposed graph's
-    did with the default preset (structures' Dice to f32 0.964 against 0.952 on the fetal head's
-    tuning frames, 0.963 against 0.937 on the phantom's; docs/segmentation.md)."""
+    with the rewritten layers quantized too, the structures' masks stay as close to f32 as the
+    transposed graph's with the default preset (Dice to f32 0.964 against the default preset's 0.952
+    on the fetal head's tuning frames, 0.960 against 0.937 on the phantom's; docs/segmentation.md)."""
     from echofusion.segment.inference import convert_to_openvino
     from echofusion.segment.probability import ProbabilityNet
     from echofusion.segment.voxel_shuffle import with_voxel_shuffle

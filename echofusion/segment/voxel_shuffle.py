@@ -18,7 +18,8 @@ float rounding, so the weights need no retraining.
 :func:`with_voxel_shuffle` returns a copy of a module with every such layer replaced;
 ``segment/quantize.py`` converts that copy. The f32 OpenVINO model keeps the transposed
 convolutions: its shuffles move 4-byte values, and it measured slower in this form (183 against
-163 ms; INT8: 94 against 117 ms, one run on the 2-core AMD EPYC VM, 2026-12-24).
+163 ms per 128^3 forward pass, one run on the 2-core AMD EPYC VM, 2026-12-24), where the INT8
+model gains 1.22x (105 against 129 ms, ``benchmarks/segment.py``).
 """
 
 from __future__ import annotations

@@ -13,7 +13,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1" name="Constant_6064" type="Const" version="opset1">
+		<layer id="1" name="Constant_13303" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1, 1, 1" offset="0" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -74,7 +74,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_100889" type="Const" version="opset1">
+		<layer id="7" name="Constant_140724" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 1, 3, 3, 3" offset="12" size="324" />
 			<output>
 				<port id="0" precision="I8">
@@ -86,7 +86,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Convert_100890" type="Convert" version="opset1">
+		<layer id="8" name="Convert_140725" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -107,7 +107,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="9" name="Constant_100891" type="Const" version="opset1">
+		<layer id="9" name="Constant_140726" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="336" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -119,7 +119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="10" name="Multiply_5847/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="10" name="Multiply_13059/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -147,7 +147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="11" name="Multiply_5847" type="Convolution" version="opset1">
+		<layer id="11" name="Multiply_13059" type="Convolution" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -175,7 +175,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="12" name="Constant_5852" type="Const" version="opset1">
+		<layer id="12" name="Constant_13064" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="384" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -206,7 +206,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="78,input.3">
+				<port id="2" precision="FP32" names="87,input.3">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -226,7 +226,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="80,input.7">
+				<port id="1" precision="FP32" names="89,input.7">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -284,7 +284,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_100893" type="Const" version="opset1">
+		<layer id="20" name="Constant_140728" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="436" size="3888" />
 			<output>
 				<port id="0" precision="I8">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Convert_100894" type="Convert" version="opset1">
+		<layer id="21" name="Convert_140729" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -317,7 +317,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_100895" type="Const" version="opset1">
+		<layer id="22" name="Constant_140730" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="4324" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -329,7 +329,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="Multiply_5857/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="23" name="Multiply_13069/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -357,7 +357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Multiply_5857" type="Convolution" version="opset1">
+		<layer id="24" name="Multiply_13069" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -385,7 +385,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="Constant_5862" type="Const" version="opset1">
+		<layer id="25" name="Constant_13074" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="4372" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -416,7 +416,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="97,input.11">
+				<port id="2" precision="FP32" names="106,input.11">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -436,7 +436,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="99,cx.1">
+				<port id="1" precision="FP32" names="108,cx.1">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -494,7 +494,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="Constant_100897" type="Const" version="opset1">
+		<layer id="33" name="Constant_140732" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 1, 3, 3, 3" offset="4424" size="324" />
 			<output>
 				<port id="0" precision="I8">
@@ -506,7 +506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="Convert_100898" type="Convert" version="opset1">
+		<layer id="34" name="Convert_140733" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -527,7 +527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="Constant_100899" type="Const" version="opset1">
+		<layer id="35" name="Constant_140734" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="4748" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -626,7 +626,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="59,res.1">
+				<port id="2" precision="FP32" names="68,res.1">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -703,7 +703,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="100,input.15">
+				<port id="2" precision="FP32" names="109,input.15">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -761,7 +761,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Constant_100901" type="Const" version="opset1">
+		<layer id="51" name="Constant_140736" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 12, 3, 3, 3" offset="4860" size="7776" />
 			<output>
 				<port id="0" precision="I8">
@@ -773,7 +773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Convert_100902" type="Convert" version="opset1">
+		<layer id="52" name="Convert_140737" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -794,7 +794,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Constant_100903" type="Const" version="opset1">
+		<layer id="53" name="Constant_140738" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="12636" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -806,7 +806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Multiply_5867/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="54" name="Multiply_13079/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -834,7 +834,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="55" name="Multiply_5867" type="Convolution" version="opset1">
+		<layer id="55" name="Multiply_13079" type="Convolution" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -862,7 +862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="56" name="Constant_5872" type="Const" version="opset1">
+		<layer id="56" name="Constant_13084" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="12732" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -893,7 +893,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="132,input.19">
+				<port id="2" precision="FP32" names="141,input.19">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -913,7 +913,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="134,input.23">
+				<port id="1" precision="FP32" names="143,input.23">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -971,7 +971,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_100905" type="Const" version="opset1">
+		<layer id="64" name="Constant_140740" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="12832" size="15552" />
 			<output>
 				<port id="0" precision="I8">
@@ -983,7 +983,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Convert_100906" type="Convert" version="opset1">
+		<layer id="65" name="Convert_140741" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1004,7 +1004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Constant_100907" type="Const" version="opset1">
+		<layer id="66" name="Constant_140742" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="28384" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1016,7 +1016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="Multiply_5877/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="67" name="Multiply_13089/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1044,7 +1044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Multiply_5877" type="Convolution" version="opset1">
+		<layer id="68" name="Multiply_13089" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1072,7 +1072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Constant_5882" type="Const" version="opset1">
+		<layer id="69" name="Constant_13094" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="28480" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1103,7 +1103,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="151,input.27">
+				<port id="2" precision="FP32" names="160,input.27">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -1123,7 +1123,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="153,cx.3">
+				<port id="1" precision="FP32" names="162,cx.3">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -1181,7 +1181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="Constant_100909" type="Const" version="opset1">
+		<layer id="77" name="Constant_140744" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 12, 3, 3, 3" offset="28580" size="7776" />
 			<output>
 				<port id="0" precision="I8">
@@ -1193,7 +1193,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Convert_100910" type="Convert" version="opset1">
+		<layer id="78" name="Convert_140745" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1214,7 +1214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_100911" type="Const" version="opset1">
+		<layer id="79" name="Constant_140746" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="36356" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1313,7 +1313,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="113,res.3">
+				<port id="2" precision="FP32" names="122,res.3">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -1390,7 +1390,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="154,input.31">
+				<port id="2" precision="FP32" names="163,input.31">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -1448,7 +1448,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Constant_100913" type="Const" version="opset1">
+		<layer id="95" name="Constant_140748" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 24, 3, 3, 3" offset="36564" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -1460,7 +1460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Convert_100914" type="Convert" version="opset1">
+		<layer id="96" name="Convert_140749" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1481,7 +1481,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="Constant_100915" type="Const" version="opset1">
+		<layer id="97" name="Constant_140750" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="67668" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1493,7 +1493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="Multiply_5887/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="98" name="Multiply_13099/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1521,7 +1521,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="Multiply_5887" type="Convolution" version="opset1">
+		<layer id="99" name="Multiply_13099" type="Convolution" version="opset1">
 			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1549,7 +1549,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Constant_5892" type="Const" version="opset1">
+		<layer id="100" name="Constant_13104" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="67860" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1580,7 +1580,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="186,input.35">
+				<port id="2" precision="FP32" names="195,input.35">
 					<dim>1</dim>
 					<dim>48</dim>
 					<dim>-1</dim>
@@ -1600,7 +1600,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="188,input.39">
+				<port id="1" precision="FP32" names="197,input.39">
 					<dim>1</dim>
 					<dim>48</dim>
 					<dim>-1</dim>
@@ -1658,7 +1658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_100917" type="Const" version="opset1">
+		<layer id="108" name="Constant_140752" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="68056" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -1670,7 +1670,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Convert_100918" type="Convert" version="opset1">
+		<layer id="109" name="Convert_140753" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1691,7 +1691,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Constant_100919" type="Const" version="opset1">
+		<layer id="110" name="Constant_140754" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="130264" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1703,7 +1703,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Multiply_5897/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="111" name="Multiply_13109/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1731,7 +1731,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="112" name="Multiply_5897" type="Convolution" version="opset1">
+		<layer id="112" name="Multiply_13109" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1759,7 +1759,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="113" name="Constant_5902" type="Const" version="opset1">
+		<layer id="113" name="Constant_13114" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="130456" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1790,7 +1790,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="205,input.43">
+				<port id="2" precision="FP32" names="214,input.43">
 					<dim>1</dim>
 					<dim>48</dim>
 					<dim>-1</dim>
@@ -1810,7 +1810,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="207,cx.5">
+				<port id="1" precision="FP32" names="216,cx.5">
 					<dim>1</dim>
 					<dim>48</dim>
 					<dim>-1</dim>
@@ -1868,7 +1868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_100921" type="Const" version="opset1">
+		<layer id="121" name="Constant_140756" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 24, 3, 3, 3" offset="130652" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -1880,7 +1880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Convert_100922" type="Convert" version="opset1">
+		<layer id="122" name="Convert_140757" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1901,7 +1901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Constant_100923" type="Const" version="opset1">
+		<layer id="123" name="Constant_140758" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="161756" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2000,7 +2000,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="167,res.5">
+				<port id="2" precision="FP32" names="176,res.5">
 					<dim>1</dim>
 					<dim>48</dim>
 					<dim>-1</dim>
@@ -2077,7 +2077,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="208,input.47">
+				<port id="2" precision="FP32" names="217,input.47">
 					<dim>1</dim>
 					<dim>48</dim>
 					<dim>-1</dim>
@@ -2135,7 +2135,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Constant_100925" type="Const" version="opset1">
+		<layer id="139" name="Constant_140760" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48, 3, 3, 3" offset="162156" size="124416" />
 			<output>
 				<port id="0" precision="I8">
@@ -2147,7 +2147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Convert_100926" type="Convert" version="opset1">
+		<layer id="140" name="Convert_140761" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2168,7 +2168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="Constant_100927" type="Const" version="opset1">
+		<layer id="141" name="Constant_140762" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="286572" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2180,7 +2180,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="Multiply_5907/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="142" name="Multiply_13119/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2208,7 +2208,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="143" name="Multiply_5907" type="Convolution" version="opset1">
+		<layer id="143" name="Multiply_13119" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2236,7 +2236,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="Constant_5912" type="Const" version="opset1">
+		<layer id="144" name="Constant_13124" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96, 1, 1, 1" offset="286956" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2267,7 +2267,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="237,input.51">
+				<port id="2" precision="FP32" names="246,input.51">
 					<dim>1</dim>
 					<dim>96</dim>
 					<dim>-1</dim>
@@ -2287,7 +2287,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="239,input.55">
+				<port id="1" precision="FP32" names="248,input.55">
 					<dim>1</dim>
 					<dim>96</dim>
 					<dim>-1</dim>
@@ -2345,7 +2345,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Constant_100929" type="Const" version="opset1">
+		<layer id="152" name="Constant_140764" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="287344" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -2357,7 +2357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Convert_100930" type="Convert" version="opset1">
+		<layer id="153" name="Convert_140765" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2378,7 +2378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="154" name="Constant_100931" type="Const" version="opset1">
+		<layer id="154" name="Constant_140766" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="536176" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2390,7 +2390,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="155" name="Multiply_5917/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="155" name="Multiply_13129/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2418,7 +2418,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="156" name="Multiply_5917" type="Convolution" version="opset1">
+		<layer id="156" name="Multiply_13129" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2446,7 +2446,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="157" name="Constant_5922" type="Const" version="opset1">
+		<layer id="157" name="Constant_13134" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96, 1, 1, 1" offset="536560" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2477,7 +2477,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="256,input.59">
+				<port id="2" precision="FP32" names="265,input.59">
 					<dim>1</dim>
 					<dim>96</dim>
 					<dim>-1</dim>
@@ -2497,7 +2497,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="258,cx.7">
+				<port id="1" precision="FP32" names="267,cx.7">
 					<dim>1</dim>
 					<dim>96</dim>
 					<dim>-1</dim>
@@ -2555,7 +2555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Constant_100933" type="Const" version="opset1">
+		<layer id="165" name="Constant_140768" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48, 1, 1, 1" offset="536948" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2567,7 +2567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Convert_100934" type="Convert" version="opset1">
+		<layer id="166" name="Convert_140769" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2588,7 +2588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Constant_100935" type="Const" version="opset1">
+		<layer id="167" name="Constant_140770" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="541556" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2687,7 +2687,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="218,res">
+				<port id="2" precision="FP32" names="227,res">
 					<dim>1</dim>
 					<dim>96</dim>
 					<dim>-1</dim>
@@ -2764,7 +2764,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="259,y.1">
+				<port id="2" precision="FP32" names="268,y.1">
 					<dim>1</dim>
 					<dim>96</dim>
 					<dim>-1</dim>
@@ -2841,7 +2841,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="261,input.63">
+				<port id="2" precision="FP32" names="270,x.3">
 					<dim>1</dim>
 					<dim>144</dim>
 					<dim>-1</dim>
@@ -2850,41 +2850,611 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="Constant_100937" type="Const" version="opset1">
-			<data element_type="i8" shape="144, 24, 3, 3, 3" offset="542332" size="93312" />
+		<layer id="184" name="Constant_140772" type="Const" version="opset1">
+			<data element_type="i8" shape="192, 144, 2, 2, 2" offset="542332" size="221184" />
 			<output>
 				<port id="0" precision="I8">
+					<dim>192</dim>
 					<dim>144</dim>
-					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="185" name="Convert_100938" type="Convert" version="opset1">
+		<layer id="185" name="Convert_140773" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
+					<dim>192</dim>
 					<dim>144</dim>
-					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32">
+					<dim>192</dim>
 					<dim>144</dim>
-					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="186" name="Constant_140774" type="Const" version="opset1">
+			<data element_type="f32" shape="192, 1, 1, 1, 1" offset="763516" size="768" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>192</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="187" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Convolution/fq_weights_1" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>192</dim>
+					<dim>144</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>192</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>192</dim>
+					<dim>144</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="188" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Convolution" type="Convolution" version="opset1">
+			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="0, 0, 0" pads_end="1, 1, 1" auto_pad="explicit" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>144</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>192</dim>
+					<dim>144</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>1</dim>
+					<dim>192</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="189" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Reshape" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 192, 1, 1, 1" offset="764284" size="768" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>192</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="190" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Add" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>192</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>192</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="291,out.1">
+					<dim>1</dim>
+					<dim>192</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="191" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="765052" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="192" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="765056" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="193" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="765052" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="194" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="765056" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="195" name="__module.net.model.1.submodule.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0" type="FakeQuantize" version="opset1">
+			<data levels="256" auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>192</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+				<port id="2" precision="FP32" />
+				<port id="3" precision="FP32" />
+				<port id="4" precision="FP32" />
+			</input>
+			<output>
+				<port id="5" precision="FP32">
+					<dim>1</dim>
+					<dim>192</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="196" name="Constant_1128" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="197" name="Constant_1129" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="198" name="Constant_1130" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="199" name="Constant_1131" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="200" name="Constant_1132" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765080" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="201" name="__module.net.model.1.submodule.1.submodule.2.0.conv/aten::size/ShapeOf" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>144</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64">
+					<dim>5</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="202" name="Constant_10005" type="Const" version="opset1">
+			<data element_type="i64" shape="3" offset="765088" size="24" />
+			<output>
+				<port id="0" precision="I64">
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="Constant_100939" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="635644" size="96" />
+		<layer id="203" name="Constant_10006" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="204" name="Gather_10007" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>3</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64">
+					<dim>3</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="205" name="__module.net.model.1.submodule.1.submodule.2.0.conv/prim::ListConstruct/SequenceMark" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="5" precision="I64">
+					<dim>3</dim>
+				</port>
+			</input>
+			<output>
+				<port id="6" precision="I64">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="206" name="__module.net.model.1.submodule.1.submodule.2.0.conv/aten::reshape/Reshape" type="Reshape" version="opset1">
+			<data special_zero="false" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>192</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="293">
+					<dim>1</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="207" name="Constant_1154" type="Const" version="opset1">
+			<data element_type="i64" shape="8" offset="765120" size="64" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="208" name="__module.net.model.1.submodule.1.submodule.2.0.conv/aten::permute/Transpose" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="295,out.3">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="209" name="Constant_1181" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="210" name="Constant_1182" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765080" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="211" name="Constant_13927" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="212" name="Constant_13928" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="213" name="Gather_13929" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="277">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="214" name="Constant_9948" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="215" name="__module.net.model.1.submodule.1.submodule.2.0.conv/aten::mul/Multiply" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="296,297">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="216" name="Constant_13931" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765184" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="217" name="Constant_13932" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="218" name="Gather_13933" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="279">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="219" name="Constant_9951" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="220" name="__module.net.model.1.submodule.1.submodule.2.0.conv/aten::mul/Multiply_1" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="298,299">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="221" name="Constant_13935" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765192" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="222" name="Constant_13936" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="223" name="Gather_13937" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="281">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="224" name="Constant_9954" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="225" name="__module.net.model.1.submodule.1.submodule.2.0.conv/aten::mul/Multiply_2" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="300,301">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="226" name="__module.net.model.1.submodule.1.submodule.2.0.conv/prim::ListConstruct/SequenceMark_1" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64">
+					<dim>5</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="227" name="__module.net.model.1.submodule.1.submodule.2.0.conv/aten::reshape/Reshape_1" type="Reshape" version="opset1">
+			<data special_zero="false" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>5</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="303,input.65">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="228" name="Constant_12820" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="765200" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2895,15 +3465,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="Multiply_5927/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="229" name="Multiply_13136" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>144</dim>
+					<dim>1</dim>
 					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2915,34 +3485,6 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>144</dim>
-					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="188" name="Multiply_5927" type="ConvolutionBackpropData" version="opset1">
-			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" output_padding="1, 1, 1" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>1</dim>
-					<dim>144</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>144</dim>
-					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -2951,8 +3493,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="Constant_5932" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="635740" size="96" />
+		<layer id="230" name="Constant_13141" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="765296" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2963,7 +3505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="__module.net.model.1.submodule.1.submodule.2.0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
+		<layer id="231" name="__module.net.model.1.submodule.1.submodule.2.0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2982,7 +3524,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="280,input.67">
+				<port id="2" precision="FP32" names="311,input.67">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -2991,7 +3533,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
+		<layer id="232" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3002,7 +3544,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="282,input.71">
+				<port id="1" precision="FP32" names="313,input.71">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -3011,31 +3553,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="233" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="193" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="635836" size="4" />
+		<layer id="234" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="765392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="194" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="235" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="195" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="635836" size="4" />
+		<layer id="236" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="765392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="196" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="237" name="__module.net.model.1.submodule.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3060,8 +3602,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="197" name="Constant_100941" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="635840" size="15552" />
+		<layer id="238" name="Constant_140776" type="Const" version="opset1">
+			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="765396" size="15552" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
@@ -3072,7 +3614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="198" name="Convert_100942" type="Convert" version="opset1">
+		<layer id="239" name="Convert_140777" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3093,8 +3635,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="199" name="Constant_100943" type="Const" version="opset1">
-			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="651392" size="96" />
+		<layer id="240" name="Constant_140778" type="Const" version="opset1">
+			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="780948" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>24</dim>
@@ -3105,7 +3647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="200" name="Multiply_5937/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="241" name="Multiply_13146/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3133,7 +3675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Multiply_5937" type="Convolution" version="opset1">
+		<layer id="242" name="Multiply_13146" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3161,8 +3703,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="Constant_5942" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="651488" size="96" />
+		<layer id="243" name="Constant_13151" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="781044" size="96" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3173,7 +3715,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="203" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
+		<layer id="244" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3192,7 +3734,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="302,input.75">
+				<port id="2" precision="FP32" names="333,input.75">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -3201,7 +3743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
+		<layer id="245" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3212,7 +3754,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="304,cx.9">
+				<port id="1" precision="FP32" names="335,cx.9">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -3221,31 +3763,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="246" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="206" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="651584" size="4" />
+		<layer id="247" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="781140" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="207" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="248" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="208" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="651584" size="4" />
+		<layer id="249" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="781140" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="209" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="250" name="__module.net.model.1.submodule.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3270,7 +3812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="210" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add" type="Add" version="opset1">
+		<layer id="251" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3289,7 +3831,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="305,y.3">
+				<port id="2" precision="FP32" names="336,y.5">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -3298,31 +3840,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="252" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="36556" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="212" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="253" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="36560" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="213" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="254" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="36556" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="214" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="255" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="36560" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="215" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="256" name="__module.net.model.1.submodule.1.submodule.2.1/aten::add/Add/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3347,7 +3889,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="__module.net.model.1.submodule.1/aten::cat/Concat" type="Concat" version="opset1">
+		<layer id="257" name="__module.net.model.1.submodule.1/aten::cat/Concat" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3366,7 +3908,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="307,input.79">
+				<port id="2" precision="FP32" names="338,x.5">
 					<dim>1</dim>
 					<dim>48</dim>
 					<dim>-1</dim>
@@ -3375,41 +3917,611 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="Constant_100945" type="Const" version="opset1">
-			<data element_type="i8" shape="48, 12, 3, 3, 3" offset="651588" size="15552" />
+		<layer id="258" name="Constant_140780" type="Const" version="opset1">
+			<data element_type="i8" shape="96, 48, 2, 2, 2" offset="781144" size="36864" />
 			<output>
 				<port id="0" precision="I8">
+					<dim>96</dim>
 					<dim>48</dim>
-					<dim>12</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Convert_100946" type="Convert" version="opset1">
+		<layer id="259" name="Convert_140781" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
+					<dim>96</dim>
 					<dim>48</dim>
-					<dim>12</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32">
+					<dim>96</dim>
 					<dim>48</dim>
-					<dim>12</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="260" name="Constant_140782" type="Const" version="opset1">
+			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="818008" size="384" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>96</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="261" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Convolution/fq_weights_1" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>96</dim>
+					<dim>48</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>96</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>96</dim>
+					<dim>48</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="262" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Convolution" type="Convolution" version="opset1">
+			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="0, 0, 0" pads_end="1, 1, 1" auto_pad="explicit" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>48</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>96</dim>
+					<dim>48</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>1</dim>
+					<dim>96</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="263" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Reshape" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 96, 1, 1, 1" offset="818392" size="384" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>96</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="264" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Add" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>96</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>96</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="359,out.5">
+					<dim>1</dim>
+					<dim>96</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="265" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="818776" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="266" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="818780" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="267" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="818776" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="268" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="818780" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="269" name="__module.net.model.1.submodule.2.0.conv.conv/aten::_convolution/Add/fq_output_0" type="FakeQuantize" version="opset1">
+			<data levels="256" auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>96</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+				<port id="2" precision="FP32" />
+				<port id="3" precision="FP32" />
+				<port id="4" precision="FP32" />
+			</input>
+			<output>
+				<port id="5" precision="FP32">
+					<dim>1</dim>
+					<dim>96</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="270" name="Constant_1850" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="271" name="Constant_1851" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="272" name="Constant_1852" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="273" name="Constant_1853" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="274" name="Constant_1854" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="818784" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="275" name="__module.net.model.1.submodule.2.0.conv/aten::size/ShapeOf" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>48</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64">
+					<dim>5</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="276" name="Constant_10014" type="Const" version="opset1">
+			<data element_type="i64" shape="3" offset="765088" size="24" />
+			<output>
+				<port id="0" precision="I64">
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="Constant_100947" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="667140" size="48" />
+		<layer id="277" name="Constant_10015" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="278" name="Gather_10016" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>3</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64">
+					<dim>3</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="279" name="__module.net.model.1.submodule.2.0.conv/prim::ListConstruct/SequenceMark" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="5" precision="I64">
+					<dim>3</dim>
+				</port>
+			</input>
+			<output>
+				<port id="6" precision="I64">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="280" name="__module.net.model.1.submodule.2.0.conv/aten::reshape/Reshape" type="Reshape" version="opset1">
+			<data special_zero="false" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>96</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="361">
+					<dim>1</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>12</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="281" name="Constant_1876" type="Const" version="opset1">
+			<data element_type="i64" shape="8" offset="765120" size="64" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="282" name="__module.net.model.1.submodule.2.0.conv/aten::permute/Transpose" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>12</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="363,out.7">
+					<dim>1</dim>
+					<dim>12</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="283" name="Constant_1903" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="284" name="Constant_1904" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="818784" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="285" name="Constant_13945" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="286" name="Constant_13946" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="287" name="Gather_13947" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="345">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="288" name="Constant_9957" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="289" name="__module.net.model.1.submodule.2.0.conv/aten::mul/Multiply" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="364,365">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="290" name="Constant_13949" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765184" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="291" name="Constant_13950" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="292" name="Gather_13951" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="347">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="293" name="Constant_9960" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="294" name="__module.net.model.1.submodule.2.0.conv/aten::mul/Multiply_1" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="366,367">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="295" name="Constant_13953" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765192" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="296" name="Constant_13954" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="297" name="Gather_13955" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="349">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="298" name="Constant_9963" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="299" name="__module.net.model.1.submodule.2.0.conv/aten::mul/Multiply_2" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="368,369">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="300" name="__module.net.model.1.submodule.2.0.conv/prim::ListConstruct/SequenceMark_1" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64">
+					<dim>5</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="301" name="__module.net.model.1.submodule.2.0.conv/aten::reshape/Reshape_1" type="Reshape" version="opset1">
+			<data special_zero="false" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>12</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>5</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="371,input.81">
+					<dim>1</dim>
+					<dim>12</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="302" name="Constant_12936" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="818792" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3420,15 +4532,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="220" name="Multiply_5947/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="303" name="Multiply_13153" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>48</dim>
+					<dim>1</dim>
 					<dim>12</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3440,34 +4552,6 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>48</dim>
-					<dim>12</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="221" name="Multiply_5947" type="ConvolutionBackpropData" version="opset1">
-			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" output_padding="1, 1, 1" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>1</dim>
-					<dim>48</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>48</dim>
-					<dim>12</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -3476,8 +4560,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Constant_5952" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="667188" size="48" />
+		<layer id="304" name="Constant_13158" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="818840" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3488,7 +4572,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="223" name="__module.net.model.1.submodule.2.0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
+		<layer id="305" name="__module.net.model.1.submodule.2.0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3507,7 +4591,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="326,input.83">
+				<port id="2" precision="FP32" names="379,input.83">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -3516,7 +4600,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="224" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
+		<layer id="306" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3527,7 +4611,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="328,input.87">
+				<port id="1" precision="FP32" names="381,input.87">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -3536,31 +4620,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="225" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="307" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="226" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="667236" size="4" />
+		<layer id="308" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="818888" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="227" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="309" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="228" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="667236" size="4" />
+		<layer id="310" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="818888" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="229" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="311" name="__module.net.model.1.submodule.2.0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3585,8 +4669,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="230" name="Constant_100949" type="Const" version="opset1">
-			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="667240" size="3888" />
+		<layer id="312" name="Constant_140784" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="818892" size="3888" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>12</dim>
@@ -3597,7 +4681,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="231" name="Convert_100950" type="Convert" version="opset1">
+		<layer id="313" name="Convert_140785" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3618,8 +4702,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="232" name="Constant_100951" type="Const" version="opset1">
-			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="671128" size="48" />
+		<layer id="314" name="Constant_140786" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="822780" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>12</dim>
@@ -3630,7 +4714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="233" name="Multiply_5957/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="315" name="Multiply_13163/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3658,7 +4742,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Multiply_5957" type="Convolution" version="opset1">
+		<layer id="316" name="Multiply_13163" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3686,8 +4770,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Constant_5962" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="671176" size="48" />
+		<layer id="317" name="Constant_13168" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 1, 1, 1" offset="822828" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3698,7 +4782,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
+		<layer id="318" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3717,7 +4801,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="348,input.91">
+				<port id="2" precision="FP32" names="401,input.91">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -3726,7 +4810,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
+		<layer id="319" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3737,7 +4821,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="350,cx.11">
+				<port id="1" precision="FP32" names="403,cx.11">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -3746,31 +4830,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="238" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="320" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="239" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="671224" size="4" />
+		<layer id="321" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="822876" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="240" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="322" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="241" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="671224" size="4" />
+		<layer id="323" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="822876" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="242" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="324" name="__module.net.model.1.submodule.2.1.conv.unit0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3795,7 +4879,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="243" name="__module.net.model.1.submodule.2.1/aten::add/Add" type="Add" version="opset1">
+		<layer id="325" name="__module.net.model.1.submodule.2.1/aten::add/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3814,7 +4898,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="351,y">
+				<port id="2" precision="FP32" names="404,y.9">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -3823,31 +4907,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="244" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="326" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="245" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="327" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4856" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="246" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="328" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="247" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="329" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4856" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="248" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="330" name="__module.net.model.1.submodule.2.1/aten::add/Add/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3872,7 +4956,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="__module.net.model.1/aten::cat/Concat" type="Concat" version="opset1">
+		<layer id="331" name="__module.net.model.1/aten::cat/Concat" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3891,7 +4975,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="353,input.95">
+				<port id="2" precision="FP32" names="406,x_1">
 					<dim>1</dim>
 					<dim>24</dim>
 					<dim>-1</dim>
@@ -3900,41 +4984,611 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="250" name="Constant_100953" type="Const" version="opset1">
-			<data element_type="i8" shape="24, 3, 3, 3, 3" offset="671228" size="1944" />
+		<layer id="332" name="Constant_140788" type="Const" version="opset1">
+			<data element_type="i8" shape="24, 24, 2, 2, 2" offset="822880" size="4608" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>24</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Convert_100954" type="Convert" version="opset1">
+		<layer id="333" name="Convert_140789" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
 					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>24</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32">
 					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>24</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="334" name="Constant_140790" type="Const" version="opset1">
+			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="827488" size="96" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>24</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="335" name="__module.net.model.2.0.conv.conv/aten::_convolution/Convolution/fq_weights_1" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>24</dim>
+					<dim>24</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>24</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>24</dim>
+					<dim>24</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="336" name="__module.net.model.2.0.conv.conv/aten::_convolution/Convolution" type="Convolution" version="opset1">
+			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="0, 0, 0" pads_end="1, 1, 1" auto_pad="explicit" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>24</dim>
+					<dim>24</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="337" name="__module.net.model.2.0.conv.conv/aten::_convolution/Reshape" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 24, 1, 1, 1" offset="827584" size="96" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="338" name="__module.net.model.2.0.conv.conv/aten::_convolution/Add" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="427,out.9">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="339" name="__module.net.model.2.0.conv.conv/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827680" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="340" name="__module.net.model.2.0.conv.conv/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827684" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="341" name="__module.net.model.2.0.conv.conv/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827680" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="342" name="__module.net.model.2.0.conv.conv/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827684" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="343" name="__module.net.model.2.0.conv.conv/aten::_convolution/Add/fq_output_0" type="FakeQuantize" version="opset1">
+			<data levels="256" auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+				<port id="2" precision="FP32" />
+				<port id="3" precision="FP32" />
+				<port id="4" precision="FP32" />
+			</input>
+			<output>
+				<port id="5" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="344" name="Constant_2572" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="345" name="Constant_2573" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="346" name="Constant_2574" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="347" name="Constant_2575" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="348" name="Constant_2576" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765184" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="349" name="__module.net.model.2.0.conv/aten::size/ShapeOf" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64">
+					<dim>5</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="350" name="Constant_10023" type="Const" version="opset1">
+			<data element_type="i64" shape="3" offset="765088" size="24" />
+			<output>
+				<port id="0" precision="I64">
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="252" name="Constant_100955" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="673172" size="12" />
+		<layer id="351" name="Constant_10024" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="352" name="Gather_10025" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>3</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64">
+					<dim>3</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="353" name="__module.net.model.2.0.conv/prim::ListConstruct/SequenceMark" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="5" precision="I64">
+					<dim>3</dim>
+				</port>
+			</input>
+			<output>
+				<port id="6" precision="I64">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="354" name="__module.net.model.2.0.conv/aten::reshape/Reshape" type="Reshape" version="opset1">
+			<data special_zero="false" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>24</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="429">
+					<dim>1</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="355" name="Constant_2598" type="Const" version="opset1">
+			<data element_type="i64" shape="8" offset="765120" size="64" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="356" name="__module.net.model.2.0.conv/aten::permute/Transpose" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>2</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="431,out">
+					<dim>1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="357" name="Constant_2625" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="358" name="Constant_2626" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765184" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="359" name="Constant_13963" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="360" name="Constant_13964" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="361" name="Gather_13965" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="413">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="362" name="Constant_9966" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="363" name="__module.net.model.2.0.conv/aten::mul/Multiply" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="432,433">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="364" name="Constant_13967" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765184" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="365" name="Constant_13968" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="366" name="Gather_13969" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="415">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="367" name="Constant_9969" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="368" name="__module.net.model.2.0.conv/aten::mul/Multiply_1" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="434,435">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="369" name="Constant_13971" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765192" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="370" name="Constant_13972" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="765112" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="371" name="Gather_13973" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>5</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="417">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="372" name="Constant_9972" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="373" name="__module.net.model.2.0.conv/aten::mul/Multiply_2" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="436,437">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="374" name="__module.net.model.2.0.conv/prim::ListConstruct/SequenceMark_1" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64">
+					<dim>5</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="375" name="__module.net.model.2.0.conv/aten::reshape/Reshape_1" type="Reshape" version="opset1">
+			<data special_zero="false" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>5</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="439,input.97">
+					<dim>1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="376" name="Constant_13052" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="827688" size="12" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3945,15 +5599,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="253" name="Multiply_5967/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="377" name="Multiply_13170" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
-					<dim>24</dim>
+					<dim>1</dim>
 					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3965,34 +5619,6 @@
 			</input>
 			<output>
 				<port id="2" precision="FP32">
-					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="254" name="Multiply_5967" type="ConvolutionBackpropData" version="opset1">
-			<data strides="2, 2, 2" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" output_padding="1, 1, 1" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>1</dim>
-					<dim>24</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>24</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-					<dim>3</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>-1</dim>
@@ -4001,8 +5627,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="255" name="Constant_5972" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="673184" size="12" />
+		<layer id="378" name="Constant_13175" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="827700" size="12" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4013,7 +5639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="256" name="__module.net.model.2.0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
+		<layer id="379" name="__module.net.model.2.0.adn.N/aten::batch_norm/BatchNormInference" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4032,7 +5658,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="372,input.99">
+				<port id="2" precision="FP32" names="447,input.99">
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>-1</dim>
@@ -4041,7 +5667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="257" name="__module.net.model.2.0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
+		<layer id="380" name="__module.net.model.2.0.adn.A/aten::relu/Relu" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4052,7 +5678,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="374,input">
+				<port id="1" precision="FP32" names="449,input">
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>-1</dim>
@@ -4061,31 +5687,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="381" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="259" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="673196" size="4" />
+		<layer id="382" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827712" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="260" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="383" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="261" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="673196" size="4" />
+		<layer id="384" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827712" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="262" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="385" name="__module.net.model.2.0.adn.A/aten::relu/Relu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4110,8 +5736,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Constant_100957" type="Const" version="opset1">
-			<data element_type="i8" shape="3, 3, 3, 3, 3" offset="673200" size="243" />
+		<layer id="386" name="Constant_140792" type="Const" version="opset1">
+			<data element_type="i8" shape="3, 3, 3, 3, 3" offset="827716" size="243" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>3</dim>
@@ -4122,7 +5748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Convert_100958" type="Convert" version="opset1">
+		<layer id="387" name="Convert_140793" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4143,8 +5769,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="265" name="Constant_100959" type="Const" version="opset1">
-			<data element_type="f32" shape="3, 1, 1, 1, 1" offset="673444" size="12" />
+		<layer id="388" name="Constant_140794" type="Const" version="opset1">
+			<data element_type="f32" shape="3, 1, 1, 1, 1" offset="827960" size="12" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>3</dim>
@@ -4155,7 +5781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="266" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Convolution/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="389" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Convolution/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4183,7 +5809,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="267" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Convolution" type="Convolution" version="opset1">
+		<layer id="390" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Convolution" type="Convolution" version="opset1">
 			<data strides="1, 1, 1" dilations="1, 1, 1" pads_begin="1, 1, 1" pads_end="1, 1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4211,8 +5837,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="268" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Reshape" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="673456" size="12" />
+		<layer id="391" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Reshape" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 3, 1, 1, 1" offset="827972" size="12" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4223,7 +5849,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="269" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add" type="Add" version="opset1">
+		<layer id="392" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4242,7 +5868,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="385,cx">
+				<port id="2" precision="FP32" names="460,cx">
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>-1</dim>
@@ -4251,31 +5877,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="270" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="673468" size="4" />
+		<layer id="393" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="271" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="673472" size="4" />
+		<layer id="394" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827988" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="272" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="673468" size="4" />
+		<layer id="395" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="273" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="673472" size="4" />
+		<layer id="396" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="827988" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="274" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="397" name="__module.net.model.2.1.conv.unit0.conv/aten::_convolution/Add/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4300,7 +5926,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="275" name="__module.net.model.2.1/aten::add/Add" type="Add" version="opset1">
+		<layer id="398" name="__module.net.model.2.1/aten::add/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4319,7 +5945,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="386,8">
+				<port id="2" precision="FP32" names="461,8">
 					<dim>1</dim>
 					<dim>3</dim>
 					<dim>-1</dim>
@@ -4328,7 +5954,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="276" name="aten::softmax/Softmax" type="SoftMax" version="opset8">
+		<layer id="399" name="aten::softmax/Softmax" type="SoftMax" version="opset8">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4349,39 +5975,39 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_1532" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="673480" size="8" />
+		<layer id="400" name="Constant_3149" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765112" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="Constant_1534" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="673488" size="8" />
+		<layer id="401" name="Constant_3151" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="Constant_1536" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="673488" size="8" />
+		<layer id="402" name="Constant_3153" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="280" name="Constant_1530" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="673488" size="8" />
+		<layer id="403" name="Constant_3147" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="281" name="aten::slice/Slice_1" type="Slice" version="opset8">
+		<layer id="404" name="aten::slice/Slice_1" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4413,7 +6039,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="282" name="aten::rsub/Subtract" type="Subtract" version="opset1">
+		<layer id="405" name="aten::rsub/Subtract" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4441,39 +6067,39 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="283" name="Constant_1570" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="673496" size="8" />
+		<layer id="406" name="Constant_3187" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765072" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="284" name="Constant_1572" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="673504" size="8" />
+		<layer id="407" name="Constant_3189" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765184" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="285" name="Constant_1574" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="673488" size="8" />
+		<layer id="408" name="Constant_3191" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="286" name="Constant_1568" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="673488" size="8" />
+		<layer id="409" name="Constant_3185" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="765064" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="287" name="aten::slice/Slice_3" type="Slice" version="opset8">
+		<layer id="410" name="aten::slice/Slice_3" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4505,7 +6131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="288" name="aten::cat/Concat" type="Concat" version="opset1">
+		<layer id="411" name="aten::cat/Concat" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4533,7 +6159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="289" name="Result_1580" type="Result" version="opset1">
+		<layer id="412" name="Result_3197" type="Result" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4547,7 +6173,7 @@
 	</layers>
 	<edges>
 		<edge from-layer="0" from-port="0" to-layer="6" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="282" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="405" to-port="0" />
 		<edge from-layer="2" from-port="0" to-layer="6" to-port="1" />
 		<edge from-layer="3" from-port="0" to-layer="6" to-port="2" />
 		<edge from-layer="4" from-port="0" to-layer="6" to-port="3" />
@@ -4597,9 +6223,9 @@
 		<edge from-layer="47" from-port="0" to-layer="50" to-port="2" />
 		<edge from-layer="48" from-port="0" to-layer="50" to-port="3" />
 		<edge from-layer="49" from-port="0" to-layer="50" to-port="4" />
-		<edge from-layer="50" from-port="5" to-layer="249" to-port="0" />
-		<edge from-layer="50" from-port="5" to-layer="81" to-port="0" />
 		<edge from-layer="50" from-port="5" to-layer="55" to-port="0" />
+		<edge from-layer="50" from-port="5" to-layer="331" to-port="0" />
+		<edge from-layer="50" from-port="5" to-layer="81" to-port="0" />
 		<edge from-layer="51" from-port="0" to-layer="52" to-port="0" />
 		<edge from-layer="52" from-port="1" to-layer="54" to-port="0" />
 		<edge from-layer="53" from-port="0" to-layer="54" to-port="1" />
@@ -4644,7 +6270,7 @@
 		<edge from-layer="92" from-port="0" to-layer="94" to-port="3" />
 		<edge from-layer="93" from-port="0" to-layer="94" to-port="4" />
 		<edge from-layer="94" from-port="5" to-layer="125" to-port="0" />
-		<edge from-layer="94" from-port="5" to-layer="216" to-port="0" />
+		<edge from-layer="94" from-port="5" to-layer="257" to-port="0" />
 		<edge from-layer="94" from-port="5" to-layer="99" to-port="0" />
 		<edge from-layer="95" from-port="0" to-layer="96" to-port="0" />
 		<edge from-layer="96" from-port="1" to-layer="98" to-port="0" />
@@ -4689,9 +6315,9 @@
 		<edge from-layer="135" from-port="0" to-layer="138" to-port="2" />
 		<edge from-layer="136" from-port="0" to-layer="138" to-port="3" />
 		<edge from-layer="137" from-port="0" to-layer="138" to-port="4" />
+		<edge from-layer="138" from-port="5" to-layer="143" to-port="0" />
 		<edge from-layer="138" from-port="5" to-layer="183" to-port="0" />
 		<edge from-layer="138" from-port="5" to-layer="169" to-port="0" />
-		<edge from-layer="138" from-port="5" to-layer="143" to-port="0" />
 		<edge from-layer="139" from-port="0" to-layer="140" to-port="0" />
 		<edge from-layer="140" from-port="1" to-layer="142" to-port="0" />
 		<edge from-layer="141" from-port="0" to-layer="142" to-port="1" />
@@ -4736,6 +6362,7 @@
 		<edge from-layer="180" from-port="0" to-layer="182" to-port="3" />
 		<edge from-layer="181" from-port="0" to-layer="182" to-port="4" />
 		<edge from-layer="182" from-port="5" to-layer="183" to-port="1" />
+		<edge from-layer="183" from-port="2" to-layer="201" to-port="0" />
 		<edge from-layer="183" from-port="2" to-layer="188" to-port="0" />
 		<edge from-layer="184" from-port="0" to-layer="185" to-port="0" />
 		<edge from-layer="185" from-port="1" to-layer="187" to-port="0" />
@@ -4743,109 +6370,243 @@
 		<edge from-layer="187" from-port="2" to-layer="188" to-port="1" />
 		<edge from-layer="188" from-port="2" to-layer="190" to-port="0" />
 		<edge from-layer="189" from-port="0" to-layer="190" to-port="1" />
-		<edge from-layer="190" from-port="2" to-layer="191" to-port="0" />
-		<edge from-layer="191" from-port="1" to-layer="196" to-port="0" />
-		<edge from-layer="192" from-port="0" to-layer="196" to-port="1" />
-		<edge from-layer="193" from-port="0" to-layer="196" to-port="2" />
-		<edge from-layer="194" from-port="0" to-layer="196" to-port="3" />
-		<edge from-layer="195" from-port="0" to-layer="196" to-port="4" />
-		<edge from-layer="196" from-port="5" to-layer="201" to-port="0" />
-		<edge from-layer="196" from-port="5" to-layer="210" to-port="1" />
-		<edge from-layer="197" from-port="0" to-layer="198" to-port="0" />
-		<edge from-layer="198" from-port="1" to-layer="200" to-port="0" />
-		<edge from-layer="199" from-port="0" to-layer="200" to-port="1" />
-		<edge from-layer="200" from-port="2" to-layer="201" to-port="1" />
-		<edge from-layer="201" from-port="2" to-layer="203" to-port="0" />
-		<edge from-layer="202" from-port="0" to-layer="203" to-port="1" />
-		<edge from-layer="203" from-port="2" to-layer="204" to-port="0" />
-		<edge from-layer="204" from-port="1" to-layer="209" to-port="0" />
-		<edge from-layer="205" from-port="0" to-layer="209" to-port="1" />
-		<edge from-layer="206" from-port="0" to-layer="209" to-port="2" />
-		<edge from-layer="207" from-port="0" to-layer="209" to-port="3" />
-		<edge from-layer="208" from-port="0" to-layer="209" to-port="4" />
-		<edge from-layer="209" from-port="5" to-layer="210" to-port="0" />
-		<edge from-layer="210" from-port="2" to-layer="215" to-port="0" />
-		<edge from-layer="211" from-port="0" to-layer="215" to-port="1" />
-		<edge from-layer="212" from-port="0" to-layer="215" to-port="2" />
-		<edge from-layer="213" from-port="0" to-layer="215" to-port="3" />
-		<edge from-layer="214" from-port="0" to-layer="215" to-port="4" />
-		<edge from-layer="215" from-port="5" to-layer="216" to-port="1" />
-		<edge from-layer="216" from-port="2" to-layer="221" to-port="0" />
-		<edge from-layer="217" from-port="0" to-layer="218" to-port="0" />
-		<edge from-layer="218" from-port="1" to-layer="220" to-port="0" />
+		<edge from-layer="190" from-port="2" to-layer="195" to-port="0" />
+		<edge from-layer="191" from-port="0" to-layer="195" to-port="1" />
+		<edge from-layer="192" from-port="0" to-layer="195" to-port="2" />
+		<edge from-layer="193" from-port="0" to-layer="195" to-port="3" />
+		<edge from-layer="194" from-port="0" to-layer="195" to-port="4" />
+		<edge from-layer="195" from-port="5" to-layer="206" to-port="0" />
+		<edge from-layer="196" from-port="0" to-layer="205" to-port="0" />
+		<edge from-layer="197" from-port="0" to-layer="205" to-port="1" />
+		<edge from-layer="198" from-port="0" to-layer="205" to-port="2" />
+		<edge from-layer="199" from-port="0" to-layer="205" to-port="3" />
+		<edge from-layer="200" from-port="0" to-layer="205" to-port="4" />
+		<edge from-layer="201" from-port="1" to-layer="223" to-port="0" />
+		<edge from-layer="201" from-port="1" to-layer="204" to-port="0" />
+		<edge from-layer="201" from-port="1" to-layer="218" to-port="0" />
+		<edge from-layer="201" from-port="1" to-layer="213" to-port="0" />
+		<edge from-layer="202" from-port="0" to-layer="204" to-port="1" />
+		<edge from-layer="203" from-port="0" to-layer="204" to-port="2" />
+		<edge from-layer="204" from-port="3" to-layer="205" to-port="5" />
+		<edge from-layer="205" from-port="6" to-layer="206" to-port="1" />
+		<edge from-layer="206" from-port="2" to-layer="208" to-port="0" />
+		<edge from-layer="207" from-port="0" to-layer="208" to-port="1" />
+		<edge from-layer="208" from-port="2" to-layer="227" to-port="0" />
+		<edge from-layer="209" from-port="0" to-layer="226" to-port="0" />
+		<edge from-layer="210" from-port="0" to-layer="226" to-port="1" />
+		<edge from-layer="211" from-port="0" to-layer="213" to-port="1" />
+		<edge from-layer="212" from-port="0" to-layer="213" to-port="2" />
+		<edge from-layer="213" from-port="3" to-layer="215" to-port="0" />
+		<edge from-layer="214" from-port="0" to-layer="215" to-port="1" />
+		<edge from-layer="215" from-port="2" to-layer="226" to-port="2" />
+		<edge from-layer="216" from-port="0" to-layer="218" to-port="1" />
+		<edge from-layer="217" from-port="0" to-layer="218" to-port="2" />
+		<edge from-layer="218" from-port="3" to-layer="220" to-port="0" />
 		<edge from-layer="219" from-port="0" to-layer="220" to-port="1" />
-		<edge from-layer="220" from-port="2" to-layer="221" to-port="1" />
-		<edge from-layer="221" from-port="2" to-layer="223" to-port="0" />
-		<edge from-layer="222" from-port="0" to-layer="223" to-port="1" />
-		<edge from-layer="223" from-port="2" to-layer="224" to-port="0" />
-		<edge from-layer="224" from-port="1" to-layer="229" to-port="0" />
-		<edge from-layer="225" from-port="0" to-layer="229" to-port="1" />
-		<edge from-layer="226" from-port="0" to-layer="229" to-port="2" />
-		<edge from-layer="227" from-port="0" to-layer="229" to-port="3" />
-		<edge from-layer="228" from-port="0" to-layer="229" to-port="4" />
-		<edge from-layer="229" from-port="5" to-layer="234" to-port="0" />
-		<edge from-layer="229" from-port="5" to-layer="243" to-port="1" />
-		<edge from-layer="230" from-port="0" to-layer="231" to-port="0" />
-		<edge from-layer="231" from-port="1" to-layer="233" to-port="0" />
-		<edge from-layer="232" from-port="0" to-layer="233" to-port="1" />
-		<edge from-layer="233" from-port="2" to-layer="234" to-port="1" />
-		<edge from-layer="234" from-port="2" to-layer="236" to-port="0" />
-		<edge from-layer="235" from-port="0" to-layer="236" to-port="1" />
-		<edge from-layer="236" from-port="2" to-layer="237" to-port="0" />
-		<edge from-layer="237" from-port="1" to-layer="242" to-port="0" />
-		<edge from-layer="238" from-port="0" to-layer="242" to-port="1" />
-		<edge from-layer="239" from-port="0" to-layer="242" to-port="2" />
-		<edge from-layer="240" from-port="0" to-layer="242" to-port="3" />
-		<edge from-layer="241" from-port="0" to-layer="242" to-port="4" />
-		<edge from-layer="242" from-port="5" to-layer="243" to-port="0" />
-		<edge from-layer="243" from-port="2" to-layer="248" to-port="0" />
-		<edge from-layer="244" from-port="0" to-layer="248" to-port="1" />
-		<edge from-layer="245" from-port="0" to-layer="248" to-port="2" />
-		<edge from-layer="246" from-port="0" to-layer="248" to-port="3" />
-		<edge from-layer="247" from-port="0" to-layer="248" to-port="4" />
-		<edge from-layer="248" from-port="5" to-layer="249" to-port="1" />
-		<edge from-layer="249" from-port="2" to-layer="254" to-port="0" />
-		<edge from-layer="250" from-port="0" to-layer="251" to-port="0" />
-		<edge from-layer="251" from-port="1" to-layer="253" to-port="0" />
-		<edge from-layer="252" from-port="0" to-layer="253" to-port="1" />
-		<edge from-layer="253" from-port="2" to-layer="254" to-port="1" />
-		<edge from-layer="254" from-port="2" to-layer="256" to-port="0" />
-		<edge from-layer="255" from-port="0" to-layer="256" to-port="1" />
-		<edge from-layer="256" from-port="2" to-layer="257" to-port="0" />
-		<edge from-layer="257" from-port="1" to-layer="262" to-port="0" />
-		<edge from-layer="258" from-port="0" to-layer="262" to-port="1" />
-		<edge from-layer="259" from-port="0" to-layer="262" to-port="2" />
-		<edge from-layer="260" from-port="0" to-layer="262" to-port="3" />
-		<edge from-layer="261" from-port="0" to-layer="262" to-port="4" />
-		<edge from-layer="262" from-port="5" to-layer="275" to-port="1" />
-		<edge from-layer="262" from-port="5" to-layer="267" to-port="0" />
-		<edge from-layer="263" from-port="0" to-layer="264" to-port="0" />
-		<edge from-layer="264" from-port="1" to-layer="266" to-port="0" />
-		<edge from-layer="265" from-port="0" to-layer="266" to-port="1" />
-		<edge from-layer="266" from-port="2" to-layer="267" to-port="1" />
-		<edge from-layer="267" from-port="2" to-layer="269" to-port="0" />
-		<edge from-layer="268" from-port="0" to-layer="269" to-port="1" />
-		<edge from-layer="269" from-port="2" to-layer="274" to-port="0" />
-		<edge from-layer="270" from-port="0" to-layer="274" to-port="1" />
-		<edge from-layer="271" from-port="0" to-layer="274" to-port="2" />
-		<edge from-layer="272" from-port="0" to-layer="274" to-port="3" />
-		<edge from-layer="273" from-port="0" to-layer="274" to-port="4" />
-		<edge from-layer="274" from-port="5" to-layer="275" to-port="0" />
-		<edge from-layer="275" from-port="2" to-layer="276" to-port="0" />
-		<edge from-layer="276" from-port="1" to-layer="281" to-port="0" />
-		<edge from-layer="276" from-port="1" to-layer="287" to-port="0" />
-		<edge from-layer="277" from-port="0" to-layer="281" to-port="1" />
-		<edge from-layer="278" from-port="0" to-layer="281" to-port="2" />
-		<edge from-layer="279" from-port="0" to-layer="281" to-port="3" />
-		<edge from-layer="280" from-port="0" to-layer="281" to-port="4" />
-		<edge from-layer="281" from-port="5" to-layer="282" to-port="1" />
-		<edge from-layer="282" from-port="2" to-layer="288" to-port="0" />
-		<edge from-layer="283" from-port="0" to-layer="287" to-port="1" />
-		<edge from-layer="284" from-port="0" to-layer="287" to-port="2" />
-		<edge from-layer="285" from-port="0" to-layer="287" to-port="3" />
-		<edge from-layer="286" from-port="0" to-layer="287" to-port="4" />
-		<edge from-layer="287" from-port="5" to-layer="288" to-port="1" />
-		<edge from-layer="288" from-port="2" to-layer="289" to-port="0" />
+		<edge from-layer="220" from-port="2" to-layer="226" to-port="3" />
+		<edge from-layer="221" from-port="0" to-layer="223" to-port="1" />
+		<edge from-layer="222" from-port="0" to-layer="223" to-port="2" />
+		<edge from-layer="223" from-port="3" to-layer="225" to-port="0" />
+		<edge from-layer="224" from-port="0" to-layer="225" to-port="1" />
+		<edge from-layer="225" from-port="2" to-layer="226" to-port="4" />
+		<edge from-layer="226" from-port="5" to-layer="227" to-port="1" />
+		<edge from-layer="227" from-port="2" to-layer="229" to-port="0" />
+		<edge from-layer="228" from-port="0" to-layer="229" to-port="1" />
+		<edge from-layer="229" from-port="2" to-layer="231" to-port="0" />
+		<edge from-layer="230" from-port="0" to-layer="231" to-port="1" />
+		<edge from-layer="231" from-port="2" to-layer="232" to-port="0" />
+		<edge from-layer="232" from-port="1" to-layer="237" to-port="0" />
+		<edge from-layer="233" from-port="0" to-layer="237" to-port="1" />
+		<edge from-layer="234" from-port="0" to-layer="237" to-port="2" />
+		<edge from-layer="235" from-port="0" to-layer="237" to-port="3" />
+		<edge from-layer="236" from-port="0" to-layer="237" to-port="4" />
+		<edge from-layer="237" from-port="5" to-layer="251" to-port="1" />
+		<edge from-layer="237" from-port="5" to-layer="242" to-port="0" />
+		<edge from-layer="238" from-port="0" to-layer="239" to-port="0" />
+		<edge from-layer="239" from-port="1" to-layer="241" to-port="0" />
+		<edge from-layer="240" from-port="0" to-layer="241" to-port="1" />
+		<edge from-layer="241" from-port="2" to-layer="242" to-port="1" />
+		<edge from-layer="242" from-port="2" to-layer="244" to-port="0" />
+		<edge from-layer="243" from-port="0" to-layer="244" to-port="1" />
+		<edge from-layer="244" from-port="2" to-layer="245" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="250" to-port="0" />
+		<edge from-layer="246" from-port="0" to-layer="250" to-port="1" />
+		<edge from-layer="247" from-port="0" to-layer="250" to-port="2" />
+		<edge from-layer="248" from-port="0" to-layer="250" to-port="3" />
+		<edge from-layer="249" from-port="0" to-layer="250" to-port="4" />
+		<edge from-layer="250" from-port="5" to-layer="251" to-port="0" />
+		<edge from-layer="251" from-port="2" to-layer="256" to-port="0" />
+		<edge from-layer="252" from-port="0" to-layer="256" to-port="1" />
+		<edge from-layer="253" from-port="0" to-layer="256" to-port="2" />
+		<edge from-layer="254" from-port="0" to-layer="256" to-port="3" />
+		<edge from-layer="255" from-port="0" to-layer="256" to-port="4" />
+		<edge from-layer="256" from-port="5" to-layer="257" to-port="1" />
+		<edge from-layer="257" from-port="2" to-layer="275" to-port="0" />
+		<edge from-layer="257" from-port="2" to-layer="262" to-port="0" />
+		<edge from-layer="258" from-port="0" to-layer="259" to-port="0" />
+		<edge from-layer="259" from-port="1" to-layer="261" to-port="0" />
+		<edge from-layer="260" from-port="0" to-layer="261" to-port="1" />
+		<edge from-layer="261" from-port="2" to-layer="262" to-port="1" />
+		<edge from-layer="262" from-port="2" to-layer="264" to-port="0" />
+		<edge from-layer="263" from-port="0" to-layer="264" to-port="1" />
+		<edge from-layer="264" from-port="2" to-layer="269" to-port="0" />
+		<edge from-layer="265" from-port="0" to-layer="269" to-port="1" />
+		<edge from-layer="266" from-port="0" to-layer="269" to-port="2" />
+		<edge from-layer="267" from-port="0" to-layer="269" to-port="3" />
+		<edge from-layer="268" from-port="0" to-layer="269" to-port="4" />
+		<edge from-layer="269" from-port="5" to-layer="280" to-port="0" />
+		<edge from-layer="270" from-port="0" to-layer="279" to-port="0" />
+		<edge from-layer="271" from-port="0" to-layer="279" to-port="1" />
+		<edge from-layer="272" from-port="0" to-layer="279" to-port="2" />
+		<edge from-layer="273" from-port="0" to-layer="279" to-port="3" />
+		<edge from-layer="274" from-port="0" to-layer="279" to-port="4" />
+		<edge from-layer="275" from-port="1" to-layer="278" to-port="0" />
+		<edge from-layer="275" from-port="1" to-layer="297" to-port="0" />
+		<edge from-layer="275" from-port="1" to-layer="292" to-port="0" />
+		<edge from-layer="275" from-port="1" to-layer="287" to-port="0" />
+		<edge from-layer="276" from-port="0" to-layer="278" to-port="1" />
+		<edge from-layer="277" from-port="0" to-layer="278" to-port="2" />
+		<edge from-layer="278" from-port="3" to-layer="279" to-port="5" />
+		<edge from-layer="279" from-port="6" to-layer="280" to-port="1" />
+		<edge from-layer="280" from-port="2" to-layer="282" to-port="0" />
+		<edge from-layer="281" from-port="0" to-layer="282" to-port="1" />
+		<edge from-layer="282" from-port="2" to-layer="301" to-port="0" />
+		<edge from-layer="283" from-port="0" to-layer="300" to-port="0" />
+		<edge from-layer="284" from-port="0" to-layer="300" to-port="1" />
+		<edge from-layer="285" from-port="0" to-layer="287" to-port="1" />
+		<edge from-layer="286" from-port="0" to-layer="287" to-port="2" />
+		<edge from-layer="287" from-port="3" to-layer="289" to-port="0" />
+		<edge from-layer="288" from-port="0" to-layer="289" to-port="1" />
+		<edge from-layer="289" from-port="2" to-layer="300" to-port="2" />
+		<edge from-layer="290" from-port="0" to-layer="292" to-port="1" />
+		<edge from-layer="291" from-port="0" to-layer="292" to-port="2" />
+		<edge from-layer="292" from-port="3" to-layer="294" to-port="0" />
+		<edge from-layer="293" from-port="0" to-layer="294" to-port="1" />
+		<edge from-layer="294" from-port="2" to-layer="300" to-port="3" />
+		<edge from-layer="295" from-port="0" to-layer="297" to-port="1" />
+		<edge from-layer="296" from-port="0" to-layer="297" to-port="2" />
+		<edge from-layer="297" from-port="3" to-layer="299" to-port="0" />
+		<edge from-layer="298" from-port="0" to-layer="299" to-port="1" />
+		<edge from-layer="299" from-port="2" to-layer="300" to-port="4" />
+		<edge from-layer="300" from-port="5" to-layer="301" to-port="1" />
+		<edge from-layer="301" from-port="2" to-layer="303" to-port="0" />
+		<edge from-layer="302" from-port="0" to-layer="303" to-port="1" />
+		<edge from-layer="303" from-port="2" to-layer="305" to-port="0" />
+		<edge from-layer="304" from-port="0" to-layer="305" to-port="1" />
+		<edge from-layer="305" from-port="2" to-layer="306" to-port="0" />
+		<edge from-layer="306" from-port="1" to-layer="311" to-port="0" />
+		<edge from-layer="307" from-port="0" to-layer="311" to-port="1" />
+		<edge from-layer="308" from-port="0" to-layer="311" to-port="2" />
+		<edge from-layer="309" from-port="0" to-layer="311" to-port="3" />
+		<edge from-layer="310" from-port="0" to-layer="311" to-port="4" />
+		<edge from-layer="311" from-port="5" to-layer="316" to-port="0" />
+		<edge from-layer="311" from-port="5" to-layer="325" to-port="1" />
+		<edge from-layer="312" from-port="0" to-layer="313" to-port="0" />
+		<edge from-layer="313" from-port="1" to-layer="315" to-port="0" />
+		<edge from-layer="314" from-port="0" to-layer="315" to-port="1" />
+		<edge from-layer="315" from-port="2" to-layer="316" to-port="1" />
+		<edge from-layer="316" from-port="2" to-layer="318" to-port="0" />
+		<edge from-layer="317" from-port="0" to-layer="318" to-port="1" />
+		<edge from-layer="318" from-port="2" to-layer="319" to-port="0" />
+		<edge from-layer="319" from-port="1" to-layer="324" to-port="0" />
+		<edge from-layer="320" from-port="0" to-layer="324" to-port="1" />
+		<edge from-layer="321" from-port="0" to-layer="324" to-port="2" />
+		<edge from-layer="322" from-port="0" to-layer="324" to-port="3" />
+		<edge from-layer="323" from-port="0" to-layer="324" to-port="4" />
+		<edge from-layer="324" from-port="5" to-layer="325" to-port="0" />
+		<edge from-layer="325" from-port="2" to-layer="330" to-port="0" />
+		<edge from-layer="326" from-port="0" to-layer="330" to-port="1" />
+		<edge from-layer="327" from-port="0" to-layer="330" to-port="2" />
+		<edge from-layer="328" from-port="0" to-layer="330" to-port="3" />
+		<edge from-layer="329" from-port="0" to-layer="330" to-port="4" />
+		<edge from-layer="330" from-port="5" to-layer="331" to-port="1" />
+		<edge from-layer="331" from-port="2" to-layer="349" to-port="0" />
+		<edge from-layer="331" from-port="2" to-layer="336" to-port="0" />
+		<edge from-layer="332" from-port="0" to-layer="333" to-port="0" />
+		<edge from-layer="333" from-port="1" to-layer="335" to-port="0" />
+		<edge from-layer="334" from-port="0" to-layer="335" to-port="1" />
+		<edge from-layer="335" from-port="2" to-layer="336" to-port="1" />
+		<edge from-layer="336" from-port="2" to-layer="338" to-port="0" />
+		<edge from-layer="337" from-port="0" to-layer="338" to-port="1" />
+		<edge from-layer="338" from-port="2" to-layer="343" to-port="0" />
+		<edge from-layer="339" from-port="0" to-layer="343" to-port="1" />
+		<edge from-layer="340" from-port="0" to-layer="343" to-port="2" />
+		<edge from-layer="341" from-port="0" to-layer="343" to-port="3" />
+		<edge from-layer="342" from-port="0" to-layer="343" to-port="4" />
+		<edge from-layer="343" from-port="5" to-layer="354" to-port="0" />
+		<edge from-layer="344" from-port="0" to-layer="353" to-port="0" />
+		<edge from-layer="345" from-port="0" to-layer="353" to-port="1" />
+		<edge from-layer="346" from-port="0" to-layer="353" to-port="2" />
+		<edge from-layer="347" from-port="0" to-layer="353" to-port="3" />
+		<edge from-layer="348" from-port="0" to-layer="353" to-port="4" />
+		<edge from-layer="349" from-port="1" to-layer="352" to-port="0" />
+		<edge from-layer="349" from-port="1" to-layer="371" to-port="0" />
+		<edge from-layer="349" from-port="1" to-layer="366" to-port="0" />
+		<edge from-layer="349" from-port="1" to-layer="361" to-port="0" />
+		<edge from-layer="350" from-port="0" to-layer="352" to-port="1" />
+		<edge from-layer="351" from-port="0" to-layer="352" to-port="2" />
+		<edge from-layer="352" from-port="3" to-layer="353" to-port="5" />
+		<edge from-layer="353" from-port="6" to-layer="354" to-port="1" />
+		<edge from-layer="354" from-port="2" to-layer="356" to-port="0" />
+		<edge from-layer="355" from-port="0" to-layer="356" to-port="1" />
+		<edge from-layer="356" from-port="2" to-layer="375" to-port="0" />
+		<edge from-layer="357" from-port="0" to-layer="374" to-port="0" />
+		<edge from-layer="358" from-port="0" to-layer="374" to-port="1" />
+		<edge from-layer="359" from-port="0" to-layer="361" to-port="1" />
+		<edge from-layer="360" from-port="0" to-layer="361" to-port="2" />
+		<edge from-layer="361" from-port="3" to-layer="363" to-port="0" />
+		<edge from-layer="362" from-port="0" to-layer="363" to-port="1" />
+		<edge from-layer="363" from-port="2" to-layer="374" to-port="2" />
+		<edge from-layer="364" from-port="0" to-layer="366" to-port="1" />
+		<edge from-layer="365" from-port="0" to-layer="366" to-port="2" />
+		<edge from-layer="366" from-port="3" to-layer="368" to-port="0" />
+		<edge from-layer="367" from-port="0" to-layer="368" to-port="1" />
+		<edge from-layer="368" from-port="2" to-layer="374" to-port="3" />
+		<edge from-layer="369" from-port="0" to-layer="371" to-port="1" />
+		<edge from-layer="370" from-port="0" to-layer="371" to-port="2" />
+		<edge from-layer="371" from-port="3" to-layer="373" to-port="0" />
+		<edge from-layer="372" from-port="0" to-layer="373" to-port="1" />
+		<edge from-layer="373" from-port="2" to-layer="374" to-port="4" />
+		<edge from-layer="374" from-port="5" to-layer="375" to-port="1" />
+		<edge from-layer="375" from-port="2" to-layer="377" to-port="0" />
+		<edge from-layer="376" from-port="0" to-layer="377" to-port="1" />
+		<edge from-layer="377" from-port="2" to-layer="379" to-port="0" />
+		<edge from-layer="378" from-port="0" to-layer="379" to-port="1" />
+		<edge from-layer="379" from-port="2" to-layer="380" to-port="0" />
+		<edge from-layer="380" from-port="1" to-layer="385" to-port="0" />
+		<edge from-layer="381" from-port="0" to-layer="385" to-port="1" />
+		<edge from-layer="382" from-port="0" to-layer="385" to-port="2" />
+		<edge from-layer="383" from-port="0" to-layer="385" to-port="3" />
+		<edge from-layer="384" from-port="0" to-layer="385" to-port="4" />
+		<edge from-layer="385" from-port="5" to-layer="390" to-port="0" />
+		<edge from-layer="385" from-port="5" to-layer="398" to-port="1" />
+		<edge from-layer="386" from-port="0" to-layer="387" to-port="0" />
+		<edge from-layer="387" from-port="1" to-layer="389" to-port="0" />
+		<edge from-layer="388" from-port="0" to-layer="389" to-port="1" />
+		<edge from-layer="389" from-port="2" to-layer="390" to-port="1" />
+		<edge from-layer="390" from-port="2" to-layer="392" to-port="0" />
+		<edge from-layer="391" from-port="0" to-layer="392" to-port="1" />
+		<edge from-layer="392" from-port="2" to-layer="397" to-port="0" />
+		<edge from-layer="393" from-port="0" to-layer="397" to-port="1" />
+		<edge from-layer="394" from-port="0" to-layer="397" to-port="2" />
+		<edge from-layer="395" from-port="0" to-layer="397" to-port="3" />
+		<edge from-layer="396" from-port="0" to-layer="397" to-port="4" />
+		<edge from-layer="397" from-port="5" to-layer="398" to-port="0" />
+		<edge from-layer="398" from-port="2" to-layer="399" to-port="0" />
+		<edge from-layer="399" from-port="1" to-layer="404" to-port="0" />
+		<edge from-layer="399" from-port="1" to-layer="410" to-port="0" />
+		<edge from-layer="400" from-port="0" to-layer="404" to-port="1" />
+		<edge from-layer="401" from-port="0" to-layer="404" to-port="2" />
+		<edge from-layer="402" from-port="0" to-layer="404" to-port="3" />
+		<edge from-layer="403" from-port="0" to-layer="404" to-port="4" />
+		<edge from-layer="404" from-port="5" to-layer="405" to-port="1" />
+		<edge from-layer="405" from-port="2" to-layer="411" to-port="0" />
+		<edge from-layer="406" from-port="0" to-layer="410" to-port="1" />
+		<edge from-layer="407" from-port="0" to-layer="410" to-port="2" />
+		<edge from-layer="408" from-port="0" to-layer="410" to-port="3" />
+		<edge from-layer="409" from-port="0" to-layer="410" to-port="4" />
+		<edge from-layer="410" from-port="5" to-layer="411" to-port="1" />
+		<edge from-layer="411" from-port="2" to-layer="412" to-port="0" />
 	</edges>
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.1-23908-ab249a03430-releases/2026/5.1" />
@@ -4861,8 +6622,8 @@
 				<fast_bias_correction value="True" />
 				<ignored_scope value="None" />
 				<model_type value="None" />
-				<preset value="None" />
-				<subset_size value="12" />
+				<preset value="mixed" />
+				<subset_size value="24" />
 				<target_device value="ANY" />
 			</quantization>
 			<version value="3.4.0" />
