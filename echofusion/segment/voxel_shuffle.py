@@ -96,7 +96,7 @@ def with_voxel_shuffle(module: torch.nn.Module) -> torch.nn.Module:
     :class:`VoxelShuffleConvTranspose` (the others stay as they are); ``module`` is not changed."""
     out = copy.deepcopy(module)
     _replace(out)
-    return out.eval() if not module.training else out
+    return out.train(module.training)                  # the new layers in the original's mode too
 
 
 def _replace(module: torch.nn.Module) -> None:
