@@ -1,8 +1,10 @@
-"""A boundary loss for the internal structures' class (Kervadec et al., "Boundary loss for highly
-unbalanced segmentation", MIDL 2019 / MedIA 2021).
+"""A boundary loss for one region of classes (Kervadec et al., "Boundary loss for highly unbalanced
+segmentation", MIDL 2019 / MedIA 2021): the internal structures' class, or the whole target (the
+head with its structures, whose outline the tracker aligns).
 
-The loss is the mean over voxels of the class's softmax probability times the signed distance
-(in voxels) to the true class's boundary: negative inside, positive outside. A predicted voxel
+The loss is the mean over voxels of the region's softmax probability (the sum over its classes)
+times the signed distance (in voxels) to the true region's boundary: negative inside, positive
+outside. A predicted voxel
 ``d`` voxels outside the true structure costs ``d``; probability inside it earns its depth. So a
 boundary placed 3 voxels off costs about three times one placed 1 voxel off, which neither the
 cross-entropy nor the Dice (both count voxels, not how far they are) tell apart.
@@ -40,17 +42,19 @@ def signed_distance_voxels(mask: np.ndarray, cap: float) -> np.ndarray:
 
 class BoundaryLoss:
     """``loss(logits (B, K, Z, Y, X), labels (B, Z, Y, X) int64)``: the mean over the batch's voxels
-    of ``softmax(logits)[:, class_index]`` times the signed distance of ``labels == class_index``
-    (:func:`signed_distance_voxels`, per patch, clipped at ``cap`` voxels)."""
+    of the region's probability (``softmax(logits)`` summed over ``class_index``: one class index or
+    a tuple of them) times the signed distance of the true region (``labels`` in ``class_index``;
+    :func:`signed_distance_voxels`, per patch, clipped at ``cap`` voxels)."""
 
-    def __init__(self, class_index: int, cap: float = 10.0):
-        self.class_index = int(class_index)
+    def __init__(self, class_index: int | tuple[int, ...], cap: float = 10.0):
+        indices = (class_index,) if np.isscalar(class_index) else tuple(class_index)
+        self.class_indices = tuple(int(k) for k in indices)
         self.cap = float(cap)
 
     def __call__(self, logits, labels):
         import torch
 
-        masks = (labels == self.class_index).detach().cpu().numpy()
+        masks = torch.isin(labels, torch.tensor(self.class_indices, device=labels.device)).detach().cpu().numpy()
         phi = np.stack([signed_distance_voxels(m, self.cap) for m in masks])
-        probability = torch.softmax(logits, dim=1)[:, self.class_index]
+        probability = torch.softmax(logits, dim=1)[:, list(self.class_indices)].sum(dim=1)
         return (probability * torch.from_numpy(phi).to(probability.device)).mean()

@@ -75,6 +75,8 @@ class TrainConfig:
     dice_weight: float = 1.0            # the Dice term's weight in "dice_ce"
     boundary_weight: float = 0.0        # "dice_ce" plus this times the structures' boundary loss (Kervadec:
                                         # probability times signed distance to the true boundary, boundary_loss.py)
+    target_boundary_weight: float = 0.0  # "dice_ce" plus this times the whole target's boundary loss (the head
+                                        # with its structures: its outline, which the tracker aligns)
     structure_patches: float = 0.0      # relative frequency of patch centres on internal-structure voxels
                                         # (3 classes; 0: centres on target/background only, by pos and neg)
     network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
@@ -88,7 +90,8 @@ class TrainConfig:
               "spacing_mm": POSITIVE, "max_frames_per_sequence": between(1, 10**9),
               "normalisation": one_of("percentile", "linear"), "augmentation": one_of("domain", "paper"),
               "structure_weight": POSITIVE, "loss": one_of("ce", "dice_ce"), "dice_weight": NON_NEGATIVE,
-              "boundary_weight": NON_NEGATIVE, "structure_patches": NON_NEGATIVE}
+              "boundary_weight": NON_NEGATIVE, "target_boundary_weight": NON_NEGATIVE,
+              "structure_patches": NON_NEGATIVE}
 
 
 # ---------------------------------------------------------------- validation
@@ -144,11 +147,14 @@ def make_loss(config: TrainConfig, device):
 
     dice_ce = DiceCELoss(include_background=False, to_onehot_y=True, softmax=True, batch=True, weight=weight,
                          lambda_dice=config.dice_weight, lambda_ce=1.0)
-    if not config.boundary_weight:
-        return lambda logits, labels: dice_ce(logits, labels[:, None])
-    boundary = BoundaryLoss(STRUCTURE_CLASS)
-    return lambda logits, labels: (dice_ce(logits, labels[:, None])
-                                   + config.boundary_weight * boundary(logits, labels))
+    terms = [(1.0, lambda logits, labels: dice_ce(logits, labels[:, None]))]
+    if config.boundary_weight:
+        terms.append((config.boundary_weight, BoundaryLoss(STRUCTURE_CLASS)))
+    if config.target_boundary_weight:
+        terms.append((config.target_boundary_weight, BoundaryLoss(tuple(range(1, config.network.out_channels)))))
+    if len(terms) == 1:
+        return terms[0][1]
+    return lambda logits, labels: sum(w * term(logits, labels) for w, term in terms)
 
 
 def validation_score(val: dict) -> float:
@@ -188,8 +194,9 @@ def _check_config(config: TrainConfig) -> None:
         raise InputError("learning_rate, batch_size and max_steps must be positive")
     if config.boundary_weight and config.network.out_channels < 3:
         raise InputError("boundary_weight needs a network with the internal structures' class (out_channels = 3)")
-    if config.boundary_weight and config.loss != "dice_ce":
-        raise InputError(f"boundary_weight needs loss = \"dice_ce\", got loss = {config.loss!r}")
+    for name in ("boundary_weight", "target_boundary_weight"):
+        if getattr(config, name) and config.loss != "dice_ce":
+            raise InputError(f"{name} needs loss = \"dice_ce\", got loss = {config.loss!r}")
     if config.structure_patches and config.network.out_channels < 3:
         raise InputError("structure_patches needs a network with the internal structures' class (out_channels = 3)")
 

@@ -76,6 +76,52 @@ def test_the_boundary_term_is_added_to_dice_ce_with_its_weight_and_needs_its_pre
         train("unused", "unused", TrainConfig(structure_patches=1.0))
 
 
+def test_the_target_boundary_loss_weighs_the_whole_head_by_how_far_its_outline_is_off():
+    """The region of classes 1 and 2 (the head with its structures): its probability is the sum of
+    theirs, so relabelling the structures inside the head changes nothing, while the head's outline
+    moved outwards by 1 or 3 voxels costs more the further it is."""
+    labels = torch.zeros(1, 32, 32, 32, dtype=torch.long)
+    labels[:, 8:24, 8:24, 8:24] = 1
+    labels[:, 14:18, 14:18, 14:18] = 2
+    loss = BoundaryLoss(class_index=(1, 2), cap=10.0)
+    no_structures = labels.clone()
+    no_structures[labels == 2] = 1
+    exact = float(loss(_logits(labels), labels))
+    assert float(loss(_logits(no_structures), labels)) == pytest.approx(exact, abs=1e-6)
+
+    def grown(k):
+        out = labels.clone()
+        out[:, 8 - k:24 + k, 8 - k:24 + k, 8 - k:24 + k] = 1
+        out[labels == 2] = 2
+        return out
+
+    one, three = float(loss(_logits(grown(1)), labels)), float(loss(_logits(grown(3)), labels))
+    assert exact < one < three
+    # each added voxel costs its distance outside the true head: +0.5 on the faces, more on the
+    # edges and corners (sqrt(2) - 0.5, sqrt(3) - 0.5)
+    phi = signed_distance_voxels(labels[0].numpy() > 0, 10.0)
+    for k, cost in ((1, one), (3, three)):
+        added = (grown(k)[0] > 0).numpy() & (labels[0] == 0).numpy()
+        assert cost - exact == pytest.approx(float(phi[added].sum()) / labels.numel(), rel=1e-3)
+    assert three - exact > 6 * (one - exact)                  # three layers, the outer ones further off
+
+
+def test_the_target_boundary_term_is_added_with_its_weight_for_two_and_three_classes():
+    for classes in (2, 3):
+        labels = torch.zeros(2, 16, 16, 16, dtype=torch.long)
+        labels[:, 2:14, 2:14, 2:14] = 1
+        if classes == 3:
+            labels[:, 6:10, 6:10, 6:10] = 2
+        logits = torch.randn(2, classes, 16, 16, 16, generator=torch.Generator().manual_seed(1))
+        net = NetworkConfig(out_channels=classes)
+        plain = make_loss(TrainConfig(loss="dice_ce", network=net), "cpu")(logits, labels)
+        both = make_loss(TrainConfig(loss="dice_ce", target_boundary_weight=0.5, network=net), "cpu")(logits, labels)
+        expected = 0.5 * float(BoundaryLoss(tuple(range(1, classes)))(logits, labels))
+        assert float(both - plain) == pytest.approx(expected, rel=1e-5)
+    with pytest.raises(InputError, match="target_boundary_weight needs loss"):
+        train("unused", "unused", TrainConfig(loss="ce", target_boundary_weight=1.0))
+
+
 def test_structure_patches_centre_a_third_of_the_patches_on_a_small_structure():
     """Ratios 1 : 1 : 1 for background, target and structures: about a third of the patch centres
     fall on the structures (0.2% of the volume), against a few percent with positive/negative
