@@ -4,15 +4,14 @@ head with its structures, whose outline the tracker aligns).
 
 The loss is the mean over voxels of the region's softmax probability (the sum over its classes)
 times the signed distance (in voxels) to the true region's boundary: negative inside, positive
-outside. A predicted voxel
-``d`` voxels outside the true structure costs ``d``; probability inside it earns its depth. So a
-boundary placed 3 voxels off costs about three times one placed 1 voxel off, which neither the
-cross-entropy nor the Dice (both count voxels, not how far they are) tell apart.
+outside. A predicted voxel ``d`` voxels outside the true region costs ``d``; probability inside it
+earns its depth. So a boundary placed 3 voxels off costs about three times one placed 1 voxel off,
+which neither the cross-entropy nor the Dice (both count voxels, not how far they are) tell apart.
 
 Why not MONAI's ``HausdorffDTLoss``: it also takes distance transforms of the *predicted* masks
 at every step (16 Euclidean distance transforms of 64^3 per batch of two 3-class patches); on
 this project's 2-core CPU that measured 1.4 s per batch, about three times a whole training step.
-The boundary loss needs only the labels' signed distances, one class, two transforms per patch
+The boundary loss needs only the labels' signed distances, one region, two transforms per patch
 (``segment/interpolate.py``'s ``signed_distance``, SciPy's ``distance_transform_edt``).
 """
 
