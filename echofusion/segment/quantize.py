@@ -5,9 +5,10 @@ network with its softmax; output (K, Z, Y, X) probabilities), its transposed con
 as convolutions and voxel shuffles so that they are quantized too (``segment/voxel_shuffle.py``),
 to OpenVINO with a dynamic input (1, 1, -1, -1, -1), calibrates NNCF's post-training
 quantization on frames of a sequence or dataset folder, prepared exactly as at inference
-(:func:`~echofusion.segment.inference.prepare_input`), and writes beside the weights ``<stem>.int8.xml`` / ``<stem>.int8.bin`` (OpenVINO IR, weights not
-compressed to fp16) and ``<stem>.int8.json``: the sha256 of the .safetensors it was made from, the
-calibration frames, the nncf and openvino versions and the date. The record is written last and
+(:func:`~echofusion.segment.inference.prepare_input`), and writes beside the weights
+``<stem>.int8.xml`` / ``<stem>.int8.bin`` (OpenVINO IR, weights not compressed to fp16) and
+``<stem>.int8.json``: the sha256 of the .safetensors it was made from, the calibration frames, the
+nncf and openvino versions and the date. The record is written last and
 removed first, so an IR whose writing was cut off has no record and is never taken.
 
 :func:`find_int8_model` reads the IR (``openvino.Core().read_model``: XML and raw tensors, nothing

@@ -136,7 +136,9 @@ def make_loss(config: TrainConfig, device):
     frames). ``dice_ce``: MONAI's ``DiceCELoss``, the same weighted cross-entropy plus
     ``dice_weight`` times a soft Dice of the softmax over the foreground classes, summed over the
     batch (``batch=True``: a patch without structures does not count as a perfect or a failed
-    one); the Dice term penalises false and missed voxels alike, whatever the class's size."""
+    one); the Dice term penalises false and missed voxels alike, whatever the class's size. With
+    ``dice_ce``, ``boundary_weight`` and ``target_boundary_weight`` add the boundary losses of the
+    structures and of the whole target (``segment/boundary_loss.py``)."""
     import torch
 
     weights = ([1.0, 1.0] + [config.structure_weight] * (config.network.out_channels - 2))[:config.network.out_channels]
@@ -147,14 +149,11 @@ def make_loss(config: TrainConfig, device):
 
     dice_ce = DiceCELoss(include_background=False, to_onehot_y=True, softmax=True, batch=True, weight=weight,
                          lambda_dice=config.dice_weight, lambda_ce=1.0)
-    terms = [(1.0, lambda logits, labels: dice_ce(logits, labels[:, None]))]
-    if config.boundary_weight:
-        terms.append((config.boundary_weight, BoundaryLoss(STRUCTURE_CLASS)))
-    if config.target_boundary_weight:
-        terms.append((config.target_boundary_weight, BoundaryLoss(tuple(range(1, config.network.out_channels)))))
-    if len(terms) == 1:
-        return terms[0][1]
-    return lambda logits, labels: sum(w * term(logits, labels) for w, term in terms)
+    target = tuple(range(1, config.network.out_channels))          # the head with its structures
+    boundaries = [(w, BoundaryLoss(region)) for w, region in ((config.boundary_weight, STRUCTURE_CLASS),
+                                                              (config.target_boundary_weight, target)) if w]
+    return lambda logits, labels: (dice_ce(logits, labels[:, None])
+                                   + sum(w * boundary(logits, labels) for w, boundary in boundaries))
 
 
 def validation_score(val: dict) -> float:

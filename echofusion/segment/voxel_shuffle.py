@@ -19,7 +19,7 @@ float rounding, so the weights need no retraining.
 ``segment/quantize.py`` converts that copy. The f32 OpenVINO model keeps the transposed
 convolutions: its shuffles move 4-byte values, and it measured slower in this form (183 against
 163 ms per 128^3 forward pass, one run on the 2-core AMD EPYC VM, 2026-12-24), where the INT8
-model gains 1.22-1.23x (105 against 129 and 171 against 211 ms in two runs, ``benchmarks/segment.py``).
+model gains 1.2-1.5x depending on the CPU (``benchmarks/segment.py``, docs/segmentation.md).
 """
 
 from __future__ import annotations
