@@ -299,6 +299,7 @@ def main() -> None:
     ap.add_argument("--styles", nargs="+", default=["beam", "psf"])
     ap.add_argument("--train-style", default="beam", help="the style the weights were trained on (row names)")
     ap.add_argument("--weights", default=None, help="default: the shipped fetal-head weights")
+    ap.add_argument("--phantom-weights", default=None, help="default: the shipped phantom weights")
     ap.add_argument("--postprocess", default=None,
                     help="mask post-processing (none, largest, clean, parts, ball; default: each target's own)")
     ap.add_argument("--compare-postprocess", nargs="*", default=["none", "largest", "clean"],
@@ -359,7 +360,7 @@ def main() -> None:
                                                "kind": kind}, f"oracle labels, {style}", Path(tmp), args)
             save(False)
         if phantom_set:                        # the other target we ship weights for, with its own network
-            phantom = load_segmenter(None, target="phantom", postprocess=args.postprocess, flips=args.flips)
+            phantom = load_segmenter(args.phantom_weights, target="phantom", postprocess=args.postprocess, flips=args.flips)
             rows += set_rows(phantom, phantom_set, {"row": f"phantom: {args.train_style} -> {args.train_style} (in-style)",
                                                     "style": args.train_style, "kind": "phantom", "target": "phantom"},
                              "oracle labels, phantom", Path(tmp), args, "phantom")
