@@ -74,7 +74,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_140722" type="Const" version="opset1">
+		<layer id="7" name="Constant_140716" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 1, 3, 3, 3" offset="12" size="324" />
 			<output>
 				<port id="0" precision="I8">
@@ -86,7 +86,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Convert_140723" type="Convert" version="opset1">
+		<layer id="8" name="Convert_140717" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -107,7 +107,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="9" name="Constant_140724" type="Const" version="opset1">
+		<layer id="9" name="Constant_140718" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="336" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -284,7 +284,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_140726" type="Const" version="opset1">
+		<layer id="20" name="Constant_140720" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="440" size="3888" />
 			<output>
 				<port id="0" precision="I8">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Convert_140727" type="Convert" version="opset1">
+		<layer id="21" name="Convert_140721" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -317,7 +317,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_140728" type="Const" version="opset1">
+		<layer id="22" name="Constant_140722" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="4328" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -494,7 +494,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="Constant_140730" type="Const" version="opset1">
+		<layer id="33" name="Constant_140724" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 1, 3, 3, 3" offset="4428" size="324" />
 			<output>
 				<port id="0" precision="I8">
@@ -506,7 +506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="Convert_140731" type="Convert" version="opset1">
+		<layer id="34" name="Convert_140725" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -527,7 +527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="Constant_140732" type="Const" version="opset1">
+		<layer id="35" name="Constant_140726" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="4752" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -761,7 +761,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Constant_140734" type="Const" version="opset1">
+		<layer id="51" name="Constant_140728" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 12, 3, 3, 3" offset="4864" size="7776" />
 			<output>
 				<port id="0" precision="I8">
@@ -773,7 +773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Convert_140735" type="Convert" version="opset1">
+		<layer id="52" name="Convert_140729" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -794,7 +794,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Constant_140736" type="Const" version="opset1">
+		<layer id="53" name="Constant_140730" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="12640" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -971,7 +971,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_140738" type="Const" version="opset1">
+		<layer id="64" name="Constant_140732" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="12836" size="15552" />
 			<output>
 				<port id="0" precision="I8">
@@ -983,7 +983,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Convert_140739" type="Convert" version="opset1">
+		<layer id="65" name="Convert_140733" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1004,7 +1004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Constant_140740" type="Const" version="opset1">
+		<layer id="66" name="Constant_140734" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="28388" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1181,7 +1181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="Constant_140742" type="Const" version="opset1">
+		<layer id="77" name="Constant_140736" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 12, 3, 3, 3" offset="28584" size="7776" />
 			<output>
 				<port id="0" precision="I8">
@@ -1193,7 +1193,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Convert_140743" type="Convert" version="opset1">
+		<layer id="78" name="Convert_140737" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1214,7 +1214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_140744" type="Const" version="opset1">
+		<layer id="79" name="Constant_140738" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="36360" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1448,7 +1448,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Constant_140746" type="Const" version="opset1">
+		<layer id="95" name="Constant_140740" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 24, 3, 3, 3" offset="36568" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -1460,7 +1460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Convert_140747" type="Convert" version="opset1">
+		<layer id="96" name="Convert_140741" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1481,7 +1481,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="Constant_140748" type="Const" version="opset1">
+		<layer id="97" name="Constant_140742" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="67672" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1658,7 +1658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_140750" type="Const" version="opset1">
+		<layer id="108" name="Constant_140744" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="68060" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -1670,7 +1670,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Convert_140751" type="Convert" version="opset1">
+		<layer id="109" name="Convert_140745" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1691,7 +1691,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Constant_140752" type="Const" version="opset1">
+		<layer id="110" name="Constant_140746" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="130268" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1868,7 +1868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_140754" type="Const" version="opset1">
+		<layer id="121" name="Constant_140748" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 24, 3, 3, 3" offset="130656" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -1880,7 +1880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Convert_140755" type="Convert" version="opset1">
+		<layer id="122" name="Convert_140749" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1901,7 +1901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Constant_140756" type="Const" version="opset1">
+		<layer id="123" name="Constant_140750" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="161760" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2135,7 +2135,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Constant_140758" type="Const" version="opset1">
+		<layer id="139" name="Constant_140752" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48, 3, 3, 3" offset="162160" size="124416" />
 			<output>
 				<port id="0" precision="I8">
@@ -2147,7 +2147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Convert_140759" type="Convert" version="opset1">
+		<layer id="140" name="Convert_140753" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2168,7 +2168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="Constant_140760" type="Const" version="opset1">
+		<layer id="141" name="Constant_140754" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="286576" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2345,7 +2345,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Constant_140762" type="Const" version="opset1">
+		<layer id="152" name="Constant_140756" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="287348" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -2357,7 +2357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Convert_140763" type="Convert" version="opset1">
+		<layer id="153" name="Convert_140757" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2378,7 +2378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="154" name="Constant_140764" type="Const" version="opset1">
+		<layer id="154" name="Constant_140758" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="536180" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2555,7 +2555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Constant_140766" type="Const" version="opset1">
+		<layer id="165" name="Constant_140760" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48, 1, 1, 1" offset="536952" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2567,7 +2567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Convert_140767" type="Convert" version="opset1">
+		<layer id="166" name="Convert_140761" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2588,7 +2588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Constant_140768" type="Const" version="opset1">
+		<layer id="167" name="Constant_140762" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="541560" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2850,7 +2850,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="Constant_140770" type="Const" version="opset1">
+		<layer id="184" name="Constant_140764" type="Const" version="opset1">
 			<data element_type="i8" shape="192, 144, 2, 2, 2" offset="542336" size="221184" />
 			<output>
 				<port id="0" precision="I8">
@@ -2862,7 +2862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="185" name="Convert_140771" type="Convert" version="opset1">
+		<layer id="185" name="Convert_140765" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2883,7 +2883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="Constant_140772" type="Const" version="opset1">
+		<layer id="186" name="Constant_140766" type="Const" version="opset1">
 			<data element_type="f32" shape="192, 1, 1, 1, 1" offset="763520" size="768" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3602,7 +3602,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="238" name="Constant_140774" type="Const" version="opset1">
+		<layer id="238" name="Constant_140768" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 24, 3, 3, 3" offset="765396" size="15552" />
 			<output>
 				<port id="0" precision="I8">
@@ -3614,7 +3614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="239" name="Convert_140775" type="Convert" version="opset1">
+		<layer id="239" name="Convert_140769" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3635,7 +3635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="240" name="Constant_140776" type="Const" version="opset1">
+		<layer id="240" name="Constant_140770" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="780948" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3917,7 +3917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="Constant_140778" type="Const" version="opset1">
+		<layer id="258" name="Constant_140772" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48, 2, 2, 2" offset="781144" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -3929,7 +3929,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="Convert_140779" type="Convert" version="opset1">
+		<layer id="259" name="Convert_140773" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3950,7 +3950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_140780" type="Const" version="opset1">
+		<layer id="260" name="Constant_140774" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="818008" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4669,7 +4669,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="312" name="Constant_140782" type="Const" version="opset1">
+		<layer id="312" name="Constant_140776" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3, 3" offset="818892" size="3888" />
 			<output>
 				<port id="0" precision="I8">
@@ -4681,7 +4681,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="313" name="Convert_140783" type="Convert" version="opset1">
+		<layer id="313" name="Convert_140777" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4702,7 +4702,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="314" name="Constant_140784" type="Const" version="opset1">
+		<layer id="314" name="Constant_140778" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1, 1" offset="822780" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4984,7 +4984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Constant_140786" type="Const" version="opset1">
+		<layer id="332" name="Constant_140780" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 24, 2, 2, 2" offset="822880" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -4996,7 +4996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="333" name="Convert_140787" type="Convert" version="opset1">
+		<layer id="333" name="Convert_140781" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5017,7 +5017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="334" name="Constant_140788" type="Const" version="opset1">
+		<layer id="334" name="Constant_140782" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="827488" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5736,7 +5736,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Constant_140790" type="Const" version="opset1">
+		<layer id="386" name="Constant_140784" type="Const" version="opset1">
 			<data element_type="i8" shape="3, 3, 3, 3, 3" offset="827716" size="243" />
 			<output>
 				<port id="0" precision="I8">
@@ -5748,7 +5748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="387" name="Convert_140791" type="Convert" version="opset1">
+		<layer id="387" name="Convert_140785" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5769,7 +5769,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="388" name="Constant_140792" type="Const" version="opset1">
+		<layer id="388" name="Constant_140786" type="Const" version="opset1">
 			<data element_type="f32" shape="3, 1, 1, 1, 1" offset="827960" size="12" />
 			<output>
 				<port id="0" precision="FP32">
