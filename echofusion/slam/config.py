@@ -110,6 +110,14 @@ OUTLINE_GATED_TARGETS = ("phantom",)
 STRUCTURE_WEIGHT = 4.0
 STRUCTURE_WEIGHT_OUTLINE_GATED = 1.0
 
+# The outline's Huber delta (``volumetric.huber_mm`` ``"auto"``): 0.5 mm for OUTLINE_GATED_TARGETS, whose
+# outline fixes the pose, so that the tails of a network's outline (its p90 three times its median) weigh
+# less (phantom tuning seeds 9650-9661, the shipped network's f32 labels, two repeats in one run:
+# 0.72 mm / 1.05 deg against 0.71 / 1.18 at 1.0; seven sequences closer, 9651 1.73 -> 1.98 deg; docs/tracking.md);
+# 1.0 mm otherwise (fetal-head tuning seeds 9600-9611: 0.74 / 0.88 at 0.5 against 0.73 / 0.89).
+OUTLINE_HUBER_MM = 1.0
+OUTLINE_HUBER_MM_OUTLINE_GATED = 0.5
+
 
 @dataclasses.dataclass
 class VolumetricConfig:
@@ -129,7 +137,8 @@ class VolumetricConfig:
     converged_deg: float = 0.05          # an alignment step smaller than this (and converged_mm) ends it
     converged_mm: float = 0.01           # (0.0057 deg / 0.001 mm ran most alignments to `iterations`: the
                                          # same ATE on held-out seed 9400, 1.10 mm / 1.02 deg, a third less time)
-    huber_mm: float = 1.0
+    huber_mm: float | str = 1.0          # Huber delta of the point-to-SDF residual ("auto", the outline's
+                                         # default in a TrackingConfig: decided from the target, OUTLINE_HUBER_MM)
     min_points: int = 200                # fewer boundary points: the target is not seen well enough
     inlier_mm: float = 1.0               # |signed distance| below this after alignment: inlier
     min_overlap: float = 0.3             # points with model distance behind them / points
@@ -153,10 +162,16 @@ class VolumetricConfig:
               "smoothing_vox": NON_NEGATIVE, "near_field": one_of("profile", "plane"), "near_band_mm": POSITIVE,
               "edge_margin_mm": NON_NEGATIVE, "grid_margin_mm": NON_NEGATIVE, "max_points": between(1, 10_000_000),
               "iterations": between(0, 10_000), "converged_deg": NON_NEGATIVE, "converged_mm": NON_NEGATIVE,
-              "huber_mm": POSITIVE, "min_points": NON_NEGATIVE, "inlier_mm": POSITIVE, "min_overlap": FRACTION,
+              "huber_mm": or_auto(POSITIVE), "min_points": NON_NEGATIVE, "inlier_mm": POSITIVE, "min_overlap": FRACTION,
               "min_inlier_ratio": FRACTION, "max_median_mm": POSITIVE, "icp_downsample": between(1, 64),
               "max_weight": POSITIVE, "sdf_sigma_mm": POSITIVE,
               "joint_weight": or_auto(POSITIVE), "confidence_low": between(0.0, 0.99), "confidence_mm": POSITIVE}
+
+
+def outline_defaults() -> VolumetricConfig:
+    """The alignment of the target's outline: :class:`VolumetricConfig`'s defaults with its Huber
+    delta decided from the target (``"auto"``, :data:`OUTLINE_HUBER_MM`)."""
+    return VolumetricConfig(huber_mm="auto")
 
 
 def structure_defaults() -> VolumetricConfig:
@@ -206,7 +221,7 @@ class TrackingConfig:
     icp: ICPConfig = dataclasses.field(default_factory=ICPConfig)
     loss: LossConfig = dataclasses.field(default_factory=LossConfig)
     relocalise: RelocaliseConfig = dataclasses.field(default_factory=RelocaliseConfig)
-    volumetric: VolumetricConfig = dataclasses.field(default_factory=VolumetricConfig)
+    volumetric: VolumetricConfig = dataclasses.field(default_factory=outline_defaults)
     structures: VolumetricConfig = dataclasses.field(default_factory=structure_defaults)
     on_loss: str = "relocalise"
     refine: bool = True
@@ -218,10 +233,11 @@ class TrackingConfig:
 def decided_for_target(tracking: TrackingConfig, target: str | None) -> TrackingConfig:
     """``tracking`` with its ``"auto"`` settings that depend on the target decided for ``target``:
     for :data:`OUTLINE_GATED_TARGETS` (whose outline fixes their pose) ``relocalise.outline_gate``
-    ``"on"``, ``relocalise.unpinned`` ``"search"`` and ``structures.joint_weight``
-    :data:`STRUCTURE_WEIGHT_OUTLINE_GATED`; for any other target, None included (a Tracker given
-    none), ``"off"``, ``"lose"`` and :data:`STRUCTURE_WEIGHT`. Settings given are kept; ``tracking``
-    itself is returned when nothing is decided."""
+    ``"on"``, ``relocalise.unpinned`` ``"search"``, ``structures.joint_weight``
+    :data:`STRUCTURE_WEIGHT_OUTLINE_GATED` and ``volumetric.huber_mm``
+    :data:`OUTLINE_HUBER_MM_OUTLINE_GATED`; for any other target, None included (a Tracker given
+    none), ``"off"``, ``"lose"``, :data:`STRUCTURE_WEIGHT` and :data:`OUTLINE_HUBER_MM`. Settings
+    given are kept; ``tracking`` itself is returned when nothing is decided."""
     gated = target in OUTLINE_GATED_TARGETS
     relocalise, structures = tracking.relocalise, tracking.structures
     decided = {}
@@ -234,6 +250,9 @@ def decided_for_target(tracking: TrackingConfig, target: str | None) -> Tracking
     if structures.joint_weight == "auto":
         weight = STRUCTURE_WEIGHT_OUTLINE_GATED if gated else STRUCTURE_WEIGHT
         structures = dataclasses.replace(structures, joint_weight=weight)
-    if relocalise is tracking.relocalise and structures is tracking.structures:
+    outline = tracking.volumetric
+    if outline.huber_mm == "auto":
+        outline = dataclasses.replace(outline, huber_mm=OUTLINE_HUBER_MM_OUTLINE_GATED if gated else OUTLINE_HUBER_MM)
+    if relocalise is tracking.relocalise and structures is tracking.structures and outline is tracking.volumetric:
         return tracking
-    return dataclasses.replace(tracking, relocalise=relocalise, structures=structures)
+    return dataclasses.replace(tracking, relocalise=relocalise, structures=structures, volumetric=outline)

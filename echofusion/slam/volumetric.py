@@ -207,6 +207,9 @@ class SDFModel:
         J = _jacobian(q - centre, g) / cfg.sdf_sigma_mm
         e = d / cfg.sdf_sigma_mm
         a = np.abs(e)
+        if cfg.huber_mm == "auto":
+            raise ConfigError("huber_mm 'auto' is decided from the target before aligning "
+                              "(slam.config.decided_for_target)")
         huber = cfg.huber_mm / cfg.sdf_sigma_mm
         w = np.where(a <= huber, 1.0, huber / np.maximum(a, 1e-12))
         if weights is None:

@@ -417,6 +417,32 @@ def test_the_target_decides_the_structures_weight_in_the_joint_alignment():
     assert weight(given, "phantom") == 2.5 and Tracker(K, W, W, given.tracking).config.structures.joint_weight == 2.5
 
 
+def test_the_target_decides_the_outlines_huber_delta():
+    """``volumetric.huber_mm`` ``auto`` (the outline's default in a TrackingConfig): 0.5 mm for the
+    phantom, whose outline fixes its pose, 1 mm for the fetal head and a Tracker given no target; the
+    structures keep their own 1 mm, a number given stays, and an undecided ``auto`` is refused where
+    the residuals are weighed."""
+    from echofusion.errors import ConfigError
+    from echofusion.pipeline.config import PipelineConfig, for_target
+    from echofusion.slam.config import VolumetricConfig
+    from echofusion.slam.volumetric import SDFModel
+
+    def huber(config, target):
+        tracking = for_target(config, target).tracking
+        return tracking.volumetric.huber_mm, tracking.structures.huber_mm
+
+    assert PipelineConfig().tracking.volumetric.huber_mm == "auto"
+    assert huber(PipelineConfig(), "phantom") == (0.5, 1.0)
+    assert huber(PipelineConfig(), "fetal-head") == (1.0, 1.0)
+    assert Tracker(K, W, W, PipelineConfig().tracking).config.volumetric.huber_mm == 1.0
+    given = PipelineConfig()
+    given.tracking.volumetric.huber_mm = 0.8
+    assert huber(given, "phantom") == (0.8, 1.0)
+    model = SDFModel(np.zeros(3), (4, 4, 4), VolumetricConfig(huber_mm="auto"))
+    with pytest.raises(ConfigError, match="huber_mm 'auto'"):
+        model._normal_equations(np.ones((8, 3)), np.ones(8), np.ones((8, 3)), np.zeros(3))
+
+
 def test_constant_velocity_predictions_stay_rigid_over_a_long_sequence():
     """Tracked frames often start from the constant-velocity prediction ``P1 P0^-1 P1``, and
     ``se3.invert`` transposes: without orthonormalising, the rounding error of the rotation grew
