@@ -28,9 +28,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from generalisation import test_set  # noqa: E402
+from generalisation import VISIBLE_VOXELS, test_set  # noqa: E402
 
-SIDES = ("probe_facing", "flanks", "far_side")
+from echofusion.segment.accuracy import SIDES  # noqa: E402
 
 
 def receptive_field_voxels(network_config) -> int:
@@ -107,7 +107,7 @@ def main() -> None:
         for i in range(0, len(seq), args.every):
             volume, truth = seq.volume(i), seq.label(i).array > 0
             T = seq.groundtruth_pose(i)
-            if truth.sum() < 2000 or T is None:
+            if truth.sum() < VISIBLE_VOXELS or T is None:
                 continue
             result = segmenter.segment(volume, frame_index=i)
             per_side, radius = frame_offsets(result.probability, volume, se3.apply(se3.invert(T), surface_v), surface_t,
