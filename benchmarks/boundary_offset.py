@@ -30,18 +30,21 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from generalisation import VISIBLE_VOXELS, test_set  # noqa: E402
 
-from echofusion.segment.accuracy import SIDES  # noqa: E402
+from echofusion.segment.accuracy import EDGE_MARGIN_MM, SIDES, away_from_sector_edge, side_masks  # noqa: E402
+from echofusion.slam.label_observation import sector_edge_distance_mm  # noqa: E402
 
 
-def receptive_field_voxels(network_config) -> int:
-    """Extent along x (voxels) of the input that reaches the central output voxel of the network."""
+def receptive_field_voxels(weights_path) -> int:
+    """Extent along x (voxels) of the input that reaches the central output voxel of the trained
+    network at ``weights_path`` (a backward pass from that voxel, for a random input)."""
     import torch
 
-    from echofusion.segment.network import build_network
+    from echofusion.segment.weights import load_network
 
-    net = build_network(network_config).eval()
-    n = 32 * int(np.prod(network_config.strides))
-    x = torch.zeros(1, 1, n, n, n, requires_grad=True)
+    net, info = load_network(weights_path)
+    n = -(-256 // info.network.size_multiple) * info.network.size_multiple
+    torch.manual_seed(0)
+    x = torch.randn(1, 1, n, n, n, requires_grad=True)
     net(x)[0, 1, n // 2, n // 2, n // 2].backward()
     reach = np.nonzero(x.grad[0, 0].abs().sum(dim=(0, 1)).numpy() > 0)[0]
     return int(reach.max() - reach.min() + 1)
@@ -50,29 +53,20 @@ def receptive_field_voxels(network_config) -> int:
 def frame_offsets(probability, volume, true_vertices_mm, true_triangles, apex_mm, inside) -> tuple[dict, float]:
     """({side: (K,) signed distances mm of the predicted surface's vertices}, the true surface's mean radius mm)."""
     import open3d as o3d
-    from scipy import ndimage
     from skimage.measure import marching_cubes
 
     from echofusion.geometry import se3
 
     verts, _, _, _ = marching_cubes(np.asarray(probability, np.float32), level=0.5)
-    T = volume.T_volume_from_index()
-    points = se3.apply(T, verts[:, ::-1].astype(np.float64))
+    points = se3.apply(volume.T_volume_from_index(), verts[:, ::-1].astype(np.float64))
     scene = o3d.t.geometry.RaycastingScene()
     scene.add_triangles(o3d.core.Tensor(true_vertices_mm.astype(np.float32)),
                         o3d.core.Tensor(np.asarray(true_triangles, np.uint32)))
     signed = scene.compute_signed_distance(o3d.core.Tensor(points.astype(np.float32))).numpy()
-    edge = ndimage.distance_transform_edt(np.pad(inside, 1), sampling=volume.spacing_zyx_mm)[1:-1, 1:-1, 1:-1]
-    index_zyx = se3.apply(np.linalg.inv(T), points)[:, ::-1]
-    kept = ndimage.map_coordinates(edge, index_zyx.T, order=1) > 2.0
+    kept = away_from_sector_edge(points, volume, sector_edge_distance_mm(inside, volume.spacing_zyx_mm), EDGE_MARGIN_MM)
     centre = true_vertices_mm.mean(axis=0)
-    beam = centre - np.asarray(apex_mm, float)
-    beam /= np.linalg.norm(beam)
-    d = points - centre
-    cos = (d @ beam) / np.maximum(np.linalg.norm(d, axis=1), 1e-9)
-    sides = {"probe_facing": cos < -0.5, "flanks": np.abs(cos) <= 0.5, "far_side": cos > 0.5}
     radius = float(np.linalg.norm(true_vertices_mm - centre, axis=1).mean())
-    return {s: signed[sel & kept] for s, sel in sides.items()}, radius
+    return {s: signed[sel & kept] for s, sel in side_masks(points, centre, apex_mm).items()}, radius
 
 
 def main() -> None:
@@ -93,6 +87,7 @@ def main() -> None:
     from echofusion.io.mesh import read_mesh
     from echofusion.io.sequence import read_sequence
     from echofusion.segment.inference import load_segmenter
+    from echofusion.segment.weights import weights_file
     from echofusion.segment.intensity import sector_mask
 
     first = args.first_seed if args.first_seed is not None else (9600 if args.target == "fetal-head" else 9650)
@@ -129,7 +124,7 @@ def main() -> None:
                    "offset_mean_mm": float(offsets.mean()), "offset_sd_mm": float(offsets.std()),
                    "offset_vs_radius_r": float(np.corrcoef(offsets, radius)[0, 1]),
                    "offset_mm_per_mm_radius": float(np.polyfit(radius, offsets, 1)[0])}
-    rf = receptive_field_voxels(segmenter.info.network)
+    rf = receptive_field_voxels(weights_file(args.weights, args.target))
     doc = {"benchmark": "boundary_offset", "args": vars(args), "target": args.target,
            "weights": args.weights or "shipped", "radius_mm": [float(R.min()), float(R.max())],
            "receptive_field_voxels": rf, "sides": rows, "seconds": time.perf_counter() - t0}

@@ -15,6 +15,7 @@ import numpy as np
 
 from echofusion.geometry import se3
 from echofusion.evaluate.segmentation import dice  # noqa: F401  (one Dice for the project)
+from echofusion.slam.label_observation import sector_edge_distance_mm
 
 
 @dataclasses.dataclass
@@ -119,11 +120,13 @@ def summarise(rows: list[FrameAccuracy]) -> dict:
 
 
 SIDES = ("probe_facing", "flanks", "far_side")
+SIDE_COS = 0.5                  # cos 60 degrees: the sides' limits
+EDGE_MARGIN_MM = 2.0            # surface points this close to the sector's edge are left out (cut, not segmented)
 
 
 def surface_distances_by_side(prediction: np.ndarray, volume, true_vertices_mm: np.ndarray,
                               true_triangles: np.ndarray, apex_xyz_mm, inside: np.ndarray | None = None,
-                              edge_margin_mm: float = 2.0, level: float = 0.5) -> dict:
+                              edge_margin_mm: float = EDGE_MARGIN_MM, level: float = 0.5) -> dict:
     """Symmetric sub-voxel distances (mm) between a predicted surface and the true target surface,
     split by the side of the target they lie on.
 
@@ -138,23 +141,15 @@ def surface_distances_by_side(prediction: np.ndarray, volume, true_vertices_mm: 
     than 60 degrees towards the probe), ``far_side`` (more than 60 degrees away) or ``flanks``.
     Returns {side: (K,) float64 mm}; no predicted surface gives inf for the true vertices."""
     import open3d as o3d
-    from scipy import ndimage
     from skimage.measure import marching_cubes
 
     pred = np.asarray(prediction, np.float32)
     true_v = np.asarray(true_vertices_mm, np.float64)
     T = volume.T_volume_from_index()
-    T_index = np.linalg.inv(T)
-    edge = None
-    if inside is not None:
-        edge = ndimage.distance_transform_edt(np.pad(inside, 1), sampling=volume.spacing_zyx_mm)[1:-1, 1:-1, 1:-1]
+    edge = sector_edge_distance_mm(inside, volume.spacing_zyx_mm) if inside is not None else None
 
     def keep(points_mm):
-        idx_zyx = se3.apply(T_index, points_mm)[:, ::-1]
-        ok = np.all((idx_zyx >= 0) & (idx_zyx <= np.array(pred.shape) - 1), axis=1)
-        if edge is not None:
-            ok &= ndimage.map_coordinates(edge, idx_zyx.T, order=1, mode="constant", cval=0.0) > edge_margin_mm
-        return ok
+        return away_from_sector_edge(points_mm, volume, edge, edge_margin_mm)
 
     def scene_of(vertices, triangles):
         scene = o3d.t.geometry.RaycastingScene()
@@ -166,8 +161,6 @@ def surface_distances_by_side(prediction: np.ndarray, volume, true_vertices_mm: 
         return scene.compute_distance(o3d.core.Tensor(points.astype(np.float32))).numpy().astype(np.float64)
 
     centre = true_v.mean(axis=0)
-    beam = centre - np.asarray(apex_xyz_mm, float)
-    beam /= np.linalg.norm(beam)
     pairs = []
     t_pts = true_v[keep(true_v)]
     if pred.max() > level and pred.min() < level:
@@ -182,8 +175,33 @@ def surface_distances_by_side(prediction: np.ndarray, volume, true_vertices_mm: 
         pairs.append((t_pts, np.full(len(t_pts), np.inf)))
     out = {side: [] for side in SIDES}
     for pts, dist in pairs:
-        d = pts - centre
-        cos = (d @ beam) / np.maximum(np.linalg.norm(d, axis=1), 1e-9)
-        for side, sel in (("probe_facing", cos < -0.5), ("flanks", np.abs(cos) <= 0.5), ("far_side", cos > 0.5)):
+        for side, sel in side_masks(pts, centre, apex_xyz_mm).items():
             out[side].append(dist[sel])
     return {side: np.concatenate(v) if v else np.zeros(0) for side, v in out.items()}
+
+
+def side_masks(points_mm: np.ndarray, centre_mm, apex_xyz_mm) -> dict:
+    """{side: (N,) bool}: the side of the target each of the (N, 3) points (volume frame, mm) lies on,
+    from the angle between the beam through the target's centre ``centre_mm`` (from the probe apex
+    ``apex_xyz_mm``) and the direction from the centre to the point: ``probe_facing`` more than 60
+    degrees towards the probe, ``far_side`` more than 60 degrees away, ``flanks`` in between."""
+    centre = np.asarray(centre_mm, float)
+    beam = centre - np.asarray(apex_xyz_mm, float)
+    beam /= np.linalg.norm(beam)
+    d = np.asarray(points_mm, float) - centre
+    cos = (d @ beam) / np.maximum(np.linalg.norm(d, axis=1), 1e-9)
+    return {"probe_facing": cos < -SIDE_COS, "flanks": np.abs(cos) <= SIDE_COS, "far_side": cos > SIDE_COS}
+
+
+def away_from_sector_edge(points_mm: np.ndarray, volume, edge_mm: np.ndarray | None, margin_mm: float) -> np.ndarray:
+    """(N,) bool: which of the (N, 3) points (volume frame, mm) lie on ``volume``'s grid and, with
+    ``edge_mm`` ((Z, Y, X) mm from :func:`~echofusion.slam.label_observation.sector_edge_distance_mm`
+    on that grid), more than ``margin_mm`` from the sector's edge, where the target is cut rather
+    than segmented."""
+    from scipy import ndimage
+
+    index_zyx = se3.apply(np.linalg.inv(volume.T_volume_from_index()), np.asarray(points_mm, float))[:, ::-1]
+    ok = np.all((index_zyx >= 0) & (index_zyx <= np.array(volume.array.shape) - 1), axis=1)
+    if edge_mm is not None:
+        ok &= ndimage.map_coordinates(edge_mm, index_zyx.T, order=1, mode="constant", cval=0.0) > margin_mm
+    return ok

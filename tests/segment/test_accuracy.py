@@ -86,3 +86,26 @@ def test_surface_distances_by_side_on_a_shifted_sphere():
     inside[:, 40:, :] = False                                  # the sector ends at y = 40
     cut = surface_distances_by_side(prob, vol, true_v, faces, apex, inside=inside)
     assert len(cut["far_side"]) < 0.2 * len(d["far_side"]) and len(cut["probe_facing"]) == len(d["probe_facing"])
+
+
+def test_sides_and_the_sector_edge_margin():
+    """The sides follow the angle to the beam through the centre (limits at 60 degrees); a point is
+    kept when it is on the grid and more than the margin from the sector's edge."""
+    from echofusion.io.volume import Volume
+    from echofusion.segment.accuracy import away_from_sector_edge, side_masks
+    from echofusion.slam.label_observation import sector_edge_distance_mm
+
+    centre, apex = np.array([10.0, 10.0, 10.0]), np.array([10.0, -30.0, 10.0])     # beam along +y
+    angles = np.radians([0.0, 55.0, 65.0, 90.0, 115.0, 125.0, 180.0])           # from the beam
+    points = centre + 5.0 * np.stack([np.sin(angles), np.cos(angles), np.zeros_like(angles)], axis=1)
+    sides = side_masks(points, centre, apex)
+    assert sides["far_side"].tolist() == [True, True, False, False, False, False, False]
+    assert sides["flanks"].tolist() == [False, False, True, True, True, False, False]
+    assert sides["probe_facing"].tolist() == [False, False, False, False, False, True, True]
+    vol = Volume(np.zeros((20, 20, 20), np.float32), spacing_zyx_mm=(1.0, 1.0, 1.0), origin_xyz_mm=(0.0, 0.0, 0.0))
+    inside = np.zeros((20, 20, 20), bool)
+    inside[:, :, :15] = True                                                    # the sector ends at x = 15
+    edge = sector_edge_distance_mm(inside, vol.spacing_zyx_mm)
+    xs = np.array([[10.0, 10, 10], [12.5, 10, 10], [13.5, 10, 10], [10, 10, 25.0]])
+    assert away_from_sector_edge(xs, vol, edge, 2.0).tolist() == [True, True, False, False]
+    assert away_from_sector_edge(xs, vol, None, 2.0).tolist() == [True, True, True, False]
