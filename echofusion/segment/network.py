@@ -7,7 +7,15 @@ batch normalisation, ReLU (not MONAI's default PReLU), zero padding, two output 
 (:data:`STRUCTURE_CLASS`), marks the target's internal structures (the simulator's
 ``structure_label``); the target is then channels 1 and 2 together. Input (B, 1, Z, Y, X) float32,
 intensities normalised as :class:`Normalisation` says; output (B, C, Z, Y, X) logits. Spatial sizes
-must be multiples of 8.
+must be multiples of :attr:`NetworkConfig.size_multiple` (8 for the paper's network).
+
+``context_levels`` > 0 adds a context branch beside the U-Net's bottom layer (:class:`echofusion.segment.context_unet.ContextUNet`):
+the bottom's input is down-sampled ``context_levels`` more times (MONAI residual units of stride 2),
+passed through one more residual unit, projected to the bottom's channels by a 1x1x1 convolution
+and up-sampled back (trilinear), then added to the bottom's output. The paper's network sees 91
+voxels around each voxel; one context level lets every voxel of a 128^3 volume see all of it (a
+fetal head is 74-104 mm across). The projection starts at zero, so weights trained without the
+branch load into it (:func:`echofusion.segment.context_unet.missing_context_keys`) and give the same output until it is trained.
 """
 
 from __future__ import annotations
@@ -17,6 +25,7 @@ import dataclasses
 import numpy as np
 
 from echofusion.config import Limit, between, overlay
+from echofusion.errors import ConfigError
 from echofusion.segment.intensity import Normalisation  # noqa: F401  (part of the weights' description)
 
 
@@ -37,8 +46,9 @@ class NetworkConfig:
     in_channels: int = 1
     out_channels: int = 2
     dropout: float = 0.0
+    context_levels: int = 0             # extra down-sampling levels of the context branch (0: none, the paper)
 
-    LIMITS = {"channels": between(1, 4096), "strides": between(1, 8), "num_res_units": between(0, 16),
+    LIMITS = {"context_levels": between(0, 4), "channels": between(1, 4096), "strides": between(1, 8), "num_res_units": between(0, 16),
               "kernel_size": between(1, 15), "up_kernel_size": between(1, 15), "in_channels": between(1, 64),
               "out_channels": between(1, 64), "dropout": Limit(0.0, 1.0)}
 
@@ -50,7 +60,7 @@ class NetworkConfig:
     @property
     def size_multiple(self) -> int:
         """Spatial sizes the network takes without cropping: a multiple of the total stride."""
-        return int(np.prod(self.strides))
+        return int(np.prod(self.strides)) * 2 ** self.context_levels
 
     def to_json(self) -> dict:
         return {k: (list(v) if isinstance(v, tuple) else v) for k, v in dataclasses.asdict(self).items()}
@@ -67,10 +77,12 @@ def build_network(config: NetworkConfig | None = None):
 
     MONAI's convolutions pad with zeros (``padding_mode='zeros'``), which is the paper's zero padding.
     """
-    from monai.networks.nets import UNet
-
     config = config or NetworkConfig()
-    return UNet(spatial_dims=3, in_channels=config.in_channels, out_channels=config.out_channels,
+    if config.context_levels and config.num_res_units < 1:
+        raise ConfigError("network.context_levels needs residual units (num_res_units >= 1)")
+    from echofusion.segment.context_unet import ContextUNet
+
+    return ContextUNet(context_levels=config.context_levels, spatial_dims=3, in_channels=config.in_channels, out_channels=config.out_channels,
                 channels=tuple(config.channels), strides=tuple(config.strides),
                 kernel_size=config.kernel_size, up_kernel_size=config.up_kernel_size,
                 num_res_units=config.num_res_units, act=config.act, norm=config.norm,

@@ -205,6 +205,7 @@ def _load_init(net, config: TrainConfig):
     format weights (``.safetensors`` + JSON) or another run's ``checkpoint.safetensors`` (its last
     state). Returns the :class:`~echofusion.segment.weights.WeightsInfo` (for a checkpoint: its
     network and spacing)."""
+    from echofusion.segment.context_unet import missing_context_keys
     from echofusion.segment.weights import WeightsInfo, load_network, load_tensors
 
     path = Path(config.init_weights)
@@ -217,13 +218,19 @@ def _load_init(net, config: TrainConfig):
         init, info = load_network(config.init_weights)
         state = init.state_dict()
     init_net, new_net = info.network.to_json(), config.network.to_json()
+    adds_context = info.network.context_levels == 0 and config.network.context_levels > 0
+    if adds_context:                    # the branch starts at zero: the same function until it is trained
+        init_net["context_levels"] = new_net["context_levels"]
     grows = (info.network.out_channels == 2 and config.network.has_structures
              and {**init_net, "out_channels": 0} == {**new_net, "out_channels": 0})
     if init_net != new_net and not grows:
         raise InputError(f"--init {config.init_weights}: its network {init_net} is not the one being trained {new_net}")
     if grows:
         state = _grow_output(state, net.state_dict())
-    net.load_state_dict(state)
+    missing = net.load_state_dict(state, strict=not adds_context).missing_keys
+    if adds_context and (missing_context_keys(missing) or not missing):
+        raise InputError(f"--init {config.init_weights}: weights without a context branch should miss exactly the "
+                         f"branch's tensors, not {missing_context_keys(missing)[:3]}")
     return info
 
 

@@ -116,3 +116,34 @@ def test_mismatched_weights_are_refused(tmp_path):
     path = save_weights(tmp_path / "s.safetensors", small.state_dict(), WeightsInfo())   # config says 16..128
     with pytest.raises(WeightsError, match="does not match"):
         load_network(path)
+
+
+def test_the_context_branch_starts_as_the_network_without_it_and_sees_the_whole_volume():
+    """``context_levels = 1``: weights without the branch load into it (only the branch's tensors
+    missing) and give the same output; the total stride doubles; once its projection is not zero, an
+    output voxel depends on input beyond the paper's 91-voxel receptive field."""
+    from echofusion.segment.context_unet import missing_context_keys
+
+    torch.manual_seed(0)
+    plain = build_network(NetworkConfig(channels=(4, 8, 16, 32), out_channels=3)).eval()
+    config = NetworkConfig(channels=(4, 8, 16, 32), out_channels=3, context_levels=1)
+    assert config.size_multiple == 16 and NetworkConfig.from_json(config.to_json()) == config
+    context = build_network(config).eval()
+    missing = context.load_state_dict(plain.state_dict(), strict=False).missing_keys
+    assert missing and not missing_context_keys(missing)
+    x = torch.randn(1, 1, 32, 32, 32)
+    with torch.no_grad():
+        assert torch.equal(plain(x), context(x))
+
+    def reach(net, n=128):
+        probe = torch.randn(1, 1, n, n, n, requires_grad=True)
+        net(probe)[0, 1, n // 2, n // 2, n // 2].backward()
+        hit = np.nonzero(probe.grad[0, 0].abs().sum(dim=(0, 1)).numpy() > 0)[0]
+        return hit.max() - hit.min() + 1
+
+    for p in context.parameters():                              # a trained projection is not zero
+        if p.dim() == 5 and p.shape[2:] == (1, 1, 1) and p.shape[0] == p.shape[1] == 32:
+            nn.init.normal_(p)
+    assert reach(plain) == 91 and reach(context) == 128
+    with pytest.raises(Exception, match="residual units"):
+        build_network(NetworkConfig(channels=(4, 8, 16, 32), num_res_units=0, context_levels=1))

@@ -183,6 +183,11 @@ def test_fine_tuning_starts_from_the_given_weights(dataset, tmp_path):
     train(dataset, tmp_path / "d", TrainConfig(**{**zero.__dict__, "init_weights": str(tmp_path / "a" / "checkpoint.safetensors")}),
           progress=False)
     assert np.allclose(load_tensors(tmp_path / "d" / "model.safetensors")[conv].numpy(), last[conv].numpy(), atol=1e-6)
+    # into a network with the context branch: the same function at the start
+    ctx = TrainConfig(**{**zero.__dict__, "patch_size": 32, "network": type(cfg.network)(context_levels=1)})
+    train(dataset, tmp_path / "e", ctx, progress=False)
+    grown = load_tensors(tmp_path / "e" / "model.safetensors")
+    assert np.allclose(grown[conv].numpy(), first[conv].numpy(), atol=1e-6) and any(".context." in k for k in grown)
     other = TrainConfig(**{**zero.__dict__, "network": type(cfg.network)(channels=(8, 16, 32, 64))})
     with pytest.raises(InputError, match="is not the one"):
         train(dataset, tmp_path / "c", other, progress=False)
