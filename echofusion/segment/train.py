@@ -45,6 +45,8 @@ class TrainConfig:
     learning_rate: float = 1e-3
     lr_schedule: str = "constant"       # "constant" (the paper) or "cosine": decay to min_lr_fraction * lr
     min_lr_fraction: float = 0.05       # over the run's budget (max_steps or max_minutes, whichever ends first)
+    context_lr_factor: float = 1.0      # the context branch's learning rate (network.context_levels) as a multiple
+                                        # of the schedule's: it starts from zero when fine-tuning older weights
     init_weights: str | None = None     # start from these weights (.safetensors + JSON) instead of random ones
     weight_decay: float = 1e-5          # the paper's L2 regularisation (its value is not given)
     noise_std: float = 0.02
@@ -82,7 +84,7 @@ class TrainConfig:
     network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
 
     LIMITS = {"patch_size": between(8, 512), "batch_size": between(1, 4096), "learning_rate": Limit(0.0, 10.0, True),
-              "lr_schedule": one_of("constant", "cosine"), "min_lr_fraction": FRACTION, "weight_decay": NON_NEGATIVE,
+              "lr_schedule": one_of("constant", "cosine"), "min_lr_fraction": FRACTION, "context_lr_factor": Limit(0.0, 1000.0, True), "weight_decay": NON_NEGATIVE,
               "noise_std": NON_NEGATIVE, "flip_prob": FRACTION, "pos": NON_NEGATIVE, "neg": NON_NEGATIVE,
               "labels": one_of("weak", "full"), "val_fraction": FRACTION, "max_steps": between(1, 10**9),
               "max_minutes": POSITIVE, "val_every": between(1, 10**9), "max_empty_foreground": Limit(high=1.0),
@@ -162,6 +164,18 @@ def validation_score(val: dict) -> float:
     if val.get("structure_dice_mean") is None:
         return val["dice_mean"]
     return 0.5 * (val["dice_mean"] + val["structure_dice_mean"])
+
+
+def parameter_groups(net, config: TrainConfig) -> list[dict]:
+    """The optimizer's parameter groups: the context branch's tensors (``.context.`` in their names)
+    apart, at ``context_lr_factor`` times the schedule's rate (the key ``lr_factor``)."""
+    named = list(net.named_parameters())
+    context = [p for name, p in named if ".context." in name]
+    rest = [p for name, p in named if ".context." not in name]
+    groups = [{"params": rest, "lr_factor": 1.0}]
+    if context:
+        groups.append({"params": context, "lr_factor": float(config.context_lr_factor)})
+    return groups
 
 
 def learning_rate_at(config: TrainConfig, step: int, minutes: float) -> float:
@@ -348,7 +362,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
 
     torch.manual_seed(config.seed)
     net = build_network(config.network).to(device)
-    optimizer = torch.optim.Adam(net.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
+    optimizer = torch.optim.Adam(parameter_groups(net, config), lr=config.learning_rate, weight_decay=config.weight_decay)
     normalisation = Normalisation(kind=config.normalisation)
     step, best, history_seconds = 0, -1.0, 0.0
     init_info = None
@@ -409,7 +423,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
         images, labels = images.to(device), labels.to(device)
         lr = learning_rate_at(config, step, (history_seconds + time.perf_counter() - t0) / 60.0)
         for group in optimizer.param_groups:
-            group["lr"] = lr
+            group["lr"] = lr * group.get("lr_factor", 1.0)
         optimizer.zero_grad(set_to_none=True)
         loss = loss_fn(model(images), labels)
         loss.backward()

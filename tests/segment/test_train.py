@@ -363,3 +363,17 @@ def test_dice_ce_loss_penalises_oversized_structures_that_weighted_cross_entropy
     assert perfect < 0.01 and perfect < ce(logits_for(half), labels)
     with pytest.raises(ConfigError, match="loss: must be one of"):
         check(TrainConfig(loss="focal"))
+
+
+def test_the_context_branch_learns_at_its_own_rate():
+    from echofusion.segment.network import NetworkConfig, build_network
+    from echofusion.segment.train import parameter_groups
+
+    config = TrainConfig(context_lr_factor=10.0, network=NetworkConfig(channels=(4, 8, 16, 32), context_levels=1))
+    net = build_network(config.network)
+    rest, context = parameter_groups(net, config)
+    names = {id(p): n for n, p in net.named_parameters()}
+    assert context["lr_factor"] == 10.0 and rest["lr_factor"] == 1.0
+    assert all(".context." in names[id(p)] for p in context["params"])
+    assert len(rest["params"]) + len(context["params"]) == len(list(net.parameters()))
+    assert len(parameter_groups(build_network(NetworkConfig()), config)) == 1      # no branch, one group
