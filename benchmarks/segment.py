@@ -17,6 +17,12 @@ Then the INT8 model's graph: the transposed convolutions kept (as OpenVINO runs 
 the shipped form, rewritten as convolutions and voxel shuffles, both quantized in the run: forward ms
 and the ratio.
 
+An AVX2-only machine can be approximated on a newer one by capping the instruction sets that
+oneDNN and OpenVINO's kernels dispatch to, set before the process starts (recorded in the JSON's
+``meta.max_cpu_isa``)::
+
+    ONEDNN_MAX_CPU_ISA=AVX2 OV_CPU_MAX_ISA=AVX2 .venv/bin/python benchmarks/segment.py --out benchmarks/results/segment_avx2cap.json
+
 Last, the test-time flips (``--flips`` of ``run`` and ``segment``, 0-3: 1, 2, 4 or 8 forward
 passes) with the default precision on the same frames: ms per ``segment()`` and the Dice of the
 head and of the structures against the sequence's true labels.
@@ -39,6 +45,7 @@ from echofusion.evaluate.segmentation import dice  # noqa: E402
 from echofusion.io.volume import Volume  # noqa: E402
 from echofusion.segment.inference import TTA_LEVELS, load_segmenter, prepare_input  # noqa: E402
 
+ISA_CAPS = ("ONEDNN_MAX_CPU_ISA", "OV_CPU_MAX_ISA")     # environment variables that cap the kernels' ISA
 RESULTS = Path(__file__).resolve().parent / "results" / "segment.json"
 
 
@@ -164,6 +171,7 @@ def main(argv=None) -> int:
     p.add_argument("--weights", default=None)
     p.add_argument("--heldout", type=Path, default=Path(__file__).resolve().parents[1] / "runs" / "generalisation"
                    / "beam_randomised_9400_40", help="held-out sequence of the f32/INT8 comparison")
+    p.add_argument("--out", type=Path, default=RESULTS, help="the JSON written (default benchmarks/results/segment.json)")
     args = p.parse_args(argv)
     import torch
 
@@ -182,7 +190,8 @@ def main(argv=None) -> int:
         row["speedup"] = round(row["torch_ms"] / row["openvino_ms"], 2)
         rows.append(row)
     meta = {"torch_threads": torch.get_num_threads(), "cpu_count": os.cpu_count(), "repeats": args.repeats,
-            "load_average": os.getloadavg()[0], "goal_ms_128": 150.0, "openvino_precision": "f32"}
+            "load_average": os.getloadavg()[0], "goal_ms_128": 150.0, "openvino_precision": "f32",
+            "max_cpu_isa": {k: os.environ.get(k) for k in ISA_CAPS}}
     print(f"{'size (1 mm)':>11} {'network input':>18} {'torch ms':>10} {'OpenVINO ms':>12} {'speed-up':>9}")
     for r in rows:
         print(f"{r['size']:>11} {r['network_input']:>18} {r['torch_ms']:>10.1f} {r['openvino_ms']:>12.1f} "
@@ -211,8 +220,8 @@ def main(argv=None) -> int:
         print(f"{r['flips']:>5} {r['forward_passes']:>7} {r['backend']:>14} {r['segment_ms']:>13.1f} "
               f"{r['dice_head']:>10.4f} {str(r['dice_structures'] if r['dice_structures'] is not None else '-'):>16}")
     print(f"(the same frames against their true labels; load average {meta['load_average_after_flips']:.1f})")
-    RESULTS.parent.mkdir(exist_ok=True)
-    RESULTS.write_text(json.dumps({"rows": rows, "precision_rows": precision, "graph_rows": graphs,
+    args.out.parent.mkdir(exist_ok=True)
+    args.out.write_text(json.dumps({"rows": rows, "precision_rows": precision, "graph_rows": graphs,
                                    "flip_rows": flips, "meta": meta},
                                   indent=1))
     return 0
