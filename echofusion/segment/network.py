@@ -9,13 +9,15 @@ batch normalisation, ReLU (not MONAI's default PReLU), zero padding, two output 
 intensities normalised as :class:`Normalisation` says; output (B, C, Z, Y, X) logits. Spatial sizes
 must be multiples of :attr:`NetworkConfig.size_multiple` (8 for the paper's network).
 
-``context_levels`` > 0 adds a context branch beside the U-Net's bottom layer (:class:`echofusion.segment.context_unet.ContextUNet`):
-the bottom's input is down-sampled ``context_levels`` more times (MONAI residual units of stride 2),
-passed through one more residual unit, projected to the bottom's channels by a 1x1x1 convolution
-and up-sampled back (trilinear), then added to the bottom's output. The paper's network sees 91
-voxels around each voxel; one context level lets every voxel of a 128^3 volume see all of it (a
-fetal head is 74-104 mm across). The projection starts at zero, so weights trained without the
-branch load into it (:func:`echofusion.segment.context_unet.missing_context_keys`) and give the same output until it is trained.
+``context_levels`` > 0 adds a context branch beside the U-Net's bottom layer
+(:class:`echofusion.segment.context_unet.ContextUNet`): the bottom's input is down-sampled
+``context_levels`` more times (MONAI residual units of stride 2), passed through one more residual
+unit, projected to the bottom's channels by a 1x1x1 convolution and up-sampled back (trilinear),
+then added to the bottom's output. The paper's network sees 91 voxels around each voxel; one
+context level lets every voxel of a 128^3 volume see all of it (a fetal head is 74-104 mm across).
+The projection starts at zero, so weights trained without the branch load into it
+(:func:`echofusion.segment.context_unet.missing_context_keys`) and give the same output until it
+is trained.
 """
 
 from __future__ import annotations
@@ -48,9 +50,9 @@ class NetworkConfig:
     dropout: float = 0.0
     context_levels: int = 0             # extra down-sampling levels of the context branch (0: none, the paper)
 
-    LIMITS = {"context_levels": between(0, 4), "channels": between(1, 4096), "strides": between(1, 8), "num_res_units": between(0, 16),
+    LIMITS = {"channels": between(1, 4096), "strides": between(1, 8), "num_res_units": between(0, 16),
               "kernel_size": between(1, 15), "up_kernel_size": between(1, 15), "in_channels": between(1, 64),
-              "out_channels": between(1, 64), "dropout": Limit(0.0, 1.0)}
+              "out_channels": between(1, 64), "dropout": Limit(0.0, 1.0), "context_levels": between(0, 4)}
 
     @property
     def has_structures(self) -> bool:
@@ -73,7 +75,7 @@ class NetworkConfig:
 
 
 def build_network(config: NetworkConfig | None = None):
-    """A ``monai.networks.nets.UNet`` (torch module) built from ``config``.
+    """A ``monai.networks.nets.UNet`` (torch module; its subclass ``ContextUNet``) built from ``config``.
 
     MONAI's convolutions pad with zeros (``padding_mode='zeros'``), which is the paper's zero padding.
     """
@@ -82,11 +84,11 @@ def build_network(config: NetworkConfig | None = None):
         raise ConfigError("network.context_levels needs residual units (num_res_units >= 1)")
     from echofusion.segment.context_unet import ContextUNet
 
-    return ContextUNet(context_levels=config.context_levels, spatial_dims=3, in_channels=config.in_channels, out_channels=config.out_channels,
-                channels=tuple(config.channels), strides=tuple(config.strides),
-                kernel_size=config.kernel_size, up_kernel_size=config.up_kernel_size,
-                num_res_units=config.num_res_units, act=config.act, norm=config.norm,
-                dropout=config.dropout)
+    return ContextUNet(spatial_dims=3, in_channels=config.in_channels, out_channels=config.out_channels,
+                       channels=tuple(config.channels), strides=tuple(config.strides),
+                       kernel_size=config.kernel_size, up_kernel_size=config.up_kernel_size,
+                       num_res_units=config.num_res_units, act=config.act, norm=config.norm,
+                       dropout=config.dropout, context_levels=config.context_levels)
 
 
 def count_parameters(module) -> int:

@@ -84,7 +84,8 @@ class TrainConfig:
     network: NetworkConfig = dataclasses.field(default_factory=NetworkConfig)
 
     LIMITS = {"patch_size": between(8, 512), "batch_size": between(1, 4096), "learning_rate": Limit(0.0, 10.0, True),
-              "lr_schedule": one_of("constant", "cosine"), "min_lr_fraction": FRACTION, "context_lr_factor": Limit(0.0, 1000.0, True), "weight_decay": NON_NEGATIVE,
+              "lr_schedule": one_of("constant", "cosine"), "min_lr_fraction": FRACTION, "weight_decay": NON_NEGATIVE,
+              "context_lr_factor": Limit(0.0, 1000.0, True),
               "noise_std": NON_NEGATIVE, "flip_prob": FRACTION, "pos": NON_NEGATIVE, "neg": NON_NEGATIVE,
               "labels": one_of("weak", "full"), "val_fraction": FRACTION, "max_steps": between(1, 10**9),
               "max_minutes": POSITIVE, "val_every": between(1, 10**9), "max_empty_foreground": Limit(high=1.0),
