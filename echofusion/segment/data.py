@@ -181,7 +181,8 @@ AUGMENTATIONS = ("paper", "domain")
 
 
 def patch_transforms(patch_size: int = 64, noise_std: float = 0.02, flip_prob: float = 0.5, pos: float = 1.0,
-                     neg: float = 1.0, augment: bool = True, augmentation: str = "domain", structures: float = 0.0):
+                     neg: float = 1.0, augment: bool = True, augmentation: str = "domain", structures: float = 0.0,
+                     scale_range: float = 0.12, affine_prob: float = 0.3):
     """The MONAI dict transform that turns ``{"image": (1, Z, Y, X) float32 normalised, "label": (1, Z,
     Y, X)}`` into one training patch ``{"image": (1, P, P, P), "label": (1, P, P, P)}``.
 
@@ -193,7 +194,7 @@ def patch_transforms(patch_size: int = 64, noise_std: float = 0.02, flip_prob: f
 
     ``augmentation="paper"``: additive Gaussian noise (sigma ``noise_std``) and flips on each axis.
     ``"domain"`` adds what other scanners and settings change: random rotation (up to 15 degrees)
-    and scaling (up to 12 %), a coarser resolution (``RandSimulateLowResolutiond``), blur, contrast
+    and scaling (up to ``scale_range``, 12 %; both with probability ``affine_prob``), a coarser resolution (``RandSimulateLowResolutiond``), blur, contrast
     (gamma 0.7-1.5), intensity scale and shift, a smooth multiplicative bias field (depth gain), and
     noise of a random sigma up to ``2.5 * noise_std``."""
     from monai.transforms import (Compose, RandAdjustContrastd, RandAffined, RandBiasFieldd, RandCropByLabelClassesd,
@@ -214,7 +215,7 @@ def patch_transforms(patch_size: int = 64, noise_std: float = 0.02, flip_prob: f
     steps = [SpatialPadd(keys=keys, spatial_size=(patch_size,) * 3), crop]
     if augment and augmentation == "domain":
         steps += [
-            RandAffined(keys=keys, prob=0.3, rotate_range=(0.26,) * 3, scale_range=(0.12,) * 3,
+            RandAffined(keys=keys, prob=affine_prob, rotate_range=(0.26,) * 3, scale_range=(scale_range,) * 3,
                         mode=("bilinear", "nearest"), padding_mode="zeros"),
             RandSimulateLowResolutiond(keys="image", prob=0.15, zoom_range=(0.5, 1.0)),
             RandGaussianSmoothd(keys="image", prob=0.2, sigma_x=(0.4, 1.0), sigma_y=(0.4, 1.0), sigma_z=(0.4, 1.0)),

@@ -51,6 +51,8 @@ class TrainConfig:
     weight_decay: float = 1e-5          # the paper's L2 regularisation (its value is not given)
     noise_std: float = 0.02
     flip_prob: float = 0.5
+    scale_range: float = 0.12           # "domain" augmentation: scaling by up to this fraction per axis ...
+    affine_prob: float = 0.3            # ... with random rotation, on this fraction of the patches
     pos: float = 1.0                    # relative frequency of patch centres on target voxels
     neg: float = 1.0                    # ... and on background voxels
     labels: str = "weak"                # "weak" or "full" training labels; validation always on full
@@ -85,7 +87,7 @@ class TrainConfig:
 
     LIMITS = {"patch_size": between(8, 512), "batch_size": between(1, 4096), "learning_rate": Limit(0.0, 10.0, True),
               "lr_schedule": one_of("constant", "cosine"), "min_lr_fraction": FRACTION, "weight_decay": NON_NEGATIVE,
-              "context_lr_factor": Limit(0.0, 1000.0, True),
+              "context_lr_factor": Limit(0.0, 1000.0, True), "scale_range": Limit(0.0, 0.9), "affine_prob": FRACTION,
               "noise_std": NON_NEGATIVE, "flip_prob": FRACTION, "pos": NON_NEGATIVE, "neg": NON_NEGATIVE,
               "labels": one_of("weak", "full"), "val_fraction": FRACTION, "max_steps": between(1, 10**9),
               "max_minutes": POSITIVE, "val_every": between(1, 10**9), "max_empty_foreground": Limit(high=1.0),
@@ -391,7 +393,8 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     sampler = PatchSampler(train_frames, seed=config.seed * 1000003 + rank * 7919 + step,
                            patch_size=config.patch_size, normalisation=normalisation, noise_std=config.noise_std,
                            flip_prob=config.flip_prob, pos=config.pos, neg=config.neg,
-                           augmentation=config.augmentation, structures=config.structure_patches)
+                           augmentation=config.augmentation, structures=config.structure_patches,
+                           scale_range=config.scale_range, affine_prob=config.affine_prob)
     loss_fn = make_loss(config, device)
     info_training = {
         "data": Path(data).resolve().name, "labels": config.labels,

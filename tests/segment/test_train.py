@@ -377,3 +377,21 @@ def test_the_context_branch_learns_at_its_own_rate():
     assert all(".context." in names[id(p)] for p in context["params"])
     assert len(rest["params"]) + len(context["params"]) == len(list(net.parameters()))
     assert len(parameter_groups(build_network(NetworkConfig()), config)) == 1      # no branch, one group
+
+
+def test_the_scale_augmentation_changes_the_target_size_by_up_to_its_range():
+    """A ball filling the patch's centre: scaling up to ``scale_range`` (every patch, ``affine_prob``
+    1) spreads its volume over roughly (1 +- range)^3; with no scaling, rotation alone keeps it."""
+    n = 48
+    z, y, x = np.mgrid[:n, :n, :n] - (n - 1) / 2
+    ball = (np.sqrt(x * x + y * y + z * z) < 12)[None].astype(np.float32)
+    frame = {"image": ball.copy(), "label": ball}
+
+    def volumes(scale_range):
+        t = patch_transforms(patch_size=n, scale_range=scale_range, affine_prob=1.0, flip_prob=0.0)
+        t.set_random_state(seed=3)
+        return np.array([float((t(dict(frame))[0]["label"] > 0.5).sum()) for _ in range(12)]) / ball.sum()
+
+    wide, none = volumes(0.3), volumes(0.0)
+    assert np.ptp(wide) > 0.5 and wide.min() > 0.7 ** 3 - 0.05 and wide.max() < 1.3 ** 3 + 0.05
+    assert np.ptp(none) < 0.05
