@@ -34,20 +34,14 @@ from echofusion.segment.accuracy import EDGE_MARGIN_MM, SIDES, away_from_sector_
 from echofusion.slam.label_observation import sector_edge_distance_mm  # noqa: E402
 
 
-def receptive_field_voxels(weights_path) -> int:
-    """Extent along x (voxels) of the input that reaches the central output voxel of the trained
-    network at ``weights_path`` (a backward pass from that voxel, for a random input)."""
-    import torch
-
+def trained_receptive_field_voxels(weights_path) -> int:
+    """``network.receptive_field_voxels`` of the trained network at ``weights_path`` on a 256^3 input
+    (rounded up to the network's size multiple)."""
+    from echofusion.segment.network import receptive_field_voxels
     from echofusion.segment.weights import load_network
 
     net, info = load_network(weights_path)
-    n = -(-256 // info.network.size_multiple) * info.network.size_multiple
-    torch.manual_seed(0)
-    x = torch.randn(1, 1, n, n, n, requires_grad=True)
-    net(x)[0, 1, n // 2, n // 2, n // 2].backward()
-    reach = np.nonzero(x.grad[0, 0].abs().sum(dim=(0, 1)).numpy() > 0)[0]
-    return int(reach.max() - reach.min() + 1)
+    return receptive_field_voxels(net, -(-256 // info.network.size_multiple) * info.network.size_multiple)
 
 
 def frame_offsets(probability, volume, true_vertices_mm, true_triangles, apex_mm, inside) -> tuple[dict, float]:
@@ -124,7 +118,7 @@ def main() -> None:
                    "offset_mean_mm": float(offsets.mean()), "offset_sd_mm": float(offsets.std()),
                    "offset_vs_radius_r": float(np.corrcoef(offsets, radius)[0, 1]),
                    "offset_mm_per_mm_radius": float(np.polyfit(radius, offsets, 1)[0])}
-    rf = receptive_field_voxels(weights_file(args.weights, args.target))
+    rf = trained_receptive_field_voxels(weights_file(args.weights, args.target))
     doc = {"benchmark": "boundary_offset", "args": vars(args), "target": args.target,
            "weights": args.weights or "shipped", "radius_mm": [float(R.min()), float(R.max())],
            "receptive_field_voxels": rf, "sides": rows, "seconds": time.perf_counter() - t0}

@@ -42,6 +42,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from echofusion.evaluate.segmentation import dice  # noqa: E402
+from echofusion.io.atomic import write_text  # noqa: E402
 from echofusion.io.volume import Volume  # noqa: E402
 from echofusion.segment.inference import TTA_LEVELS, load_segmenter, prepare_input  # noqa: E402
 
@@ -220,10 +221,8 @@ def main(argv=None) -> int:
         print(f"{r['flips']:>5} {r['forward_passes']:>7} {r['backend']:>14} {r['segment_ms']:>13.1f} "
               f"{r['dice_head']:>10.4f} {str(r['dice_structures'] if r['dice_structures'] is not None else '-'):>16}")
     print(f"(the same frames against their true labels; load average {meta['load_average_after_flips']:.1f})")
-    args.out.parent.mkdir(exist_ok=True)
-    args.out.write_text(json.dumps({"rows": rows, "precision_rows": precision, "graph_rows": graphs,
-                                   "flip_rows": flips, "meta": meta},
-                                  indent=1))
+    write_text(args.out, json.dumps({"rows": rows, "precision_rows": precision, "graph_rows": graphs,
+                                     "flip_rows": flips, "meta": meta}, indent=1))
     return 0
 
 

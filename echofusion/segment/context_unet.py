@@ -49,7 +49,12 @@ class ContextUNet(UNet):
         return _BottomWithContext(unit, nn.Sequential(*layers))
 
 
+def is_context_key(name: str) -> bool:
+    """Whether the state-dict key or parameter name ``name`` belongs to the context branch."""
+    return ".context." in name
+
+
 def missing_context_keys(missing: list[str]) -> list[str]:
     """Of the state-dict keys ``missing`` when loading weights without a context branch, those that
     are not the branch's (``load_state_dict(strict=False)``): they must be none."""
-    return [k for k in missing if ".context." not in k]
+    return [k for k in missing if not is_context_key(k)]

@@ -194,9 +194,10 @@ def patch_transforms(patch_size: int = 64, noise_std: float = 0.02, flip_prob: f
 
     ``augmentation="paper"``: additive Gaussian noise (sigma ``noise_std``) and flips on each axis.
     ``"domain"`` adds what other scanners and settings change: random rotation (up to 15 degrees)
-    and scaling (up to ``scale_range``, 12 %; both with probability ``affine_prob``), a coarser resolution (``RandSimulateLowResolutiond``), blur, contrast
-    (gamma 0.7-1.5), intensity scale and shift, a smooth multiplicative bias field (depth gain), and
-    noise of a random sigma up to ``2.5 * noise_std``."""
+    and scaling (up to ``scale_range``, 12 %; both on a share ``affine_prob`` of the patches), a
+    coarser resolution (``RandSimulateLowResolutiond``), blur, contrast (gamma 0.7-1.5), intensity
+    scale and shift, a smooth multiplicative bias field (depth gain), and noise of a random sigma up
+    to ``2.5 * noise_std``."""
     from monai.transforms import (Compose, RandAdjustContrastd, RandAffined, RandBiasFieldd, RandCropByLabelClassesd,
                                   RandCropByPosNegLabeld,
                                   RandFlipd, RandGaussianNoised, RandGaussianSmoothd, RandScaleIntensityd,

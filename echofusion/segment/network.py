@@ -91,5 +91,17 @@ def build_network(config: NetworkConfig | None = None):
                        dropout=config.dropout, context_levels=config.context_levels)
 
 
+def receptive_field_voxels(net, size: int) -> int:
+    """Extent along x (voxels) of a random (1, 1, size, size, size) input that reaches the central
+    output voxel of ``net`` (its channel 1), measured by one backward pass. ``size``: a multiple of
+    the network's :attr:`NetworkConfig.size_multiple`, large enough not to clip the field."""
+    import torch
+
+    x = torch.randn(1, 1, size, size, size, generator=torch.Generator().manual_seed(0), requires_grad=True)
+    net(x)[0, 1, size // 2, size // 2, size // 2].backward()
+    reach = np.nonzero(x.grad[0, 0].abs().sum(dim=(0, 1)).numpy() > 0)[0]
+    return int(reach.max() - reach.min() + 1)
+
+
 def count_parameters(module) -> int:
     return int(sum(p.numel() for p in module.parameters()))

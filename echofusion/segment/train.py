@@ -170,11 +170,14 @@ def validation_score(val: dict) -> float:
 
 
 def parameter_groups(net, config: TrainConfig) -> list[dict]:
-    """The optimizer's parameter groups: the context branch's tensors (``.context.`` in their names)
-    apart, at ``context_lr_factor`` times the schedule's rate (the key ``lr_factor``)."""
+    """The optimizer's parameter groups: the context branch's tensors
+    (:func:`~echofusion.segment.context_unet.is_context_key`) apart, at ``context_lr_factor`` times
+    the schedule's rate (the key ``lr_factor``)."""
+    from echofusion.segment.context_unet import is_context_key
+
     named = list(net.named_parameters())
-    context = [p for name, p in named if ".context." in name]
-    rest = [p for name, p in named if ".context." not in name]
+    context = [p for name, p in named if is_context_key(name)]
+    rest = [p for name, p in named if not is_context_key(name)]
     groups = [{"params": rest, "lr_factor": 1.0}]
     if context:
         groups.append({"params": context, "lr_factor": float(config.context_lr_factor)})

@@ -10,7 +10,8 @@ import torch
 from torch import nn
 
 from echofusion.errors import WeightsError
-from echofusion.segment.network import NetworkConfig, Normalisation, build_network, count_parameters
+from echofusion.segment.network import (NetworkConfig, Normalisation, build_network, count_parameters,
+                                        receptive_field_voxels)
 from echofusion.segment.weights import WeightsInfo, load_network, load_tensors, save_weights
 
 
@@ -135,15 +136,9 @@ def test_the_context_branch_starts_as_the_network_without_it_and_sees_the_whole_
     with torch.no_grad():
         assert torch.equal(plain(x), context(x))
 
-    def reach(net, n=128):
-        probe = torch.randn(1, 1, n, n, n, requires_grad=True)
-        net(probe)[0, 1, n // 2, n // 2, n // 2].backward()
-        hit = np.nonzero(probe.grad[0, 0].abs().sum(dim=(0, 1)).numpy() > 0)[0]
-        return hit.max() - hit.min() + 1
-
     for p in context.parameters():                              # a trained projection is not zero
         if p.dim() == 5 and p.shape[2:] == (1, 1, 1) and p.shape[0] == p.shape[1] == 32:
             nn.init.normal_(p)
-    assert reach(plain) == 91 and reach(context) == 128
+    assert receptive_field_voxels(plain, 128) == 91 and receptive_field_voxels(context, 128) == 128
     with pytest.raises(Exception, match="residual units"):
         build_network(NetworkConfig(channels=(4, 8, 16, 32), num_res_units=0, context_levels=1))
