@@ -22,18 +22,19 @@ import os
 import sys
 import time
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from echofusion.config import FRACTION, NON_NEGATIVE, POSITIVE, Limit, between, check, one_of, to_dict
 from echofusion.errors import InputError
-from echofusion.io.atomic import write_text
-from echofusion.segment.accuracy import dice
 from echofusion.segment.boundary_loss import BoundaryLoss
-from echofusion.segment.checkpoint import (CHECKPOINT_META, CHECKPOINT_WEIGHTS, checkpoint_model_tensors, load_checkpoint,
+from echofusion.segment.checkpoint import (CHECKPOINT_META, load_checkpoint,
                                            save_checkpoint, snapshot_path, weights_digest)
+from echofusion.segment.init_weights import load_init
 from echofusion.segment.network import STRUCTURE_CLASS, NetworkConfig, Normalisation
+from echofusion.segment.postprocess import MODES as POSTPROCESS_MODES
+from echofusion.segment.postprocess import default_for
+from echofusion.segment.validation import evaluate_frames, validation_score
 
 
 @dataclasses.dataclass
@@ -62,6 +63,8 @@ class TrainConfig:
     val_every: int = 250
     max_empty_foreground: float = 0.01  # a validation whose frames without the target show more predicted
                                         # foreground (fraction of the volume) is not kept as the best weights
+    val_postprocess: str | None = None  # the validation masks' post-processing (postprocess.MODES; None: the
+                                        # target's own, as inference applies it; "none": the raw threshold)
     snapshots: bool = False             # also write every validation's weights as OUT/snapshots/step_NNNNNN.*
                                         # (to choose the kept weights by another measure, e.g. held-out tracking)
     log_every: int = 20
@@ -91,45 +94,13 @@ class TrainConfig:
               "noise_std": NON_NEGATIVE, "flip_prob": FRACTION, "pos": NON_NEGATIVE, "neg": NON_NEGATIVE,
               "labels": one_of("weak", "full"), "val_fraction": FRACTION, "max_steps": between(1, 10**9),
               "max_minutes": POSITIVE, "val_every": between(1, 10**9), "max_empty_foreground": Limit(high=1.0),
+              "val_postprocess": one_of(*POSTPROCESS_MODES),
               "log_every": between(1, 10**9), "checkpoint_every": between(1, 10**9), "seed": NON_NEGATIVE,
               "spacing_mm": POSITIVE, "max_frames_per_sequence": between(1, 10**9),
               "normalisation": one_of("percentile", "linear"), "augmentation": one_of("domain", "paper"),
               "structure_weight": POSITIVE, "loss": one_of("ce", "dice_ce"), "dice_weight": NON_NEGATIVE,
               "boundary_weight": NON_NEGATIVE, "target_boundary_weight": NON_NEGATIVE,
               "structure_patches": NON_NEGATIVE}
-
-
-# ---------------------------------------------------------------- validation
-
-def evaluate_frames(net, frames, normalisation: Normalisation, device, size_multiple: int) -> dict:
-    """Whole-volume predictions of ``frames`` against their full labels: mean/std Dice over frames
-    showing the target, mean foreground fraction over frames without it. Inputs are zero-padded to
-    ``size_multiple`` (the network's total stride, ``NetworkConfig.size_multiple``)."""
-    from echofusion.segment.inference import TorchRunner, pad_to_multiple
-    from echofusion.segment.network import STRUCTURE_CLASS
-    from echofusion.segment.probability import STRUCTURE_CHANNEL, TARGET_CHANNEL, ProbabilityNet
-
-    was_training = net.training
-    runner = TorchRunner(ProbabilityNet(net), str(device))
-    dices, empty_fg, structure_dices = [], [], []
-    for f in frames:
-        truth = f.full_label if f.full_label is not None else f.label
-        x, crop = pad_to_multiple(normalisation.apply(f.image), size_multiple)
-        probs = runner(x[None, None])
-        mask = probs[TARGET_CHANNEL][crop] >= 0.5
-        if truth.any():
-            dices.append(dice(mask, truth > 0))
-        else:
-            empty_fg.append(float(mask.mean()))
-        if len(probs) > STRUCTURE_CHANNEL and (truth == STRUCTURE_CLASS).any():
-            inner = (probs[STRUCTURE_CHANNEL][crop] >= 0.5) & mask
-            structure_dices.append(dice(inner, truth == STRUCTURE_CLASS))
-    net.train(was_training)
-    return {"dice_mean": float(np.mean(dices)) if dices else float("nan"),
-            "dice_std": float(np.std(dices)) if dices else float("nan"),
-            "frames": len(dices), "empty_frames": len(empty_fg),
-            "empty_foreground_fraction": float(np.mean(empty_fg)) if empty_fg else 0.0,
-            "structure_dice_mean": float(np.mean(structure_dices)) if structure_dices else None}
 
 
 def make_loss(config: TrainConfig, device):
@@ -159,14 +130,6 @@ def make_loss(config: TrainConfig, device):
                                                               (config.target_boundary_weight, target)) if w]
     return lambda logits, labels: (dice_ce(logits, labels[:, None])
                                    + sum(w * boundary(logits, labels) for w, boundary in boundaries))
-
-
-def validation_score(val: dict) -> float:
-    """What the kept weights maximise: the target's mean Dice, or with internal structures the mean
-    of the target's and the structures' Dice (the structures pin the tracking's rotation down)."""
-    if val.get("structure_dice_mean") is None:
-        return val["dice_mean"]
-    return 0.5 * (val["dice_mean"] + val["structure_dice_mean"])
 
 
 def parameter_groups(net, config: TrainConfig) -> list[dict]:
@@ -218,68 +181,6 @@ def _check_config(config: TrainConfig) -> None:
             raise InputError(f"{name} needs loss = \"dice_ce\", got loss = {config.loss!r}")
     if config.structure_patches and config.network.out_channels < 3:
         raise InputError("structure_patches needs a network with the internal structures' class (out_channels = 3)")
-
-
-def _load_init(net, config: TrainConfig):
-    """Copy the weights ``config.init_weights`` into ``net`` (the architectures must match): shipped-
-    format weights (``.safetensors`` + JSON) or another run's ``checkpoint.safetensors`` (its last
-    state). Returns the :class:`~echofusion.segment.weights.WeightsInfo` (for a checkpoint: its
-    network and spacing)."""
-    from echofusion.segment.context_unet import missing_context_keys
-    from echofusion.segment.weights import WeightsInfo, load_network, load_tensors
-
-    path = Path(config.init_weights)
-    if path.name == CHECKPOINT_WEIGHTS and (path.parent / CHECKPOINT_META).is_file():
-        recipe = json.loads((path.parent / CHECKPOINT_META).read_text()).get("config", {})
-        info = WeightsInfo(network=NetworkConfig.from_json(recipe.get("network", {})), spacing_mm=recipe.get("spacing_mm"),
-                           normalisation=Normalisation(), target=recipe.get("target") or "target", training={})
-        state = checkpoint_model_tensors(load_tensors(path))
-    else:
-        init, info = load_network(config.init_weights)
-        state = init.state_dict()
-    init_net, new_net = info.network.to_json(), config.network.to_json()
-    adds_context = info.network.context_levels == 0 and config.network.context_levels > 0
-    if adds_context:                    # the branch starts at zero: the same function until it is trained
-        init_net["context_levels"] = new_net["context_levels"]
-    grows = (info.network.out_channels == 2 and config.network.has_structures
-             and {**init_net, "out_channels": 0} == {**new_net, "out_channels": 0})
-    if init_net != new_net and not grows:
-        raise InputError(f"--init {config.init_weights}: its network {init_net} is not the one being trained {new_net}")
-    if grows:
-        state = _grow_output(state, net.state_dict())
-    missing = net.load_state_dict(state, strict=not adds_context).missing_keys
-    if adds_context and (missing_context_keys(missing) or not missing):
-        raise InputError(f"--init {config.init_weights}: weights without a context branch should miss exactly the "
-                         f"branch's tensors, not {missing_context_keys(missing)[:3]}")
-    return info
-
-
-def _grow_output(state: dict, target: dict) -> dict:
-    """A 2-class network's weights for one with more output classes, such that the old classes'
-    logits are unchanged and each new class starts as a copy of the target class (channel 1). The
-    tensors that differ in shape are the last layers': where one axis differs it is an output axis
-    (a bias, a transposed convolution's (in, out, ...) weight): the new channels copy channel 1;
-    where two differ (a convolution's (out, in, ...) weight) the new output channels copy output
-    channel 1 and the new input channels get weight 0."""
-    grown = {}
-    for key, value in state.items():
-        want = target[key]
-        if tuple(value.shape) == tuple(want.shape):
-            grown[key] = value
-            continue
-        axes = [a for a, (n, m) in enumerate(zip(value.shape, want.shape)) if n != m]
-        new = want.clone().zero_()
-        old = tuple(slice(0, n) for n in value.shape)
-        new[old] = value
-        out_axis = axes[0]
-        for extra in range(value.shape[out_axis], want.shape[out_axis]):
-            dst = list(old)
-            dst[out_axis] = extra
-            src = list(old)
-            src[out_axis] = 1
-            new[tuple(dst)] = value[tuple(src)]
-        grown[key] = new
-    return grown
 
 
 # ---------------------------------------------------------------- the loop
@@ -373,7 +274,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
     step, best, history_seconds = 0, -1.0, 0.0
     init_info = None
     if config.init_weights and not resume:
-        init_info = _load_init(net, config)
+        init_info = load_init(net, config.network, config.init_weights)
         if init_info.spacing_mm and abs(init_info.spacing_mm - spacing) > 1e-3:
             raise InputError(f"--init {config.init_weights} was trained at {init_info.spacing_mm:g} mm, the data "
                              f"is at {spacing:g} mm: pass --spacing {init_info.spacing_mm:g}")
@@ -414,6 +315,11 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                            training={**info_training, "step": step, "validation": val})
         save_weights(path or out / "model.safetensors", net.state_dict(), info)
 
+    val_postprocess = config.val_postprocess or default_for(target)
+
+    def validate() -> dict:
+        return evaluate_frames(net, val_frames, normalisation, device, config.network.size_multiple, val_postprocess)
+
     def checkpoint() -> None:
         save_checkpoint(out, net, optimizer, {"step": step, "best_val_dice": best,
                                               "seconds": history_seconds + time.perf_counter() - t0,
@@ -450,7 +356,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                   "minutes": (history_seconds + now - t0) / 60.0}, out, progress)
             t_window, patches_window, losses = now, 0, []
         if main_rank and val_frames and step % config.val_every == 0:
-            val = evaluate_frames(net, val_frames, normalisation, device, config.network.size_multiple)
+            val = validate()
             score = validation_score(val)
             improved = score > best and val["empty_foreground_fraction"] <= config.max_empty_foreground
             if improved:
@@ -461,7 +367,8 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
                 snapshot.parent.mkdir(exist_ok=True)
                 save_best(val, snapshot)
             _log({"event": "val", "step": step, "val_dice": val["dice_mean"], "val_dice_std": val["dice_std"],
-                  "empty_fg": val["empty_foreground_fraction"], "best": best,
+                  "empty_fg": val["empty_foreground_fraction"], "raw_empty_fg": val["raw_empty_foreground_fraction"],
+                  "best": best,
                   **({"structure_dice": val["structure_dice_mean"]} if val["structure_dice_mean"] is not None else {})},
                  out, progress)
         if main_rank and step % config.checkpoint_every == 0:
@@ -472,8 +379,7 @@ def train(data: str | Path, out: str | Path, config: TrainConfig | None = None, 
         if losses:
             last_loss = float(np.mean(losses))
             first_loss = last_loss if first_loss is None else first_loss
-        val = (evaluate_frames(net, val_frames, normalisation, device, config.network.size_multiple)
-               if val_frames else None)
+        val = validate() if val_frames else None
         keep = val is not None and validation_score(val) > best and \
             val["empty_foreground_fraction"] <= config.max_empty_foreground
         if val is None or keep or not (out / "model.safetensors").exists():

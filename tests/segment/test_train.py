@@ -252,7 +252,7 @@ def test_the_end_of_a_run_keeps_its_weights_only_if_they_score_higher(dataset, t
                      {"dice_mean": 0.80, "structure_dice_mean": 0.40},     # step 20: score 0.60
                      {"dice_mean": 0.95, "structure_dice_mean": 0.10}])    # the end: score 0.525
     monkeypatch.setattr(train_module, "evaluate_frames", lambda *a, **k: {
-        **next(scripted), "dice_std": 0.0, "empty_foreground_fraction": 0.0})
+        **next(scripted), "dice_std": 0.0, "empty_foreground_fraction": 0.0, "raw_empty_foreground_fraction": 0.0})
     cfg = TrainConfig(patch_size=32, batch_size=2, max_steps=20, log_every=10, val_every=10, checkpoint_every=20,
                       val_fraction=0.34, device="cpu")
     train(dataset, tmp_path / "run", cfg, progress=False)
@@ -278,7 +278,7 @@ def test_a_grown_network_keeps_the_two_class_outputs():
     """Growing a 2-class network to 3 classes (the internal structures) keeps the background and
     target logits exactly and starts the new class as a copy of the target's."""
     from echofusion.segment.network import NetworkConfig, build_network
-    from echofusion.segment.train import _grow_output
+    from echofusion.segment.init_weights import grow_output
 
     torch.manual_seed(0)
     old = build_network(NetworkConfig(channels=(4, 8, 16, 32))).eval()
@@ -287,7 +287,7 @@ def test_a_grown_network_keeps_the_two_class_outputs():
         if isinstance(m, torch.nn.BatchNorm3d):          # non-trivial statistics in the grown layers
             m.running_mean.uniform_(-0.5, 0.5)
             m.running_var.uniform_(0.5, 2.0)
-    new.load_state_dict(_grow_output(old.state_dict(), new.state_dict()))
+    new.load_state_dict(grow_output(old.state_dict(), new.state_dict()))
     x = torch.randn(1, 1, 16, 16, 16)
     with torch.no_grad():
         a, b = old(x), new(x)
