@@ -15,6 +15,8 @@ Test sets are simulated on held-out seeds (never used in training) in each image
 * the five intensity encodings (uint8, 12-bit uint16, int16 with an offset and a constant outside,
   float32 in [0, 1] and in [0, 255]) of the in-style frames: Dice against the truth and the lowest
   Dice against the uint8 labels;
+* blanked: up to ``--blanked-frames`` in-style frames with everything farther than 0, 3 and 8 mm
+  from the true head set to 0 (some public fetal-head volumes come blanked by hand so), Dice;
 * end to end: ``echofusion run`` (the pipeline) with the network, and with the oracle labels beside
   it: ATE (mm / deg, Umeyama-aligned as evo, and aligned at the first frame as evo's
   ``--align_origin``, in which a constant offset taken half way cannot hide), losses per 100
@@ -170,33 +172,68 @@ def segmentation_figures(segmenter, sequences) -> tuple[dict, dict]:
     return out, cache
 
 
-def encoding_figures(segmenter, sequences, max_frames: int) -> dict:
-    """The five encodings of up to ``max_frames`` frames showing the head."""
-    from echofusion.evaluate.segmentation import dice
+def frames_showing_head(sequences, max_frames: int, min_voxels: int = 20000) -> list:
+    """Up to ``max_frames`` (volume, true mask) pairs of frames whose label holds at least
+    ``min_voxels``, spread over the sequences: at most ceil(max_frames / sequences) from each, evenly
+    spaced among its frames that qualify."""
     from echofusion.io.sequence import read_sequence
-    from echofusion.io.volume import Volume
 
+    if max_frames <= 0 or not sequences:
+        return []
+    quota = -(-max_frames // len(sequences))
+    out = []
+    for path in sequences:
+        seq = read_sequence(path)
+        visible = [i for i in range(len(seq)) if (seq.label(i).array > 0).sum() >= min_voxels]
+        picks = [visible[int(k)] for k in np.linspace(0, len(visible) - 1, min(quota, len(visible)))] if visible else []
+        for i in picks[:max_frames - len(out)]:
+            out.append((seq.volume(i), seq.label(i).array > 0))
+        if len(out) >= max_frames:
+            break
+    return out
+
+
+def encoding_figures(segmenter, sequences, max_frames: int) -> dict:
+    """The five encodings of up to ``max_frames`` frames showing the head (:func:`frames_showing_head`)."""
+    from echofusion.evaluate.segmentation import dice
+    from echofusion.io.volume import Volume
     from echofusion.segment.intensity import encodings
 
     per = {}
     between = []
-    done = 0
-    for path in sequences:
-        seq = read_sequence(path)
-        for i in range(len(seq)):
-            truth = seq.label(i).array > 0
-            if truth.sum() < 20000 or done >= max_frames:
-                continue
-            vol = seq.volume(i)
-            masks = {name: segmenter.segment(Volume(enc, vol.spacing_zyx_mm, vol.origin_xyz_mm, vol.direction)).mask
-                     for name, enc in encodings(vol.array).items()}
-            for name, m in masks.items():
-                per.setdefault(name, []).append(dice(m, truth))
-                between.append(dice(m, masks["uint8"]))
-            done += 1
-    return {"frames": done, "dice_vs_truth": {k: float(np.mean(v)) for k, v in per.items()},
+    frames = frames_showing_head(sequences, max_frames)
+    for vol, truth in frames:
+        masks = {name: segmenter.segment(Volume(enc, vol.spacing_zyx_mm, vol.origin_xyz_mm, vol.direction)).mask
+                 for name, enc in encodings(vol.array).items()}
+        for name, m in masks.items():
+            per.setdefault(name, []).append(dice(m, truth))
+            between.append(dice(m, masks["uint8"]))
+    return {"frames": len(frames), "dice_vs_truth": {k: float(np.mean(v)) for k, v in per.items()},
             "min_dice_between_encodings": float(np.min(between)) if between else None}
 
+
+
+BLANK_MARGINS_MM = (0.0, 3.0, 8.0)
+
+
+def blanked_figures(segmenter, sequences, max_frames: int, margins_mm=BLANK_MARGINS_MM) -> dict:
+    """Up to ``max_frames`` frames showing the head (:func:`frames_showing_head`) with everything farther than each margin (mm)
+    from the true head set to 0, as some public fetal-head volumes come (their authors blanked all
+    but the head by hand): the sector's fan is gone, the head's own outline may be the data's edge.
+    Returns {"frames", "dice_vs_truth": {margin: mean}, "min_dice": {margin: lowest}}."""
+    from scipy import ndimage
+
+    from echofusion.evaluate.segmentation import dice
+
+    per = {f"{m:g} mm": [] for m in margins_mm}
+    frames = frames_showing_head(sequences, max_frames)
+    for vol, truth in frames:
+        outside_mm = ndimage.distance_transform_edt(~truth, sampling=vol.spacing_zyx_mm)
+        for m in margins_mm:
+            blanked = np.where(outside_mm <= m, vol.array, 0).astype(vol.array.dtype)
+            per[f"{m:g} mm"].append(dice(segmenter.segment(vol.with_array(blanked)).mask, truth))
+    return {"frames": len(frames), "dice_vs_truth": {k: float(np.mean(v)) for k, v in per.items() if v},
+            "min_dice": {k: float(np.min(v)) for k, v in per.items() if v}}
 
 # the pipeline's stages that tracking and fusion take (``metrics.json`` seconds_per_frame): the label
 # observation and the tracker's own (raycast, ICP, label alignment and fusion, TSDF, relocalisation)
@@ -306,6 +343,8 @@ def main() -> None:
                     help="other post-processing modes scored on the in-style set (segmentation only)")
     ap.add_argument("--flips", type=int, default=None, help="test-time flips of both networks (default: the shipped setting)")
     ap.add_argument("--encoding-frames", type=int, default=8)
+    ap.add_argument("--blanked-frames", type=int, default=8,
+                    help="in-style frames segmented with all but the head (and a margin) blanked (0: none)")
     ap.add_argument("--phantom-sequences", type=int, default=3,
                     help="held-out sequences of the phantom preset, tracked with the shipped phantom network (0: none)")
     ap.add_argument("--phantom-first-seed", type=int, default=9500)
@@ -318,7 +357,6 @@ def main() -> None:
 
     from echofusion.io.atomic import write_text
     from echofusion.segment.inference import load_segmenter
-    from echofusion.segment.oracle import OracleSegmenter
 
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 
@@ -330,7 +368,7 @@ def main() -> None:
     t0 = time.perf_counter()
     rows = []
     sets = {}
-    enc = None
+    enc = blank = None
 
     def save(complete: bool) -> None:
         """The document so far (``complete`` false until the end), written under a temporary name
@@ -339,6 +377,7 @@ def main() -> None:
                "machine": f"{platform.processor() or platform.machine()}, {__import__('os').cpu_count()} cores",
                "git_commit": commit, "args": vars(args), "weights": segmenter.info.training.get("data"),
                "flips": segmenter.flips, "postprocess": segmenter.postprocess, "goals": GOALS, "rows": rows, "encodings": enc,
+               "blanked": blank,
                "seconds": time.perf_counter() - t0}
         write_text(args.out, json.dumps(doc, indent=1))
 
@@ -373,12 +412,16 @@ def main() -> None:
             rows.append({"row": f"postprocess {mode}, {args.train_style}", "style": args.train_style,
                          "kind": "postprocess", "segmentation": segmentation_figures(other, in_style)[0]})
         enc = encoding_figures(segmenter, in_style, args.encoding_frames) if in_style else None
+        blank = blanked_figures(segmenter, in_style, args.blanked_frames) if in_style and args.blanked_frames else None
     print_table(rows)
     save(True)
     if enc is not None:
         print(f"\nencodings ({enc['frames']} frames): Dice vs truth " +
               ", ".join(f"{k} {v:.3f}" for k, v in enc["dice_vs_truth"].items()) +
               f"; lowest Dice between encodings {_fmt(enc['min_dice_between_encodings'], '.4f')}")
+    if blank is not None:
+        print(f"blanked outside the head ({blank['frames']} frames), by margin: Dice vs truth mean (lowest) " +
+              ", ".join(f"{k} {v:.3f} ({blank['min_dice'][k]:.3f})" for k, v in blank["dice_vs_truth"].items()))
 
 
 if __name__ == "__main__":
