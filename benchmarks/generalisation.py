@@ -184,10 +184,11 @@ def frames_showing_head(sequences, max_frames: int, min_voxels: int = 20000) -> 
     out = []
     for path in sequences:
         seq = read_sequence(path)
-        visible = [i for i in range(len(seq)) if (seq.label(i).array > 0).sum() >= min_voxels]
+        masks = {i: seq.label(i).array > 0 for i in range(len(seq))}
+        visible = [i for i, m in masks.items() if m.sum() >= min_voxels]
         picks = [visible[int(k)] for k in np.linspace(0, len(visible) - 1, min(quota, len(visible)))] if visible else []
         for i in picks[:max_frames - len(out)]:
-            out.append((seq.volume(i), seq.label(i).array > 0))
+            out.append((seq.volume(i), masks[i]))
         if len(out) >= max_frames:
             break
     return out
@@ -212,14 +213,14 @@ def encoding_figures(segmenter, sequences, max_frames: int) -> dict:
             "min_dice_between_encodings": float(np.min(between)) if between else None}
 
 
-
 BLANK_MARGINS_MM = (0.0, 3.0, 8.0)
 
 
 def blanked_figures(segmenter, sequences, max_frames: int, margins_mm=BLANK_MARGINS_MM) -> dict:
-    """Up to ``max_frames`` frames showing the head (:func:`frames_showing_head`) with everything farther than each margin (mm)
-    from the true head set to 0, as some public fetal-head volumes come (their authors blanked all
-    but the head by hand): the sector's fan is gone, the head's own outline may be the data's edge.
+    """Up to ``max_frames`` frames showing the head (:func:`frames_showing_head`) with everything
+    farther than each margin (mm) from the true head set to 0, as some public fetal-head volumes come
+    (their authors blanked all but the head by hand): the sector's fan is gone, the head's own
+    outline may be the data's edge.
     Returns {"frames", "dice_vs_truth": {margin: mean}, "min_dice": {margin: lowest}}."""
     from scipy import ndimage
 
@@ -234,6 +235,7 @@ def blanked_figures(segmenter, sequences, max_frames: int, margins_mm=BLANK_MARG
             per[f"{m:g} mm"].append(dice(segmenter.segment(vol.with_array(blanked)).mask, truth))
     return {"frames": len(frames), "dice_vs_truth": {k: float(np.mean(v)) for k, v in per.items() if v},
             "min_dice": {k: float(np.min(v)) for k, v in per.items() if v}}
+
 
 # the pipeline's stages that tracking and fusion take (``metrics.json`` seconds_per_frame): the label
 # observation and the tracker's own (raycast, ICP, label alignment and fusion, TSDF, relocalisation)

@@ -3,8 +3,8 @@
     .venv/bin/python benchmarks/side_profiles.py [--data runs/tuning] [--style beam] [--sequences 12] [--every 10]
 
 On each frame (every ``--every``-th of the tuning sequences) the true label gives a signed distance
-to the head's surface (mm, negative inside; voxel centres, so a voxel next to the surface sits at
-+-half a voxel) and each in-sector voxel within 10 mm of the surface is put on the side of the head
+to the head's surface (``segment.interpolate.signed_distance``: mm, negative inside; voxel centres,
+so a voxel next to the surface sits at +-half a voxel) and each in-sector voxel within 10 mm of the surface is put on the side of the head
 that ``segment.accuracy.side_masks`` gives it (probe-facing, flanks, far side). Per side it prints
 the mean normalised intensity (the shipped network's input) and the shipped network's mean
 probability against that distance, and per frame:
@@ -36,24 +36,16 @@ from echofusion.io.sequence import read_sequence  # noqa: E402
 from echofusion.segment.accuracy import SIDES, side_masks  # noqa: E402
 from echofusion.segment.inference import load_segmenter  # noqa: E402
 from echofusion.segment.intensity import sector_mask  # noqa: E402
+from echofusion.segment.interpolate import signed_distance  # noqa: E402
 
 BAND_MM = 10.0          # voxels this far from the surface, either way, are profiled
 EDGE_MM = 2.0           # the edge's contrast compares the voxels this far inside and outside
 BIN_MM = 1.0
 
 
-def signed_distance_mm(truth: np.ndarray, spacing_zyx_mm) -> np.ndarray:
-    """(Z, Y, X) float: voxel centres' distance to the label's surface (mm, negative inside), the
-    surface taken half a voxel beyond the outermost label voxels."""
-    outside = ndimage.distance_transform_edt(~truth, sampling=spacing_zyx_mm)
-    inside = ndimage.distance_transform_edt(truth, sampling=spacing_zyx_mm)
-    half = 0.5 * float(np.min(spacing_zyx_mm))
-    return np.where(truth, half - inside, outside - half)
-
-
 def frame_profiles(volume, truth: np.ndarray, probability: np.ndarray, normalise, apex_mm, bins: np.ndarray) -> dict:
     """{side: {"img", "prob", "n": per-bin sums over the side's voxels, "cnr": the edge's contrast}}."""
-    sd = signed_distance_mm(truth, volume.spacing_zyx_mm)
+    sd = signed_distance(truth, volume.spacing_zyx_mm)
     sel = ndimage.binary_erosion(sector_mask(volume.array), iterations=3) & (np.abs(sd) < BAND_MM)
     index = np.argwhere(sel)
     T = volume.T_volume_from_index()
